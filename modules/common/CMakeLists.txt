@@ -1,0 +1,1 @@
+dingdent_module(NAME common SOURCES src/log.cpp)

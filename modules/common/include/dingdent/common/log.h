@@ -1,0 +1,32 @@
+#pragma once
+// A tiny levelled logger on stderr. Hot loops never log: stages log once per call.
+#include <sstream>
+#include <string>
+
+namespace dingdent::log {
+
+enum class Level { Quiet = 0, Normal = 1, Verbose = 2 };
+
+void setLevel(Level level);
+Level level();
+
+void info(const std::string& message);     // shown unless --quiet
+void detail(const std::string& message);   // shown with --verbose
+void warn(const std::string& message);     // shown unless --quiet, prefixed "warning: "
+
+// Progress for long stages: prints "<label>: NN%" at most every few percent, only when
+// stderr is a terminal or verbose output is on, so logs from batch runs stay short.
+class Progress {
+public:
+  Progress(std::string label, std::size_t total);
+  void update(std::size_t done);
+  void finish();
+
+private:
+  std::string label_;
+  std::size_t total_;
+  int last_percent_ = -1;
+  bool enabled_;
+};
+
+}  // namespace dingdent::log

@@ -1,0 +1,39 @@
+#pragma once
+// Reading scans: .pcd, .ply (points, or a mesh with faces), .obj, .stl (ASCII and binary),
+// .xyz/.txt (x y z [nx ny nz] per line). PCL's readers do the parsing where they work; what
+// they return is validated here: non-finite points are dropped and counted, face indices
+// are range-checked, an empty result is an error. Every problem is a dingdent::InputError
+// naming the file; a truncated or garbage file never crashes.
+#include <Eigen/Core>
+
+#include <optional>
+#include <string>
+
+#include "dingdent/geometry/cloud_fwd.h"
+#include "dingdent/geometry/triangle_mesh.h"
+
+namespace dingdent::io {
+
+struct ScanReadOptions {
+  double unit_scale = 1.0;  // multiply coordinates by this (1000 for a file in metres)
+};
+
+struct Scan {
+  std::string path;
+  std::string format;            // "pcd", "ply", "obj", "stl", "xyz"
+  CloudPtr cloud;                // always set: the points (for a mesh, its vertices)
+  bool has_normals = false;      // the file carried normals (for a mesh: vertex normals)
+  geometry::TriangleMesh::Ptr mesh;  // set when the file had faces
+  std::optional<Eigen::Vector3f> viewpoint;  // a PCD file's VIEWPOINT line, scaled to mm
+  std::size_t dropped_nonfinite = 0;  // points with NaN/inf coordinates (or normals) removed
+  std::size_t dropped_faces = 0;      // faces that used a dropped point or were degenerate
+  bool organized = false;             // the file was an organised (width x height) cloud
+};
+
+// Throws dingdent::InputError("<path>", "<problem>").
+Scan readScan(const std::string& path, const ScanReadOptions& options = {});
+
+// The lower-case extensions readScan accepts, for messages: ".pcd, .ply, .obj, .stl, .xyz, .txt".
+std::string supportedScanExtensions();
+
+}  // namespace dingdent::io

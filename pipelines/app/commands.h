@@ -1,0 +1,19 @@
+#pragma once
+// The dingdent command line: one file per subcommand (command_<name>.cpp), each adding its
+// CLI11 subcommand and the action to run when it is chosen. main.cpp turns exceptions
+// into "dingdent: error: ..." and exit code 2.
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace dingdent::app {
+
+// The action returns the process exit code: 0 success, 1 "ran, but found a problem the
+// caller must see" (e.g. batch with failures), 2 bad input or bad config.
+using Action = std::function<int()>;
+
+void addRunCommand(CLI::App& app, Action& action);
+void addValidateCommand(CLI::App& app, Action& action);
+void addStagesCommand(CLI::App& app, Action& action);
+
+}  // namespace dingdent::app

@@ -1,0 +1,59 @@
+#pragma once
+// Everything a chain works on. Stages never modify data they were given in place: they
+// put new objects into the context. That keeps snapshots (for stages that name their
+// `inputs` by tag) as cheap as copying a few shared pointers.
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dingdent/geometry/cloud_fwd.h"
+#include "dingdent/geometry/triangle_mesh.h"
+#include "dingdent/pipeline/data_kind.h"
+
+namespace dingdent::pipeline {
+
+// The data that flows from stage to stage. Later stages' results (analysis, segments,
+// deformations) get a slot here as they are added, declared by forward declaration so this
+// header stays light.
+struct ChainData {
+  CloudPtr cloud;            // points in mm; normals valid only when has_normals
+  bool has_normals = false;
+  geometry::TriangleMesh::Ptr mesh;
+
+  DataSet available() const;
+};
+
+// Where the panel's outside is: decides ding versus dent.
+struct Viewpoint {
+  std::optional<Eigen::Vector3f> position;  // mm; empty when nothing said where the scanner was
+  std::string source;                       // "--viewpoint", "PCD VIEWPOINT", "file normals", ...
+};
+
+struct RunContext {
+  ChainData data;
+  std::string input_path;          // for messages and the report
+  Viewpoint viewpoint;
+  double min_size_mm = 5.0;        // the operator's expected deformation diameters
+  double max_size_mm = 50.0;
+  std::filesystem::path output_dir;  // where writers put files (a temporary folder during a run)
+  std::vector<std::string> written_files;  // relative to output_dir
+
+  // Mean distance from a point to its nearest neighbour, measured on the current cloud
+  // the first time it is asked for and whenever the cloud has changed since.
+  double pointSpacing();
+
+  // The JSON object of the stage now running, copied into report.json's "stages" entry.
+  nlohmann::json& stageReport() { return current_stage_report; }
+  nlohmann::json current_stage_report = nlohmann::json::object();
+
+private:
+  std::optional<double> spacing_;
+  const void* spacing_of_ = nullptr;
+};
+
+}  // namespace dingdent::pipeline
