@@ -1,0 +1,96 @@
+#pragma once
+// Ball-pivoting surface reconstruction (Bernardini, Mittleman, Rushmeier, Silva, Taubin 1999,
+// IEEE TVCG 5(4)), dingdent's own implementation, shaped like PCL's surface reconstruction
+// classes: input cloud with oriented normals, one-line setters, reconstruct().
+//
+// The algorithm, per radius r (radii in increasing order, each pass continuing the mesh the
+// smaller ones left):
+//   - a seed triangle is three unused points with normal-compatible orientation whose r-ball
+//     (centre on the normals' side) holds no other point;
+//   - every front edge (a directed edge of a triangle whose other side is still open) has the
+//     ball pivot around it; the first point the ball touches becomes a new triangle when it is
+//     unused (join) or on the front with consistently oriented open edges (glue), and when the
+//     triangle's normal agrees with the three point normals;
+//   - edge states: active (to pivot), boundary (the pivot found nothing usable at this radius),
+//     frozen (the pivot reached a point of another slab, see below), inner (two triangles).
+// Speed: a uniform hash grid whose cell is the ball's diameter (no k-d tree query per pivot),
+// points reordered along the grid, flat edge/triangle arrays with per-vertex linked edge lists.
+// Parallelism: for the first radius the cloud is cut into slabs along its longest axis (their
+// count depends only on the data); slabs are meshed concurrently, each freezing the edges whose
+// pivot reaches another slab's point; the frozen edges are then pivoted once more over the
+// whole cloud, which stitches the slabs. The result is identical for any thread count.
+//
+// Output: a mesh whose vertices are all input points (input order, with their normals) and
+// whose triangles are wound counter-clockwise seen from the side the normals point to.
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "dingdent/geometry/cloud_fwd.h"
+#include "dingdent/geometry/triangle_mesh.h"
+
+namespace pcl {
+struct PolygonMesh;
+}
+
+namespace dingdent::surface {
+
+// Mean distance from a point to its nearest distinct neighbour (mm), measured on at most
+// `max_samples` points picked with a fixed stride (deterministic). Non-finite points are
+// ignored; 0 when fewer than two distinct finite points exist.
+double meanPointSpacing(const Cloud& cloud, std::size_t max_samples = 50000);
+
+struct BallPivotingStats {
+  std::vector<double> radii;          // mm, as used, increasing
+  double mean_spacing = 0.0;          // mm; measured only when radius factors were used
+  std::size_t slabs = 0;              // slabs of the first pass
+  std::size_t seeds = 0;              // seed triangles found over all passes
+  std::vector<std::size_t> triangles_per_radius;  // triangles added by each pass
+  std::size_t unused_points = 0;      // finite points no triangle uses
+  std::size_t skipped_points = 0;     // non-finite input points (never meshed)
+};
+
+class BallPivoting {
+public:
+  using Ptr = std::shared_ptr<BallPivoting>;
+  using ConstPtr = std::shared_ptr<const BallPivoting>;
+
+  // Points in mm with oriented unit normals (normals are normalised here; a finite point with
+  // a zero or non-finite normal is an InputError). Non-finite points are skipped.
+  void setInputCloud(const CloudConstPtr& cloud) { cloud_ = cloud; }
+  const CloudConstPtr& getInputCloud() const { return cloud_; }
+
+  // Explicit ball radii in mm (sorted here). A non-empty list takes precedence over factors.
+  void setRadii(std::vector<double> radii_mm) { radii_ = std::move(radii_mm); }
+  const std::vector<double>& getRadii() const { return radii_; }
+  // Radii as factors of the measured mean point spacing (used when no explicit radii are set).
+  void setRadiusFactors(std::vector<double> factors) { factors_ = std::move(factors); radii_.clear(); }
+  const std::vector<double>& getRadiusFactors() const { return factors_; }
+
+  // A triangle is accepted only when its normal makes less than this angle (degrees) with each
+  // of its three point normals. 90 is Bernardini's "compatible" (positive dot product).
+  void setMaxNormalAngle(double degrees) { max_normal_angle_deg_ = degrees; }
+  double getMaxNormalAngle() const { return max_normal_angle_deg_; }
+
+  // Worker threads; 0 = OpenMP's default. The result does not depend on it.
+  void setNumberOfThreads(unsigned threads) { threads_ = threads; }
+  unsigned getNumberOfThreads() const { return threads_; }
+
+  // Throws dingdent::InputError when no cloud was set, a radius or factor is not positive, or a
+  // point lacks a normal. An empty cloud gives an empty mesh.
+  void reconstruct(geometry::TriangleMesh& mesh);
+  void reconstruct(pcl::PolygonMesh& mesh);
+
+  // Figures of the last reconstruct().
+  const BallPivotingStats& stats() const { return stats_; }
+
+private:
+  CloudConstPtr cloud_;
+  std::vector<double> radii_;
+  std::vector<double> factors_{1.5, 3.0};
+  double max_normal_angle_deg_ = 90.0;
+  unsigned threads_ = 0;
+  BallPivotingStats stats_;
+};
+
+}  // namespace dingdent::surface

@@ -1,0 +1,579 @@
+#include "dingdent/surface/ball_pivoting.h"
+
+#include <pcl/PolygonMesh.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "dingdent/common/error.h"
+#include "dingdent/common/log.h"
+#include "dingdent/geometry/pcl_conversion.h"
+#include "spatial_grid.h"
+
+namespace dingdent::surface {
+namespace {
+
+using detail::SpatialGrid;
+using Vec3 = Eigen::Vector3d;
+constexpr std::uint32_t kNone = 0xffffffffu;
+constexpr double kTwoPi = 6.283185307179586476925286766559;
+
+int resolveThreads(unsigned requested) {
+#ifdef _OPENMP
+  return requested == 0 ? omp_get_max_threads() : static_cast<int>(requested);
+#else
+  (void)requested;
+  return 1;
+#endif
+}
+
+struct Bounds {
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 hi = Vec3::Constant(-std::numeric_limits<double>::infinity());
+  void add(const float* p) {
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], double(p[k]));
+      hi[k] = std::max(hi[k], double(p[k]));
+    }
+  }
+};
+
+inline Vec3 load(const float* p) { return Vec3(p[0], p[1], p[2]); }
+
+// Centre of the r-ball through p0, p1, p2 on the side of (p1-p0) x (p2-p0). False when the
+// points are (nearly) collinear or their circumradius exceeds r.
+inline bool ballCenter(const Vec3& p0, const Vec3& p1, const Vec3& p2, double r2, Vec3& center) {
+  const Vec3 u = p1 - p0, v = p2 - p0;
+  const Vec3 w = u.cross(v);
+  const double w2 = w.squaredNorm();
+  const double uu = u.squaredNorm(), vv = v.squaredNorm();
+  if (!(w2 > 1e-12 * uu * vv)) return false;
+  const Vec3 cc = (uu * v.cross(w) + vv * w.cross(u)) / (2.0 * w2);  // circumcentre - p0
+  double h2 = r2 - cc.squaredNorm();
+  if (h2 < 0.0) {
+    if (h2 < -1e-10 * r2) return false;
+    h2 = 0.0;
+  }
+  center = p0 + cc + std::sqrt(h2 / w2) * w;
+  return true;
+}
+
+enum EdgeState : std::uint8_t { kActive = 0, kBoundary = 1, kFrozen = 2, kInner = 3 };
+
+// An edge of the mesh, directed as in the first triangle that made it: (a, b, opp).
+struct Edge {
+  std::uint32_t a, b, opp;
+  std::uint32_t next_a, next_b;  // next edge in a's and b's incident lists
+  std::uint8_t state;
+};
+
+// Read-mostly data of one radius pass, shared by all fronts.
+struct Pass {
+  const float* pos = nullptr;  // 3 per point, internal order
+  const float* nrm = nullptr;  // unit normals
+  std::uint32_t n = 0;
+  const SpatialGrid* grid = nullptr;
+  double r = 0.0, r2 = 0.0;
+  double cos_max = 0.0;        // normal compatibility: dot(face, normal) > cos_max * |face|
+  // Per-vertex state, written only by the front owning the vertex.
+  std::uint32_t* vfirst = nullptr;  // first incident edge, kNone when unused
+  std::int32_t* vopen = nullptr;    // incident edges that are not inner
+  std::uint8_t* tried = nullptr;    // seed search already failed at this radius
+};
+
+// One growing mesh restricted to the vertex range [lo, hi). Triangles may only use vertices of
+// the range; a pivot whose first hit lies outside freezes its edge.
+class Front {
+public:
+  Front(const Pass* pass, std::uint32_t lo, std::uint32_t hi) : p_(pass), lo_(lo), hi_(hi) {}
+
+  std::vector<Edge> edges;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::size_t seeds = 0;
+
+  void setPass(const Pass* pass) { p_ = pass; }
+  void setRange(std::uint32_t lo, std::uint32_t hi) { lo_ = lo; hi_ = hi; }
+  void push(std::uint32_t e) { queue_.push_back(e); }
+
+  // Seeds at every untried unused vertex of the range, growing the front after each.
+  void seedAndGrow() {
+    for (std::uint32_t v = lo_; v < hi_; ++v) {
+      if (p_->vfirst[v] != kNone || p_->tried[v]) continue;
+      p_->tried[v] = 1;
+      if (trySeed(v)) {
+        ++seeds;
+        grow();
+      }
+    }
+  }
+
+  void grow() {
+    while (head_ < queue_.size()) {
+      const std::uint32_t e = queue_[head_++];
+      if (edges[e].state == kActive) pivot(e);
+    }
+    queue_.clear();
+    head_ = 0;
+  }
+
+private:
+  bool inRange(std::uint32_t v) const { return v >= lo_ && v < hi_; }
+  Vec3 P(std::uint32_t v) const { return load(p_->pos + 3 * std::size_t(v)); }
+  Vec3 N(std::uint32_t v) const { return load(p_->nrm + 3 * std::size_t(v)); }
+  bool compatible(const Vec3& w, double wnorm, std::uint32_t v) const {
+    return w.dot(N(v)) > p_->cos_max * wnorm;
+  }
+
+  std::uint32_t nextOf(std::uint32_t e, std::uint32_t v) const {
+    return edges[e].a == v ? edges[e].next_a : edges[e].next_b;
+  }
+  std::uint32_t findEdge(std::uint32_t u, std::uint32_t w) const {
+    for (std::uint32_t e = p_->vfirst[u]; e != kNone; e = nextOf(e, u)) {
+      const Edge& x = edges[e];
+      if ((x.a == u && x.b == w) || (x.a == w && x.b == u)) return e;
+    }
+    return kNone;
+  }
+  void newEdge(std::uint32_t a, std::uint32_t b, std::uint32_t opp) {
+    const auto id = static_cast<std::uint32_t>(edges.size());
+    edges.push_back({a, b, opp, p_->vfirst[a], p_->vfirst[b], kActive});
+    p_->vfirst[a] = id;
+    p_->vfirst[b] = id;
+    ++p_->vopen[a];
+    ++p_->vopen[b];
+    queue_.push_back(id);
+  }
+  void closeEdge(std::uint32_t e) {
+    edges[e].state = kInner;
+    --p_->vopen[edges[e].a];
+    --p_->vopen[edges[e].b];
+  }
+  bool isInner(std::uint32_t v) const { return p_->vfirst[v] != kNone && p_->vopen[v] == 0; }
+
+  bool trySeed(std::uint32_t v) {
+    const Vec3 pv = P(v);
+    const double r = p_->r, r2 = p_->r2;
+    const double dup2 = 1e-12 * r2;
+    nb_.clear();
+    p_->grid->forEachInBox(pv - Vec3::Constant(2 * r), pv + Vec3::Constant(2 * r),
+                           [&](std::uint32_t id, const float* q) {
+                             if (id == v || !inRange(id) || p_->vfirst[id] != kNone) return;
+                             const double d2 = (load(q) - pv).squaredNorm();
+                             if (d2 > 4 * r2 || d2 <= dup2) return;
+                             nb_.emplace_back(d2, id);
+                           });
+    if (nb_.size() < 2) return false;
+    const std::size_t k = std::min<std::size_t>(nb_.size(), 16);
+    std::partial_sort(nb_.begin(), nb_.begin() + k, nb_.end());
+    const Vec3 nv = N(v);
+    for (std::size_t i = 0; i < k; ++i)
+      for (std::size_t j = i + 1; j < k; ++j) {
+        std::uint32_t x = nb_[i].second, y = nb_[j].second;
+        Vec3 px = P(x), py = P(y);
+        Vec3 w = (px - pv).cross(py - pv);
+        if (w.dot(nv) < 0.0) {
+          std::swap(x, y);
+          std::swap(px, py);
+          w = -w;
+        }
+        const double wn = w.norm();
+        if (!(wn > 0.0) || !compatible(w, wn, v) || !compatible(w, wn, x) || !compatible(w, wn, y)) continue;
+        Vec3 c;
+        if (!ballCenter(pv, px, py, r2, c)) continue;
+        const double inside2 = r2 * (1.0 - 1e-7);
+        bool empty = true;
+        p_->grid->forEachInBox(c - Vec3::Constant(r), c + Vec3::Constant(r), [&](std::uint32_t id, const float* q) {
+          if (!empty || id == v || id == x || id == y) return;
+          if ((load(q) - c).squaredNorm() < inside2) empty = false;
+        });
+        if (!empty) continue;
+        triangles.push_back({v, x, y});
+        newEdge(v, x, y);
+        newEdge(x, y, v);
+        newEdge(y, v, x);
+        return true;
+      }
+    return false;
+  }
+
+  // Pivots the ball around edge e (a -> b of triangle (a, b, opp)) away from opp.
+  void pivot(std::uint32_t eid) {
+    const Edge e = edges[eid];
+    const std::uint32_t a = e.a, b = e.b, o = e.opp;
+    const double r = p_->r, r2 = p_->r2;
+    const Vec3 pa = P(a), pb = P(b), po = P(o);
+    Vec3 c0;
+    if (!ballCenter(pa, pb, po, r2, c0)) {
+      edges[eid].state = kBoundary;
+      return;
+    }
+    const Vec3 m = 0.5 * (pa + pb);
+    const Vec3 ev = pb - pa;
+    const double el = ev.norm();
+    const Vec3 u = ev / el;
+    Vec3 v0 = c0 - m;
+    v0 -= u * u.dot(v0);
+    const double rho2 = r2 - 0.25 * el * el;
+    if (!(rho2 > 0.0)) {
+      edges[eid].state = kBoundary;
+      return;
+    }
+    const double reach = r + std::sqrt(rho2);
+    const double reach2 = reach * reach;
+    const Vec3 na = N(a), nb = N(b);
+    const Vec3 ba = pa - pb;
+    const double baba = ba.squaredNorm();
+    const double cos_max = p_->cos_max;
+
+    double best = std::numeric_limits<double>::infinity();
+    std::uint32_t best_k = kNone;
+    p_->grid->forEachInBox(m - Vec3::Constant(reach), m + Vec3::Constant(reach), [&](std::uint32_t k, const float* q) {
+      const Vec3 pk(q[0], q[1], q[2]);
+      if ((pk - m).squaredNorm() > reach2) return;
+      if (k == a || k == b || k == o) return;
+      const bool local = inRange(k);
+      if (local && isInner(k)) return;
+      // Triangle (b, a, k): the one that shares edge b -> a with the front edge's twin.
+      const Vec3 kb = pk - pb;
+      const Vec3 w = ba.cross(kb);
+      const double w2 = w.squaredNorm();
+      const double kbkb = kb.squaredNorm();
+      if (!(w2 > 1e-12 * baba * kbkb)) return;
+      const double wn = std::sqrt(w2);
+      const double lim = cos_max * wn;
+      if (!(w.dot(na) > lim) || !(w.dot(nb) > lim) || !(w.dot(N(k)) > lim)) return;
+      const Vec3 cc = (baba * kb.cross(w) + kbkb * w.cross(ba)) / (2.0 * w2);
+      double h2 = r2 - cc.squaredNorm();
+      if (h2 < 0.0) {
+        if (h2 < -1e-10 * r2) return;
+        h2 = 0.0;
+      }
+      const Vec3 vk = pb + cc + (std::sqrt(h2) / wn) * w - m;
+      double theta = std::atan2(u.dot(v0.cross(vk)), v0.dot(vk));
+      if (theta < -1e-6) theta += kTwoPi;
+      if (theta < best) {
+        best = theta;
+        best_k = k;
+      }
+    });
+    if (best_k == kNone) {
+      edges[eid].state = kBoundary;
+      return;
+    }
+    const std::uint32_t k = best_k;
+    if (!inRange(k)) {
+      edges[eid].state = kFrozen;
+      return;
+    }
+    if (isInner(k)) {
+      edges[eid].state = kBoundary;
+      return;
+    }
+    // New triangle (b, a, k) has half-edges b->a, a->k, k->b. An existing a-k edge must run
+    // k -> a and be open (glue); likewise k-b must run b -> k.
+    std::uint32_t e_ak = kNone, e_kb = kNone;
+    if (p_->vfirst[k] != kNone) {
+      e_ak = findEdge(a, k);
+      e_kb = findEdge(k, b);
+      if (e_ak != kNone && (edges[e_ak].state == kInner || edges[e_ak].a != k)) {
+        edges[eid].state = kBoundary;
+        return;
+      }
+      if (e_kb != kNone && (edges[e_kb].state == kInner || edges[e_kb].a != b)) {
+        edges[eid].state = kBoundary;
+        return;
+      }
+    }
+    triangles.push_back({b, a, k});
+    closeEdge(eid);
+    if (e_ak != kNone) closeEdge(e_ak); else newEdge(a, k, b);
+    if (e_kb != kNone) closeEdge(e_kb); else newEdge(k, b, a);
+  }
+
+  const Pass* p_;
+  std::uint32_t lo_, hi_;
+  std::vector<std::uint32_t> queue_;
+  std::size_t head_ = 0;
+  std::vector<std::pair<double, std::uint32_t>> nb_;
+};
+
+// Valid (finite) points of the cloud, copied as floats; throws for a finite point whose
+// normal is missing.
+struct Points {
+  std::vector<float> pos, nrm;
+  std::vector<std::uint32_t> source;  // index in the input cloud
+  Bounds bounds;
+};
+
+Points collectPoints(const Cloud& cloud, bool need_normals) {
+  Points pts;
+  pts.pos.reserve(3 * cloud.size());
+  if (need_normals) pts.nrm.reserve(3 * cloud.size());
+  pts.source.reserve(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const pcl::PointNormal& p = cloud[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    if (need_normals) {
+      const double l = std::sqrt(double(p.normal_x) * p.normal_x + double(p.normal_y) * p.normal_y +
+                                 double(p.normal_z) * p.normal_z);
+      if (!std::isfinite(l) || l < 1e-6) {
+        throw InputError("ball pivoting", "point " + std::to_string(i) +
+                                              " has no normal (zero or not finite); estimate oriented normals first");
+      }
+      pts.nrm.push_back(float(p.normal_x / l));
+      pts.nrm.push_back(float(p.normal_y / l));
+      pts.nrm.push_back(float(p.normal_z / l));
+    }
+    pts.pos.push_back(p.x);
+    pts.pos.push_back(p.y);
+    pts.pos.push_back(p.z);
+    pts.source.push_back(static_cast<std::uint32_t>(i));
+    pts.bounds.add(&pts.pos[pts.pos.size() - 3]);
+  }
+  return pts;
+}
+
+double spacingOf(const std::vector<float>& pos, const Bounds& bounds, std::size_t max_samples, int threads) {
+  const std::size_t n = pos.size() / 3;
+  if (n < 2) return 0.0;
+  Vec3 ext = bounds.hi - bounds.lo;
+  std::array<double, 3> e = {ext[0], ext[1], ext[2]};
+  std::sort(e.begin(), e.end(), std::greater<double>());
+  if (!(e[0] > 0.0)) return 0.0;
+  const double area = e[0] * std::max(e[1], e[0] * 1e-3);
+  const double cell = 2.0 * std::sqrt(area / double(n));
+  SpatialGrid grid;
+  grid.build(pos, cell, bounds.lo, bounds.hi, threads);
+  const std::size_t stride = std::max<std::size_t>(1, n / std::max<std::size_t>(1, max_samples));
+  const std::size_t samples = (n + stride - 1) / stride;
+  std::vector<double> nearest(samples, -1.0);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 256) if (samples > 2000)
+  for (std::int64_t s = 0; s < static_cast<std::int64_t>(samples); ++s) {
+    const std::size_t i = static_cast<std::size_t>(s) * stride;
+    const Vec3 p = load(&pos[3 * i]);
+    for (int ring = 1; ring <= 4; ++ring) {
+      const double reach = ring * cell;
+      double best = std::numeric_limits<double>::infinity();
+      grid.forEachInBox(p - Vec3::Constant(reach), p + Vec3::Constant(reach), [&](std::uint32_t id, const float* q) {
+        const double d2 = (load(q) - p).squaredNorm();
+        if (d2 > 0.0 && d2 < best) best = d2;
+      });
+      if (best <= reach * reach) {
+        nearest[s] = std::sqrt(best);
+        break;
+      }
+    }
+  }
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (double d : nearest)
+    if (d >= 0.0) {
+      sum += d;
+      ++count;
+    }
+  return count ? sum / double(count) : 0.0;
+}
+
+}  // namespace
+
+double meanPointSpacing(const Cloud& cloud, std::size_t max_samples) {
+  const Points pts = collectPoints(cloud, false);
+  return spacingOf(pts.pos, pts.bounds, max_samples, resolveThreads(0));
+}
+
+void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
+  if (!cloud_) throw InputError("ball pivoting", "no input cloud was set");
+  for (double r : radii_)
+    if (!(r > 0.0) || !std::isfinite(r)) throw InputError("ball pivoting", "radius " + std::to_string(r) + " mm is not positive");
+  for (double f : factors_)
+    if (!(f > 0.0) || !std::isfinite(f)) throw InputError("ball pivoting", "radius factor " + std::to_string(f) + " is not positive");
+  if (radii_.empty() && factors_.empty()) throw InputError("ball pivoting", "neither radii nor radius factors were given");
+  const int threads = resolveThreads(threads_);
+  stats_ = BallPivotingStats{};
+  const Cloud& cloud = *cloud_;
+
+  Points pts = collectPoints(cloud, true);
+  mesh = geometry::TriangleMesh{};
+  mesh.vertices.reserve(cloud.size());
+  mesh.vertex_normals.reserve(cloud.size());
+  for (const auto& p : cloud) {
+    mesh.vertices.emplace_back(p.x, p.y, p.z);
+    mesh.vertex_normals.emplace_back(p.normal_x, p.normal_y, p.normal_z);
+  }
+  const std::size_t n = pts.source.size();
+  stats_.skipped_points = cloud.size() - n;
+
+  std::vector<double> radii = radii_;
+  if (radii.empty()) {
+    stats_.mean_spacing = spacingOf(pts.pos, pts.bounds, 50000, threads);
+    for (double f : factors_) radii.push_back(f * stats_.mean_spacing);
+  }
+  std::sort(radii.begin(), radii.end());
+  radii.erase(std::unique(radii.begin(), radii.end()), radii.end());
+  if (n < 3 || !(radii.front() > 0.0)) {
+    stats_.radii = radii;
+    stats_.unused_points = n;
+    return;
+  }
+  stats_.radii = radii;
+
+  // Internal order: sorted along the first radius's grid, so neighbours sit close in memory
+  // and every slab is a contiguous index range.
+  std::vector<SpatialGrid> grids(1);
+  grids[0].build(pts.pos, 2.0 * radii[0], pts.bounds.lo, pts.bounds.hi, threads);
+  {
+    const auto& order = grids[0].order();
+    std::vector<float> pos(3 * n), nrm(3 * n);
+    std::vector<std::uint32_t> source(n);
+#pragma omp parallel for num_threads(threads) schedule(static) if (n > 20000)
+    for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
+      const std::uint32_t j = order[i];
+      for (int k = 0; k < 3; ++k) {
+        pos[3 * i + k] = pts.pos[3 * j + k];
+        nrm[3 * i + k] = pts.nrm[3 * j + k];
+      }
+      source[i] = pts.source[j];
+    }
+    pts.pos.swap(pos);
+    pts.nrm.swap(nrm);
+    pts.source.swap(source);
+    grids[0].setIdentityOrder();
+  }
+
+  std::vector<std::uint32_t> vfirst(n, kNone);
+  std::vector<std::int32_t> vopen(n, 0);
+  std::vector<std::uint8_t> tried(n, 0);
+  Pass pass;
+  pass.pos = pts.pos.data();
+  pass.nrm = pts.nrm.data();
+  pass.n = static_cast<std::uint32_t>(n);
+  pass.cos_max = max_normal_angle_deg_ >= 90.0 ? 0.0 : std::cos(max_normal_angle_deg_ * 3.14159265358979323846 / 180.0);
+  pass.vfirst = vfirst.data();
+  pass.vopen = vopen.data();
+  pass.tried = tried.data();
+  pass.grid = &grids[0];
+  pass.r = radii[0];
+  pass.r2 = radii[0] * radii[0];
+
+  // Slabs: whole grid columns along the major axis, about 40k points each but at least 8
+  // columns (16 radii) wide. Their number depends on the data only.
+  std::vector<std::uint32_t> slab_start{0};
+  {
+    const auto& cols = grids[0].columnStarts();
+    const std::size_t target = std::max<std::size_t>(40000, n / 256);
+    std::size_t width = 0;
+    for (std::size_t c = 0; c + 1 < cols.size(); ++c) {
+      ++width;
+      if (cols[c + 1] - slab_start.back() >= target && width >= 8 && n - cols[c + 1] >= target / 2) {
+        slab_start.push_back(cols[c + 1]);
+        width = 0;
+      }
+    }
+    slab_start.push_back(static_cast<std::uint32_t>(n));
+  }
+  const std::size_t slabs = slab_start.size() - 1;
+  stats_.slabs = slabs;
+
+  std::vector<Front> fronts;
+  fronts.reserve(slabs);
+  for (std::size_t s = 0; s < slabs; ++s) fronts.emplace_back(&pass, slab_start[s], slab_start[s + 1]);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (slabs > 1)
+  for (std::int64_t s = 0; s < static_cast<std::int64_t>(slabs); ++s) fronts[s].seedAndGrow();
+
+  // Stitch: concatenate the slabs' edges and triangles (offsetting their ids) into one front
+  // over the whole cloud, and re-pivot the frozen edges.
+  Front global(&pass, 0, static_cast<std::uint32_t>(n));
+  {
+    std::vector<std::size_t> eoff(slabs + 1, 0), toff(slabs + 1, 0);
+    for (std::size_t s = 0; s < slabs; ++s) {
+      eoff[s + 1] = eoff[s] + fronts[s].edges.size();
+      toff[s + 1] = toff[s] + fronts[s].triangles.size();
+      global.seeds += fronts[s].seeds;
+    }
+    global.edges.resize(eoff[slabs]);
+    global.triangles.resize(toff[slabs]);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (slabs > 1)
+    for (std::int64_t s = 0; s < static_cast<std::int64_t>(slabs); ++s) {
+      const auto off = static_cast<std::uint32_t>(eoff[s]);
+      auto shift = [off](std::uint32_t e) { return e == kNone ? kNone : e + off; };
+      Front& f = fronts[s];
+      for (std::size_t i = 0; i < f.edges.size(); ++i) {
+        Edge e = f.edges[i];
+        e.next_a = shift(e.next_a);
+        e.next_b = shift(e.next_b);
+        global.edges[off + i] = e;
+      }
+      std::copy(f.triangles.begin(), f.triangles.end(), global.triangles.begin() + toff[s]);
+      for (std::uint32_t v = slab_start[s]; v < slab_start[s + 1]; ++v) vfirst[v] = shift(vfirst[v]);
+      f.edges = {};
+      f.triangles = {};
+    }
+    fronts.clear();
+    for (std::size_t e = 0; e < global.edges.size(); ++e)
+      if (global.edges[e].state == kFrozen) {
+        global.edges[e].state = kActive;
+        global.push(static_cast<std::uint32_t>(e));
+      }
+    global.grow();
+    std::fill(tried.begin(), tried.end(), 0);
+    global.seedAndGrow();
+  }
+  stats_.triangles_per_radius.push_back(global.triangles.size());
+
+  // Larger radii: every open edge pivots again, then unused points may seed.
+  for (std::size_t ri = 1; ri < radii.size(); ++ri) {
+    const std::size_t before = global.triangles.size();
+    SpatialGrid grid;
+    grid.build(pts.pos, 2.0 * radii[ri], pts.bounds.lo, pts.bounds.hi, threads);
+    pass.grid = &grid;
+    pass.r = radii[ri];
+    pass.r2 = radii[ri] * radii[ri];
+    for (std::size_t e = 0; e < global.edges.size(); ++e)
+      if (global.edges[e].state == kBoundary || global.edges[e].state == kFrozen) {
+        global.edges[e].state = kActive;
+        global.push(static_cast<std::uint32_t>(e));
+      }
+    global.grow();
+    std::fill(tried.begin(), tried.end(), 0);
+    global.seedAndGrow();
+    pass.grid = nullptr;
+    stats_.triangles_per_radius.push_back(global.triangles.size() - before);
+  }
+  stats_.seeds = global.seeds;
+  std::size_t unused = 0;
+  for (std::size_t v = 0; v < n; ++v) unused += vfirst[v] == kNone ? 1 : 0;
+  stats_.unused_points = unused;
+
+  mesh.triangles.resize(global.triangles.size());
+#pragma omp parallel for num_threads(threads) schedule(static) if (n > 20000)
+  for (std::int64_t t = 0; t < static_cast<std::int64_t>(global.triangles.size()); ++t) {
+    const auto& tri = global.triangles[t];
+    mesh.triangles[t] = Eigen::Vector3i(static_cast<int>(pts.source[tri[0]]), static_cast<int>(pts.source[tri[1]]),
+                                        static_cast<int>(pts.source[tri[2]]));
+  }
+
+  std::ostringstream msg;
+  msg << "ball pivoting: " << n << " points, radii";
+  for (double r : radii) msg << ' ' << r;
+  msg << " mm, " << slabs << " slabs, " << mesh.triangles.size() << " triangles, " << unused << " points unused";
+  log::detail(msg.str());
+}
+
+void BallPivoting::reconstruct(pcl::PolygonMesh& polygon_mesh) {
+  geometry::TriangleMesh mesh;
+  reconstruct(mesh);
+  geometry::toPolygonMesh(mesh, polygon_mesh);
+}
+
+}  // namespace dingdent::surface

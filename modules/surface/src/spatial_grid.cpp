@@ -1,0 +1,91 @@
+#include "spatial_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+#include <utility>
+
+#include "dingdent/common/error.h"
+
+namespace dingdent::surface::detail {
+
+void SpatialGrid::build(const std::vector<float>& pos, double cell, const Eigen::Vector3d& bb_min,
+                        const Eigen::Vector3d& bb_max, int threads) {
+  const std::size_t n = pos.size() / 3;
+  cell_ = cell;
+  inv_ = 1.0 / cell;
+  origin_ = bb_min - Eigen::Vector3d::Constant(cell);
+  const Eigen::Vector3d ext = bb_max - bb_min;
+  // Longest axis first: it is the most significant in the key and the slab direction.
+  axis_[0] = 0; axis_[1] = 1; axis_[2] = 2;
+  std::sort(axis_, axis_ + 3, [&](int x, int y) { return ext[x] > ext[y] || (ext[x] == ext[y] && x < y); });
+  std::int64_t dims[3];
+  for (int k = 0; k < 3; ++k) {
+    const double d = std::floor((bb_max[axis_[k]] - origin_[axis_[k]]) * inv_) + 2.0;
+    if (!(d < double(kMaxCoord)))
+      throw InputError("ball pivoting", "the cloud spans " + std::to_string(ext[axis_[k]]) +
+                                            " mm, too many cells of " + std::to_string(cell) +
+                                            " mm (is the radius far too small, or the cloud not in mm?)");
+    dims[k] = static_cast<std::int64_t>(d);
+  }
+
+  // Counting sort by the major coordinate, then each column sorted by full key.
+  std::vector<std::uint64_t> keys(n);
+  std::vector<std::uint32_t> col(n);
+#pragma omp parallel for num_threads(threads) schedule(static) if (n > 20000)
+  for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
+    std::int64_t c[3];
+    for (int k = 0; k < 3; ++k)
+      c[k] = clampCoord(static_cast<std::int64_t>((double(pos[3 * i + axis_[k]]) - origin_[axis_[k]]) * inv_));
+    keys[i] = makeKey(c[0], c[1], c[2]);
+    col[i] = static_cast<std::uint32_t>(c[0]);
+  }
+  const std::size_t ncol = static_cast<std::size_t>(dims[0]) + 1;
+  col_start_.assign(ncol + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++col_start_[col[i] + 1];
+  for (std::size_t c = 0; c < ncol; ++c) col_start_[c + 1] += col_start_[c];
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> sorted(n);
+  {
+    std::vector<std::uint32_t> fill(col_start_.begin(), col_start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) sorted[fill[col[i]]++] = {keys[i], static_cast<std::uint32_t>(i)};
+  }
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 8) if (n > 20000)
+  for (std::int64_t c = 0; c < static_cast<std::int64_t>(ncol); ++c)
+    std::sort(sorted.begin() + col_start_[c], sorted.begin() + col_start_[c + 1]);
+
+  ids_.resize(n);
+  cpos_.resize(3 * n);
+#pragma omp parallel for num_threads(threads) schedule(static) if (n > 20000)
+  for (std::int64_t s = 0; s < static_cast<std::int64_t>(n); ++s) {
+    const std::uint32_t id = sorted[s].second;
+    ids_[s] = id;
+    cpos_[3 * s] = pos[3 * id]; cpos_[3 * s + 1] = pos[3 * id + 1]; cpos_[3 * s + 2] = pos[3 * id + 2];
+  }
+  // Cells are the runs of equal keys.
+  cell_start_.clear();
+  std::vector<std::uint64_t> cell_keys;
+  for (std::size_t s = 0; s < n; ++s)
+    if (s == 0 || sorted[s].first != sorted[s - 1].first) {
+      cell_start_.push_back(static_cast<std::uint32_t>(s));
+      cell_keys.push_back(sorted[s].first);
+    }
+  cell_start_.push_back(static_cast<std::uint32_t>(n));
+  std::size_t size = 16;
+  int bits = 4;
+  while (size < 2 * cell_keys.size() + 1) { size <<= 1; ++bits; }
+  mask_ = size - 1;
+  shift_ = 64 - bits;
+  hkeys_.assign(size, kEmptyKey);
+  hval_.assign(size, kNoCell);
+  for (std::size_t c = 0; c < cell_keys.size(); ++c) {
+    std::uint64_t h = (cell_keys[c] * 0x9E3779B97F4A7C15ull) >> shift_;
+    while (hkeys_[h] != kEmptyKey) h = (h + 1) & mask_;
+    hkeys_[h] = cell_keys[c];
+    hval_[h] = static_cast<std::uint32_t>(c);
+  }
+}
+
+void SpatialGrid::setIdentityOrder() { std::iota(ids_.begin(), ids_.end(), 0u); }
+
+}  // namespace dingdent::surface::detail
