@@ -1,0 +1,580 @@
+#include "dingdent/analysis/octree_analysis.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "dingdent/common/error.h"
+#include "dingdent/common/log.h"
+#include "radix_sort.h"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace dingdent::analysis {
+
+namespace {
+
+constexpr const char* kWhere = "analysis.octree";
+
+// One element's contribution: weight w and w * n (n its unit normal); w = 0: no normal.
+struct Contribution {
+  float w, x, y, z;
+};
+
+// A node's running sums: W, sum w n, sum w |n|^2 (which makes sigma^2 = C/W - |B/W|^2 an
+// identity for whatever the stored normals' lengths are), and its element count.
+struct Sums {
+  double w = 0, bx = 0, by = 0, bz = 0, c = 0;
+  std::uint32_t count = 0;
+  void add(const Contribution& e) {
+    if (!(e.w > 0.0f)) return;
+    w += e.w;
+    bx += e.x;
+    by += e.y;
+    bz += e.z;
+    c += (double(e.x) * e.x + double(e.y) * e.y + double(e.z) * e.z) / e.w;
+    ++count;
+  }
+  void add(const Sums& o) {
+    w += o.w;
+    bx += o.bx;
+    by += o.by;
+    bz += o.bz;
+    c += o.c;
+    count += o.count;
+  }
+};
+
+// One computed level while the reduction runs.
+struct LevelWork {
+  int level = 0;
+  std::vector<std::uint64_t> keys;
+  std::vector<Sums> sums;
+  std::vector<std::uint32_t> child_begin;  // into the next finer computed level; size n + 1
+  std::vector<std::uint32_t> elem_begin;   // into the sorted elements; size n + 1
+  std::vector<float> sigma;
+  std::vector<float> s;
+
+  std::size_t bytes() const {
+    return keys.capacity() * sizeof(std::uint64_t) + sums.capacity() * sizeof(Sums) +
+           (child_begin.capacity() + elem_begin.capacity()) * sizeof(std::uint32_t) +
+           (sigma.capacity() + s.capacity()) * sizeof(float);
+  }
+};
+
+int resolveThreads(int requested) {
+#ifdef _OPENMP
+  return requested > 0 ? requested : std::max(1, omp_get_max_threads());
+#else
+  (void)requested;
+  return 1;
+#endif
+}
+int threadId() {
+#ifdef _OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+int teamSize() {
+#ifdef _OPENMP
+  return omp_get_num_threads();
+#else
+  return 1;
+#endif
+}
+
+// Run starts of a non-decreasing group sequence g(0..n-1): starts[r] is the first index of
+// run r, starts.back() == n. Two passes (count, write) over fixed per-thread chunks.
+template <class GroupOf>
+void runStarts(std::size_t n, const GroupOf& g, int threads, std::vector<std::uint32_t>& starts) {
+  starts.clear();
+  if (n == 0) {
+    starts.push_back(0);
+    return;
+  }
+  const int team = n < (1u << 15) ? 1 : threads;
+  std::vector<std::size_t> counts(static_cast<std::size_t>(team) + 1, 0);
+#pragma omp parallel num_threads(team)
+  {
+    const int t = threadId(), nt = teamSize();
+    const std::size_t b = n * t / nt, e = n * (t + 1) / nt;
+    std::size_t c = 0;
+    for (std::size_t i = b; i < e; ++i)
+      if (i == 0 || g(i) != g(i - 1)) ++c;
+    counts[static_cast<std::size_t>(t) + 1] = c;
+#pragma omp barrier
+#pragma omp single
+    {
+      for (int u = 0; u < nt; ++u) counts[static_cast<std::size_t>(u) + 1] += counts[static_cast<std::size_t>(u)];
+      starts.resize(counts[static_cast<std::size_t>(nt)] + 1);
+      starts.back() = static_cast<std::uint32_t>(n);
+    }
+    std::size_t w = counts[static_cast<std::size_t>(t)];
+    for (std::size_t i = b; i < e; ++i)
+      if (i == 0 || g(i) != g(i - 1)) starts[w++] = static_cast<std::uint32_t>(i);
+  }
+}
+
+void computeSigma(LevelWork& lw, int threads) {
+  const std::size_t n = lw.keys.size();
+  lw.sigma.assign(n, 0.0f);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::ptrdiff_t j = 0; j < static_cast<std::ptrdiff_t>(n); ++j) {
+    const Sums& a = lw.sums[static_cast<std::size_t>(j)];
+    if (!(a.w > 0.0)) continue;
+    const double mx = a.bx / a.w, my = a.by / a.w, mz = a.bz / a.w;
+    const double var = a.c / a.w - (mx * mx + my * my + mz * mz);
+    lw.sigma[static_cast<std::size_t>(j)] = static_cast<float>(std::sqrt(std::max(var, 0.0)));
+  }
+}
+
+// Fixed-size chunks for reductions whose result must not depend on the thread count.
+constexpr std::size_t kChunks = 64;
+
+}  // namespace
+
+const char* variantName(Variant v) {
+  switch (v) {
+    case Variant::TriangleArea: return "triangle_area";
+    case Variant::TriangleUniform: return "triangle_uniform";
+    case Variant::PointUniform: return "point_uniform";
+  }
+  return "?";
+}
+const char* metricName(Metric m) { return m == Metric::S ? "s" : "sigma"; }
+const char* thresholdModeName(ThresholdMode m) {
+  switch (m) {
+    case ThresholdMode::Value: return "value";
+    case ThresholdMode::Bin: return "bin";
+    case ThresholdMode::Percentile: return "percentile";
+    case ThresholdMode::Auto: return "auto";
+  }
+  return "?";
+}
+Variant parseVariant(const std::string& name) {
+  for (Variant v : {Variant::TriangleArea, Variant::TriangleUniform, Variant::PointUniform})
+    if (name == variantName(v)) return v;
+  throw std::invalid_argument("unknown variant '" + name + "' (triangle_area, triangle_uniform, point_uniform)");
+}
+Metric parseMetric(const std::string& name) {
+  if (name == "s") return Metric::S;
+  if (name == "sigma") return Metric::Sigma;
+  throw std::invalid_argument("unknown metric '" + name + "' (s, sigma)");
+}
+ThresholdMode parseThresholdMode(const std::string& name) {
+  for (ThresholdMode m : {ThresholdMode::Value, ThresholdMode::Bin, ThresholdMode::Percentile, ThresholdMode::Auto})
+    if (name == thresholdModeName(m)) return m;
+  throw std::invalid_argument("unknown threshold mode '" + name + "' (value, bin, percentile, auto)");
+}
+
+long OctreeLevel::find(std::uint64_t key) const {
+  auto it = std::lower_bound(nodes.begin(), nodes.end(), key,
+                             [](const OctreeNode& n, std::uint64_t k) { return n.key < k; });
+  if (it == nodes.end() || it->key != key) return -1;
+  return static_cast<long>(it - nodes.begin());
+}
+
+const OctreeLevel* OctreeAnalysisResult::level(int k) const {
+  for (const auto& l : levels)
+    if (l.level == k) return &l;
+  return nullptr;
+}
+
+namespace {
+inline std::uint32_t cellIndex(double coord, double origin, double root, int k) {
+  // u in root units, scaled by an exact power of two: consistent across levels.
+  const double u = (coord - origin) / root * static_cast<double>(1ull << k);
+  const double maxi = static_cast<double>((1ull << k) - 1);
+  const double f = std::floor(u);
+  return static_cast<std::uint32_t>(f < 0.0 ? 0.0 : (f > maxi ? maxi : f));
+}
+}  // namespace
+
+std::uint64_t OctreeAnalysisResult::cellKey(const Eigen::Vector3f& p, int k) const {
+  return mortonEncode(cellIndex(p.x(), origin.x(), root_size, k), cellIndex(p.y(), origin.y(), root_size, k),
+                      cellIndex(p.z(), origin.z(), root_size, k));
+}
+
+int OctreeAnalysis::deriveLevel(double root_size, double min_size_mm, double fraction, double mean_edge_mm) {
+  const double target = fraction * min_size_mm;
+  int level = 1;
+  if (target > 0.0 && root_size > 0.0) level = static_cast<int>(std::ceil(std::log2(root_size / target) - 1e-9));
+  level = std::clamp(level, 1, 20);
+  if (mean_edge_mm > 0.0)
+    while (level > 1 && root_size / static_cast<double>(1ull << level) < 4.0 * mean_edge_mm) --level;
+  return level;
+}
+
+void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
+  result = OctreeAnalysisResult{};
+  if (!mesh_) throw InputError(kWhere, "no input mesh");
+  const geometry::TriangleMesh& mesh = *mesh_;
+  const std::size_t nv = mesh.vertices.size(), nt = mesh.triangles.size();
+  if (nt == 0) throw InputError(kWhere, "the mesh has no triangles");
+  if (nt >= std::numeric_limits<std::uint32_t>::max() || nv >= std::numeric_limits<std::uint32_t>::max())
+    throw InputError(kWhere, "the mesh has more than 2^32 triangles or vertices");
+  if (!(cell_fraction_ > 0.0)) throw InputError(kWhere, "cell fraction must be > 0");
+  const int threads = resolveThreads(threads_);
+  const std::string method = auto_method_.empty() ? std::string(kDefaultAutoMethod) : auto_method_;
+  if (threshold_mode_ == ThresholdMode::Auto) {
+    const auto names = autoThresholdMethods();
+    if (std::find(names.begin(), names.end(), method) == names.end())
+      throw InputError(kWhere, "unknown automatic threshold method '" + method + "'");
+  }
+  if (threshold_mode_ == ThresholdMode::Bin && (threshold_bin_ < 1 || threshold_bin_ > kHistogramBins + 1))
+    throw InputError(kWhere, "threshold bin must be in 1..257");
+
+  // --- Pass 1: validation, bounding box, total area (fixed chunks: thread-count independent).
+  std::vector<std::array<double, 7>> part(kChunks);  // min xyz, max xyz, area
+  std::vector<int> bad(kChunks, 0);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::ptrdiff_t c = 0; c < static_cast<std::ptrdiff_t>(kChunks); ++c) {
+    auto& p = part[static_cast<std::size_t>(c)];
+    const double inf = std::numeric_limits<double>::infinity();
+    p = {inf, inf, inf, -inf, -inf, -inf, 0.0};
+    const std::size_t vb = nv * c / kChunks, ve = nv * (c + 1) / kChunks;
+    for (std::size_t i = vb; i < ve; ++i) {
+      const Eigen::Vector3f& v = mesh.vertices[i];
+      if (!v.allFinite()) bad[static_cast<std::size_t>(c)] |= 1;
+      for (int a = 0; a < 3; ++a) {
+        p[a] = std::min(p[a], double(v[a]));
+        p[3 + a] = std::max(p[3 + a], double(v[a]));
+      }
+    }
+    const std::size_t tb = nt * c / kChunks, te = nt * (c + 1) / kChunks;
+    for (std::size_t t = tb; t < te; ++t) {
+      const Eigen::Vector3i& f = mesh.triangles[t];
+      if (f.minCoeff() < 0 || static_cast<std::size_t>(f.maxCoeff()) >= nv) {
+        bad[static_cast<std::size_t>(c)] |= 2;
+        continue;
+      }
+      p[6] += 0.5 * double(mesh.faceNormalScaled(t).norm());
+    }
+  }
+  std::array<double, 7> box = part[0];
+  int badness = 0;
+  for (std::size_t c = 0; c < kChunks; ++c) {
+    for (int a = 0; a < 3; ++a) {
+      box[a] = std::min(box[a], part[c][a]);
+      box[3 + a] = std::max(box[3 + a], part[c][3 + a]);
+    }
+    if (c > 0) box[6] += part[c][6];
+    badness |= bad[c];
+  }
+  if (badness & 1) throw InputError(kWhere, "the mesh has non-finite vertex coordinates");
+  if (badness & 2) throw InputError(kWhere, "a triangle refers to a vertex that does not exist");
+
+  double root = std::max({box[3] - box[0], box[4] - box[1], box[5] - box[2]});
+  if (!(root > 0.0)) root = 1.0;
+  result.root_size = root;
+  result.origin = Eigen::Vector3d(0.5 * (box[0] + box[3]) - 0.5 * root, 0.5 * (box[1] + box[4]) - 0.5 * root,
+                                  0.5 * (box[2] + box[5]) - 0.5 * root);
+  result.variant = variant_;
+  result.metric = metric_;
+
+  // --- Levels.
+  int L = analysis_level_;
+  if (L < 0) {
+    if (!(min_size_ > 0.0)) throw InputError(kWhere, "the minimum deformation size must be > 0");
+    const double mean_edge = std::sqrt(2.0 * box[6] / static_cast<double>(nt));
+    L = deriveLevel(root, min_size_, cell_fraction_, mean_edge);
+    result.level_derived = true;
+  }
+  if (L > kMaxMortonLevel - 1) throw InputError(kWhere, "analysis level must be <= 20");
+  std::set<int> analysis_levels{L};
+  for (int k : extra_levels_) {
+    if (k < 0 || k > kMaxMortonLevel - 1) throw InputError(kWhere, "levels must be in 0..20");
+    analysis_levels.insert(k);
+  }
+  std::set<int> computed;
+  for (int k : analysis_levels) {
+    if (k > 0) computed.insert(k - 1);
+    computed.insert(k);
+    computed.insert(k + 1);
+  }
+  const int F = *computed.rbegin();
+  result.analysis_level = L;
+
+  // --- Elements: contribution and Morton key at level F.
+  const bool points = variant_ == Variant::PointUniform;
+  const std::size_t ne = points ? nv : nt;
+  std::vector<Contribution> elems(ne);
+  std::size_t peak = 0;
+  std::vector<Eigen::Vector3f> vertex_normals;
+  if (points) {
+    // Area-weighted average of the incident face normals; serial, so the sums are the same
+    // for every thread count.
+    vertex_normals.assign(nv, Eigen::Vector3f::Zero());
+    for (std::size_t t = 0; t < nt; ++t) {
+      const Eigen::Vector3f n = mesh.faceNormalScaled(t);
+      const Eigen::Vector3i& f = mesh.triangles[t];
+      for (int a = 0; a < 3; ++a) vertex_normals[static_cast<std::size_t>(f[a])] += n;
+    }
+  }
+  int idx_bits = 1;
+  while ((std::uint64_t{1} << idx_bits) < ne) ++idx_bits;
+  const bool packed = 3 * F + idx_bits <= 64;
+  std::vector<std::uint64_t> keys(ne), scratch;
+  std::vector<std::uint32_t> ids;  // only when keys and ids do not fit one word
+  if (!packed) ids.resize(ne);
+  const double ox = result.origin.x(), oy = result.origin.y(), oz = result.origin.z();
+  const Variant variant = variant_;
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(ne); ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    Eigen::Vector3f p, n;
+    if (points) {
+      p = mesh.vertices[i];
+      n = vertex_normals[i];
+    } else {
+      p = mesh.centroid(i);
+      n = mesh.faceNormalScaled(i);
+    }
+    const float len = n.norm();
+    Contribution e{0.0f, 0.0f, 0.0f, 0.0f};
+    if (len > 0.0f && std::isfinite(len)) {
+      if (variant == Variant::TriangleArea) {
+        e = {0.5f * len, 0.5f * n.x(), 0.5f * n.y(), 0.5f * n.z()};
+      } else {
+        const Eigen::Vector3f u = n / len;
+        e = {1.0f, u.x(), u.y(), u.z()};
+      }
+    }
+    elems[i] = e;
+    const std::uint64_t key =
+        mortonEncode(cellIndex(p.x(), ox, root, F), cellIndex(p.y(), oy, root, F), cellIndex(p.z(), oz, root, F));
+    if (packed) {
+      keys[i] = (key << idx_bits) | i;
+    } else {
+      keys[i] = key;
+      ids[i] = static_cast<std::uint32_t>(i);
+    }
+  }
+  vertex_normals.clear();
+  vertex_normals.shrink_to_fit();
+
+  // --- Sort by key (stable: equal keys keep element order).
+  if (packed) {
+    detail::radixSortBits(keys, scratch, idx_bits, idx_bits + 3 * F, threads);
+  } else {
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> pairs(ne);
+    for (std::size_t i = 0; i < ne; ++i) pairs[i] = {keys[i], ids[i]};
+    std::sort(pairs.begin(), pairs.end());
+    for (std::size_t i = 0; i < ne; ++i) {
+      keys[i] = pairs[i].first;
+      ids[i] = pairs[i].second;
+    }
+    scratch.resize(ne * 2);  // for the memory figure: the pairs' size
+  }
+  const std::uint64_t id_mask = (std::uint64_t{1} << std::min(idx_bits, 63)) - 1;
+  auto keyAt = [&](std::size_t i) { return packed ? keys[i] >> idx_bits : keys[i]; };
+  auto idAt = [&](std::size_t i) -> std::size_t { return packed ? keys[i] & id_mask : ids[i]; };
+  auto buffersBytes = [&]() {
+    return keys.capacity() * sizeof(std::uint64_t) + scratch.capacity() * sizeof(std::uint64_t) +
+           ids.capacity() * sizeof(std::uint32_t) + elems.capacity() * sizeof(Contribution);
+  };
+  peak = std::max(peak, buffersBytes() + nv * (points ? sizeof(Eigen::Vector3f) : 0));
+  scratch.clear();
+  scratch.shrink_to_fit();
+
+  // --- Finest level from the sorted elements, then each coarser computed level from the
+  // next finer one.
+  std::vector<LevelWork> work(computed.size());  // ascending level
+  {
+    std::size_t w = 0;
+    for (int k : computed) work[w++].level = k;
+  }
+  {
+    LevelWork& lw = work.back();
+    runStarts(ne, keyAt, threads, lw.elem_begin);
+    const std::size_t n = lw.elem_begin.size() - 1;
+    lw.keys.resize(n);
+    lw.sums.assign(n, Sums{});
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::ptrdiff_t r = 0; r < static_cast<std::ptrdiff_t>(n); ++r) {
+      const std::size_t b = lw.elem_begin[static_cast<std::size_t>(r)], e = lw.elem_begin[static_cast<std::size_t>(r) + 1];
+      Sums a;
+      for (std::size_t i = b; i < e; ++i) a.add(elems[idAt(i)]);
+      lw.sums[static_cast<std::size_t>(r)] = a;
+      lw.keys[static_cast<std::size_t>(r)] = keyAt(b);
+    }
+  }
+  peak = std::max(peak, buffersBytes() + work.back().bytes());
+  elems.clear();
+  elems.shrink_to_fit();
+  for (std::size_t w = work.size() - 1; w-- > 0;) {
+    LevelWork& lw = work[w];
+    const LevelWork& fine = work[w + 1];
+    const int shift = 3 * (fine.level - lw.level);
+    runStarts(fine.keys.size(), [&](std::size_t j) { return fine.keys[j] >> shift; }, threads, lw.child_begin);
+    const std::size_t n = lw.child_begin.size() - 1;
+    lw.keys.resize(n);
+    lw.sums.assign(n, Sums{});
+    lw.elem_begin.resize(n + 1);
+    lw.elem_begin[n] = static_cast<std::uint32_t>(ne);
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::ptrdiff_t r = 0; r < static_cast<std::ptrdiff_t>(n); ++r) {
+      const std::size_t b = lw.child_begin[static_cast<std::size_t>(r)], e = lw.child_begin[static_cast<std::size_t>(r) + 1];
+      Sums a;
+      for (std::size_t j = b; j < e; ++j) a.add(fine.sums[j]);
+      lw.sums[static_cast<std::size_t>(r)] = a;
+      lw.keys[static_cast<std::size_t>(r)] = fine.keys[b] >> shift;
+      lw.elem_begin[static_cast<std::size_t>(r)] = fine.elem_begin[b];
+    }
+  }
+  for (LevelWork& lw : work) computeSigma(lw, threads);
+
+  // --- s (eq. 7) at the analysis levels.
+  for (std::size_t w = 0; w < work.size(); ++w) {
+    LevelWork& lw = work[w];
+    if (!analysis_levels.count(lw.level)) continue;
+    const LevelWork& fine = work[w + 1];  // level + 1, always computed
+    const LevelWork* coarse = lw.level > 0 ? &work[w - 1] : nullptr;  // level - 1
+    const std::size_t n = lw.keys.size();
+    lw.s.assign(n, 0.0f);
+    std::vector<float> parent_sigma;
+    if (coarse) {
+      parent_sigma.resize(n);
+      const std::size_t np = coarse->keys.size();
+#pragma omp parallel for num_threads(threads) schedule(static)
+      for (std::ptrdiff_t p = 0; p < static_cast<std::ptrdiff_t>(np); ++p)
+        for (std::size_t j = coarse->child_begin[static_cast<std::size_t>(p)];
+             j < coarse->child_begin[static_cast<std::size_t>(p) + 1]; ++j)
+          parent_sigma[j] = coarse->sigma[static_cast<std::size_t>(p)];
+    }
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::ptrdiff_t jj = 0; jj < static_cast<std::ptrdiff_t>(n); ++jj) {
+      const std::size_t j = static_cast<std::size_t>(jj);
+      double child_sum = 0.0;
+      int children = 0;
+      for (std::size_t c = lw.child_begin[j]; c < lw.child_begin[j + 1]; ++c)
+        if (fine.sums[c].w > 0.0) {
+          child_sum += fine.sigma[c];
+          ++children;
+        }
+      const double child_mean = children ? child_sum / children : 0.0;
+      const double s = coarse ? (double(parent_sigma[j]) + lw.sigma[j] + child_mean) / 3.0
+                              : (double(lw.sigma[j]) + child_mean) / 2.0;
+      lw.s[j] = static_cast<float>(s);
+    }
+  }
+
+  // --- Output nodes.
+  result.levels.resize(work.size());
+  for (std::size_t w = 0; w < work.size(); ++w) {
+    const LevelWork& lw = work[w];
+    OctreeLevel& out = result.levels[w];
+    out.level = lw.level;
+    out.cell_size = result.cellSize(lw.level);
+    out.has_s = !lw.s.empty();
+    const std::size_t n = lw.keys.size();
+    out.nodes.resize(n);
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::ptrdiff_t jj = 0; jj < static_cast<std::ptrdiff_t>(n); ++jj) {
+      const std::size_t j = static_cast<std::size_t>(jj);
+      const Sums& a = lw.sums[j];
+      OctreeNode& node = out.nodes[j];
+      node.key = lw.keys[j];
+      node.count = a.count;
+      node.weight = static_cast<float>(a.w);
+      node.mean_normal = a.w > 0.0 ? Eigen::Vector3f(float(a.bx / a.w), float(a.by / a.w), float(a.bz / a.w))
+                                   : Eigen::Vector3f::Zero();
+      node.sigma = lw.sigma[j];
+      node.s = out.has_s ? lw.s[j] : std::numeric_limits<float>::quiet_NaN();
+    }
+  }
+
+  // --- Histogram and threshold at level L.
+  std::size_t wl = 0;
+  while (work[wl].level != L) ++wl;
+  const LevelWork& lw = work[wl];
+  const std::vector<float>& metric = metric_ == Metric::S ? lw.s : lw.sigma;
+  std::vector<double> values;
+  values.reserve(lw.keys.size());
+  for (std::size_t j = 0; j < lw.keys.size(); ++j)
+    if (lw.sums[j].w > 0.0) values.push_back(metric[j]);
+  result.histogram = Histogram::of(values);
+  const Histogram& h = result.histogram;
+  ChosenThreshold& th = result.threshold;
+  th.mode = threshold_mode_;
+  switch (threshold_mode_) {
+    case ThresholdMode::Value:
+      th.method = "value";
+      th.value = threshold_value_;
+      th.bin = th.value > h.max ? kHistogramBins + 1 : h.binOf(th.value);
+      break;
+    case ThresholdMode::Bin: th.method = "bin"; th.bin = threshold_bin_; break;
+    case ThresholdMode::Percentile:
+      th.method = "percentile";
+      th.bin = percentileBin(h, threshold_percentile_);
+      break;
+    case ThresholdMode::Auto:
+      th.method = method;
+      th.bin = autoThresholdBin(h, method);
+      break;
+  }
+  if (threshold_mode_ != ThresholdMode::Value) th.value = h.lowerEdge(th.bin);
+  for (std::size_t j = 0; j < lw.keys.size(); ++j) {
+    if (!(lw.sums[j].w > 0.0)) continue;
+    const bool feature = threshold_mode_ == ThresholdMode::Value ? double(metric[j]) >= th.value
+                                                                 : h.binOf(metric[j]) >= th.bin;
+    if (feature) result.feature_nodes.push_back(static_cast<std::uint32_t>(j));
+  }
+
+  // --- Per-triangle and per-vertex s (level L).
+  result.triangle_s.assign(nt, 0.0f);
+  result.vertex_s.assign(nv, 0.0f);
+  std::vector<float>& own = points ? result.vertex_s : result.triangle_s;
+  const std::size_t n_l = lw.keys.size();
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::ptrdiff_t jj = 0; jj < static_cast<std::ptrdiff_t>(n_l); ++jj) {
+    const std::size_t j = static_cast<std::size_t>(jj);
+    for (std::size_t i = lw.elem_begin[j]; i < lw.elem_begin[j + 1]; ++i) own[idAt(i)] = lw.s[j];
+  }
+  std::size_t derived_bytes = 0;
+  if (points) {
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::ptrdiff_t t = 0; t < static_cast<std::ptrdiff_t>(nt); ++t) {
+      const Eigen::Vector3i& f = mesh.triangles[static_cast<std::size_t>(t)];
+      result.triangle_s[static_cast<std::size_t>(t)] =
+          (result.vertex_s[static_cast<std::size_t>(f[0])] + result.vertex_s[static_cast<std::size_t>(f[1])] +
+           result.vertex_s[static_cast<std::size_t>(f[2])]) / 3.0f;
+    }
+  } else {
+    std::vector<std::uint32_t> incident(nv, 0);
+    derived_bytes = incident.capacity() * sizeof(std::uint32_t);
+    for (std::size_t t = 0; t < nt; ++t) {
+      const Eigen::Vector3i& f = mesh.triangles[t];
+      for (int a = 0; a < 3; ++a) {
+        result.vertex_s[static_cast<std::size_t>(f[a])] += result.triangle_s[t];
+        ++incident[static_cast<std::size_t>(f[a])];
+      }
+    }
+    for (std::size_t v = 0; v < nv; ++v)
+      if (incident[v]) result.vertex_s[v] /= static_cast<float>(incident[v]);
+  }
+
+  std::size_t result_bytes = (result.triangle_s.capacity() + result.vertex_s.capacity()) * sizeof(float) +
+                             result.feature_nodes.capacity() * sizeof(std::uint32_t);
+  for (const auto& l : result.levels) result_bytes += l.nodes.capacity() * sizeof(OctreeNode);
+  std::size_t work_bytes = 0;
+  for (const auto& l : work) work_bytes += l.bytes();
+  peak = std::max(peak, buffersBytes() + work_bytes + result_bytes + derived_bytes);
+  result.peak_bytes = peak;
+
+  std::ostringstream msg;
+  msg << kWhere << ": " << variantName(variant_) << ", level " << L << (result.level_derived ? " (derived)" : "")
+      << ", cell " << result.cellSize(L) << " mm, " << lw.keys.size() << " nodes, " << result.feature_nodes.size()
+      << " feature nodes (" << metricName(metric_) << " >= " << th.value << ", " << th.method << ")";
+  log::detail(msg.str());
+}
+
+}  // namespace dingdent::analysis

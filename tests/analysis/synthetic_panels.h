@@ -1,0 +1,66 @@
+#pragma once
+// Synthetic panels for the analysis tests: a regular grid over a flat or gently curved
+// surface, smooth cosine-bell dents of known position and size, Gaussian noise along z.
+#include <Eigen/Core>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "dingdent/geometry/triangle_mesh.h"
+
+namespace dingdent::test {
+
+struct Bell {
+  float x, y;      // centre, mm
+  float diameter;  // mm
+  float depth;     // mm, > 0: dent (into -z), < 0: ding
+};
+
+struct PanelSpec {
+  float size_x = 200.0f, size_y = 200.0f;  // mm
+  float spacing = 1.0f;                    // grid spacing, mm
+  float curvature_radius = 0.0f;           // 0: flat; else a cylinder bent along x
+  float noise = 0.0f;                      // sd along z, mm
+  std::vector<Bell> bells;
+  unsigned seed = 1;
+};
+
+inline float bellHeight(const PanelSpec& spec, float x, float y) {
+  float z = 0.0f;
+  if (spec.curvature_radius > 0.0f) {
+    const float dx = x - 0.5f * spec.size_x;
+    z += spec.curvature_radius - std::sqrt(std::max(0.0f, spec.curvature_radius * spec.curvature_radius - dx * dx));
+    z = -z;
+  }
+  for (const Bell& b : spec.bells) {
+    const float r = std::hypot(x - b.x, y - b.y), R = 0.5f * b.diameter;
+    if (r < R) z -= b.depth * 0.5f * (1.0f + std::cos(3.14159265f * r / R));
+  }
+  return z;
+}
+
+inline geometry::TriangleMesh makePanel(const PanelSpec& spec) {
+  geometry::TriangleMesh mesh;
+  const int nx = static_cast<int>(std::lround(spec.size_x / spec.spacing)) + 1;
+  const int ny = static_cast<int>(std::lround(spec.size_y / spec.spacing)) + 1;
+  std::mt19937 rng(spec.seed);
+  std::normal_distribution<float> noise(0.0f, spec.noise > 0.0f ? spec.noise : 1.0f);
+  mesh.vertices.reserve(static_cast<std::size_t>(nx) * ny);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const float x = i * spec.spacing, y = j * spec.spacing;
+      float z = bellHeight(spec, x, y);
+      if (spec.noise > 0.0f) z += noise(rng);
+      mesh.vertices.emplace_back(x, y, z);
+    }
+  for (int j = 0; j + 1 < ny; ++j)
+    for (int i = 0; i + 1 < nx; ++i) {
+      const int a = j * nx + i, b = a + 1, c = a + nx, d = c + 1;
+      mesh.triangles.emplace_back(a, b, d);
+      mesh.triangles.emplace_back(a, d, c);
+    }
+  return mesh;
+}
+
+}  // namespace dingdent::test
