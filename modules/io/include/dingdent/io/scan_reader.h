@@ -6,6 +6,7 @@
 // naming the file; a truncated or garbage file never crashes.
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -28,6 +29,10 @@ struct Scan {
   std::size_t dropped_nonfinite = 0;  // points with NaN/inf coordinates (or normals) removed
   std::size_t dropped_faces = 0;      // faces that used a dropped point or were degenerate
   bool organized = false;             // the file was an organised (width x height) cloud
+  // The file's layout before dropping: width x height for an organised PCD, points x 1
+  // otherwise. `cloud` itself is always unorganised (height 1, only finite points).
+  std::uint32_t source_width = 0;
+  std::uint32_t source_height = 0;
 };
 
 // Throws dingdent::InputError("<path>", "<problem>").

@@ -1,0 +1,163 @@
+#include "pcd_header.h"
+
+#include <algorithm>
+#include <cstring>
+#include <string_view>
+
+#include "dingdent/common/error.h"
+#include "file_checks.h"
+#include "text_tokens.h"
+
+namespace dingdent::io::detail {
+namespace {
+
+constexpr std::uintmax_t kMaxHeaderBytes = 1 << 20;
+constexpr std::uint64_t kMaxPoints = std::uint64_t(1) << 36;  // far beyond any scan
+
+std::uint64_t headerNumber(const std::string& path, const std::vector<std::string_view>& words) {
+  std::uint64_t v = 0;
+  if (words.size() != 2 || !parseUnsigned(words[1], v))
+    throw InputError(path, "malformed PCD header line '" + std::string(words[0]) + "' (expected one non-negative integer)");
+  return v;
+}
+
+std::uint32_t readLE32(const std::string& bytes, std::size_t at) {
+  std::uint32_t v = 0;
+  for (int i = 3; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+  return v;
+}
+
+}  // namespace
+
+PcdHeader checkPcdFile(const std::string& path, std::uintmax_t file_size) {
+  const std::string head = readFileBytes(path, kMaxHeaderBytes);
+  PcdHeader h;
+  std::vector<std::uint64_t> sizes, counts;
+  std::vector<char> types;
+  bool have_fields = false, have_size = false, have_type = false, have_width = false, have_height = false,
+       have_points = false, have_data = false;
+  std::size_t pos = 0;
+  std::size_t line_no = 0;
+  while (pos < head.size()) {
+    std::size_t end = head.find('\n', pos);
+    if (end == std::string::npos) break;  // an unfinished header line
+    const std::string_view line(head.data() + pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    if (std::find(line.begin(), line.end(), '\0') != line.end())
+      throw InputError(path, "not a PCD file (binary bytes in the header, line " + std::to_string(line_no) + ")");
+    const auto words = splitWords(line);
+    if (words.empty() || words[0].front() == '#') continue;
+    const std::string_view key = words[0];
+    if (key == "VERSION") continue;
+    if (key == "FIELDS" || key == "COLUMNS") {
+      for (std::size_t i = 1; i < words.size(); ++i) h.fields.emplace_back(words[i]);
+      have_fields = true;
+    } else if (key == "SIZE") {
+      for (std::size_t i = 1; i < words.size(); ++i) {
+        std::uint64_t s = 0;
+        if (!parseUnsigned(words[i], s) || !(s == 1 || s == 2 || s == 4 || s == 8))
+          throw InputError(path, "malformed PCD header: SIZE '" + std::string(words[i]) + "' is not 1, 2, 4 or 8");
+        sizes.push_back(s);
+      }
+      have_size = true;
+    } else if (key == "TYPE") {
+      for (std::size_t i = 1; i < words.size(); ++i) {
+        if (words[i].size() != 1 || std::strchr("IUF", words[i][0]) == nullptr)
+          throw InputError(path, "malformed PCD header: TYPE '" + std::string(words[i]) + "' is not I, U or F");
+        types.push_back(words[i][0]);
+      }
+      have_type = true;
+    } else if (key == "COUNT") {
+      for (std::size_t i = 1; i < words.size(); ++i) {
+        std::uint64_t c = 0;
+        if (!parseUnsigned(words[i], c) || c == 0 || c > 1u << 20)
+          throw InputError(path, "malformed PCD header: COUNT '" + std::string(words[i]) + "'");
+        counts.push_back(c);
+      }
+    } else if (key == "WIDTH") {
+      h.width = headerNumber(path, words);
+      have_width = true;
+    } else if (key == "HEIGHT") {
+      h.height = headerNumber(path, words);
+      have_height = true;
+    } else if (key == "POINTS") {
+      h.points = headerNumber(path, words);
+      have_points = true;
+    } else if (key == "VIEWPOINT") {
+      if (words.size() != 8) throw InputError(path, "malformed PCD header: VIEWPOINT needs 7 numbers");
+      for (std::size_t i = 1; i < 8; ++i) {
+        double v = 0;
+        if (!parseDouble(words[i], v)) throw InputError(path, "malformed PCD header: VIEWPOINT value '" + std::string(words[i]) + "'");
+      }
+      h.has_viewpoint = true;
+    } else if (key == "DATA") {
+      if (words.size() != 2 || !(words[1] == "ascii" || words[1] == "binary" || words[1] == "binary_compressed"))
+        throw InputError(path, "malformed PCD header: DATA must be ascii, binary or binary_compressed");
+      h.data = std::string(words[1]);
+      have_data = true;
+      break;
+    } else {
+      throw InputError(path, "not a PCD file (unexpected header line " + std::to_string(line_no) + ")");
+    }
+  }
+  if (!have_data) throw InputError(path, "not a PCD file (no complete header ending in a DATA line)");
+  h.data_offset = pos;
+  if (!have_fields || !have_size || !have_type || !have_width)
+    throw InputError(path, "malformed PCD header: FIELDS, SIZE, TYPE and WIDTH are required");
+  if (counts.empty()) counts.assign(h.fields.size(), 1);
+  if (h.fields.empty() || sizes.size() != h.fields.size() || types.size() != h.fields.size() ||
+      counts.size() != h.fields.size())
+    throw InputError(path, "malformed PCD header: FIELDS, SIZE, TYPE and COUNT list different numbers of entries");
+  for (std::size_t i = 0; i < types.size(); ++i)
+    if (types[i] == 'F' && !(sizes[i] == 4 || sizes[i] == 8))
+      throw InputError(path, "malformed PCD header: float field '" + h.fields[i] + "' has size " + std::to_string(sizes[i]));
+  if (!have_height) h.height = 1;
+  if (h.width > kMaxPoints || h.height > kMaxPoints || h.width * h.height > kMaxPoints)
+    throw InputError(path, "malformed PCD header: WIDTH x HEIGHT is absurdly large");
+  if (!have_points) h.points = h.width * h.height;
+  if (h.points != h.width * h.height)
+    throw InputError(path, "malformed PCD header: POINTS " + std::to_string(h.points) + " is not WIDTH x HEIGHT = " +
+                               std::to_string(h.width * h.height));
+  for (std::size_t i = 0; i < sizes.size(); ++i) h.point_bytes += sizes[i] * counts[i];
+
+  const std::uintmax_t available = file_size - h.data_offset;
+  if (h.data == "binary") {
+    const std::uint64_t need = h.points * h.point_bytes;
+    if (need > available)
+      throw InputError(path, "truncated binary PCD: the header declares " + std::to_string(h.points) + " points (" +
+                                 std::to_string(need) + " bytes) but only " + std::to_string(available) +
+                                 " bytes follow the header");
+  } else if (h.data == "binary_compressed") {
+    if (h.points > 0) {
+      if (available < 8) throw InputError(path, "truncated compressed PCD: no size words after the header");
+      const std::string words = readFileBytes(path, h.data_offset + 8).substr(h.data_offset);
+      const std::uint64_t compressed = readLE32(words, 0), uncompressed = readLE32(words, 4);
+      if (uncompressed != h.points * h.point_bytes)
+        throw InputError(path, "corrupt compressed PCD: it unpacks to " + std::to_string(uncompressed) +
+                                   " bytes but the header declares " + std::to_string(h.points) + " points of " +
+                                   std::to_string(h.point_bytes) + " bytes");
+      if (compressed + 8 > available)
+        throw InputError(path, "truncated compressed PCD: " + std::to_string(compressed) + " compressed bytes declared, " +
+                                   std::to_string(available - 8) + " present");
+    }
+  } else {  // ascii: every point is one line
+    const std::string all = readFileBytes(path);
+    if (!looksLikeText(all.substr(h.data_offset)))
+      throw InputError(path, "ASCII PCD data contains binary bytes");
+    std::uint64_t lines = 0;
+    std::size_t p = h.data_offset;
+    while (p < all.size()) {
+      std::size_t e = all.find('\n', p);
+      if (e == std::string::npos) e = all.size();
+      if (all.find_first_not_of(" \t\r", p) < e) ++lines;
+      p = e + 1;
+    }
+    if (lines < h.points)
+      throw InputError(path, "truncated ASCII PCD: the header declares " + std::to_string(h.points) + " points but the data has " +
+                                 std::to_string(lines) + " lines");
+  }
+  return h;
+}
+
+}  // namespace dingdent::io::detail

@@ -1,0 +1,78 @@
+#include "ply_mesh_writer.h"
+
+#include <cerrno>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+#include "dingdent/common/error.h"
+
+namespace dingdent::io::detail {
+namespace {
+
+bool hostIsLittleEndian() {
+  const std::uint16_t one = 1;
+  unsigned char b;
+  std::memcpy(&b, &one, 1);
+  return b == 1;
+}
+
+class Buffer {
+public:
+  explicit Buffer(bool swap) : swap_(swap) {}
+  template <typename T>
+  void put(T v) {
+    unsigned char b[sizeof(T)];
+    std::memcpy(b, &v, sizeof(T));
+    if (swap_)
+      for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
+    bytes_.insert(bytes_.end(), b, b + sizeof(T));
+  }
+  std::vector<unsigned char>& bytes() { return bytes_; }
+
+private:
+  bool swap_;
+  std::vector<unsigned char> bytes_;
+};
+
+}  // namespace
+
+void writePlyMesh(const std::string& path, const geometry::TriangleMesh& mesh, const MeshExtras& extras) {
+  const bool normals = mesh.hasVertexNormals();
+  const bool colors = !extras.colors.empty();
+  std::string header = "ply\nformat binary_little_endian 1.0\ncomment written by dingdent\n";
+  header += "element vertex " + std::to_string(mesh.vertices.size()) + "\n";
+  header += "property float x\nproperty float y\nproperty float z\n";
+  if (normals) header += "property float nx\nproperty float ny\nproperty float nz\n";
+  if (colors) header += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  for (const auto& s : extras.scalars) header += "property float " + s.name + "\n";
+  header += "element face " + std::to_string(mesh.triangles.size()) + "\n";
+  header += "property list uchar int vertex_indices\nend_header\n";
+
+  Buffer body(!hostIsLittleEndian());
+  const std::size_t vertex_bytes = 12 + (normals ? 12 : 0) + (colors ? 3 : 0) + 4 * extras.scalars.size();
+  body.bytes().reserve(mesh.vertices.size() * vertex_bytes + mesh.triangles.size() * 13);
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    for (int k = 0; k < 3; ++k) body.put<float>(mesh.vertices[i][k]);
+    if (normals)
+      for (int k = 0; k < 3; ++k) body.put<float>(mesh.vertex_normals[i][k]);
+    if (colors)
+      for (int k = 0; k < 3; ++k) body.put<std::uint8_t>(extras.colors[i][k]);
+    for (const auto& s : extras.scalars) body.put<float>(s.values[i]);
+  }
+  for (const auto& t : mesh.triangles) {
+    body.put<std::uint8_t>(3);
+    for (int k = 0; k < 3; ++k) body.put<std::int32_t>(t[k]);
+  }
+
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw InputError(path, std::string("cannot open for writing: ") + std::strerror(errno));
+  bool ok = std::fwrite(header.data(), 1, header.size(), f) == header.size();
+  ok = ok && std::fwrite(body.bytes().data(), 1, body.bytes().size(), f) == body.bytes().size();
+  const int err = errno;
+  if (std::fclose(f) != 0) ok = false;
+  if (!ok) throw InputError(path, std::string("writing failed: ") + std::strerror(err));
+}
+
+}  // namespace dingdent::io::detail
