@@ -86,6 +86,12 @@ std::int64_t decodeCount(const unsigned char* b, int size, bool is_signed, bool 
   return static_cast<std::int64_t>(u);
 }
 
+// A face's corner list: a polygon needs at least three corners, anything shorter means the
+// data is misread (or the file is broken).
+bool isFaceList(const PlyElement& e, const PlyProperty& p) {
+  return e.name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index");
+}
+
 std::string elementWhere(const PlyElement& e, std::uint64_t i) {
   return e.name + " " + std::to_string(i) + " of " + std::to_string(e.count);
 }
@@ -116,6 +122,9 @@ void walkBinary(const std::string& path, std::uintmax_t file_size, const PlyHead
         if (!cur.read(p.count_size, b)) throw InputError(path, "truncated binary PLY: the data ends in " + elementWhere(e, i));
         const std::int64_t n = decodeCount(b, p.count_size, p.count_signed, big);
         if (n < 0) throw InputError(path, "corrupt binary PLY: negative list length in " + elementWhere(e, i));
+        if (isFaceList(e, p) && n < 3)
+          throw InputError(path, "corrupt binary PLY: " + elementWhere(e, i) + " has " + std::to_string(n) +
+                                     " corners (the header's counts may be wrong)");
         if (!cur.skip(static_cast<std::uintmax_t>(n) * static_cast<std::uintmax_t>(p.value_size)))
           throw InputError(path, "truncated binary PLY: the data ends in " + elementWhere(e, i) + " (list of " +
                                      std::to_string(n) + ")");
@@ -166,6 +175,8 @@ void walkAscii(const std::string& path, const PlyHeader& h) {
         }
         const double n = number(true);
         if (!(n >= 0) || n > 1e9) throw InputError(where, "invalid list length in " + elementWhere(e, i));
+        if (isFaceList(e, p) && n < 3)
+          throw InputError(where, elementWhere(e, i) + " has " + std::to_string(static_cast<long long>(n)) + " corners");
         for (std::uint64_t k = 0; k < static_cast<std::uint64_t>(n); ++k) number(p.value_integer);
       }
       if (w != words.size())
@@ -257,7 +268,7 @@ PlyHeader checkPlyFile(const std::string& path, std::uintmax_t file_size) {
     const PlyProperty* p = vertex->find(c);
     if (!p || p->is_list) throw InputError(path, std::string("PLY vertex element has no scalar property ") + c);
   }
-  if (const PlyElement* face = h.find("face")) {
+  if (const PlyElement* face = h.find("face"); face && face->count > 0) {
     const PlyProperty* p = face->find("vertex_indices");
     if (!p) p = face->find("vertex_index");
     if (!p || !p->is_list || !p->value_integer)

@@ -25,8 +25,9 @@ bool parseDouble(std::string_view token, double& value) {
   const char* last = token.data() + token.size();
   const auto result = std::from_chars(first, last, value, std::chars_format::general);
   if (result.ec == std::errc::result_out_of_range && result.ptr == last) {
-    // Too large (or too small) for a double: keep the sign, let range checks reject it.
-    value = (token.front() == '-') ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+    // Too large (or too small) for a double: keep the sign and make it the largest finite
+    // double, so that range checks reject it instead of it passing for "inf".
+    value = (token.front() == '-') ? -std::numeric_limits<double>::max() : std::numeric_limits<double>::max();
     const std::size_t e = token.find_first_of("eE");
     if (e != std::string_view::npos && e + 1 < token.size() && token[e + 1] == '-') value = 0.0;
     return true;
