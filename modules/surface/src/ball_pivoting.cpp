@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -229,18 +230,34 @@ private:
       edges[eid].state = kBoundary;
       return;
     }
-    const double reach = r + std::sqrt(rho2);
+    // The ball's centre stays on the circle of radius rho around m in the plane normal to the
+    // edge; a point it can touch lies within r of that circle (a torus): |(k-m).u| <= r and
+    // |k-m| <= r + rho. The box is the torus's bounding box.
+    const double rho = std::sqrt(rho2);
+    const double reach = r + rho;
     const double reach2 = reach * reach;
+    Vec3 half;
+    for (int i = 0; i < 3; ++i) half[i] = r * std::abs(u[i]) + reach * std::sqrt(std::max(0.0, 1.0 - u[i] * u[i]));
     const Vec3 na = N(a), nb = N(b);
     const Vec3 ba = pa - pb;
     const double baba = ba.squaredNorm();
     const double cos_max = p_->cos_max;
+    const double four_r2 = 4.0 * r2;
+    // Pseudo-angle of the rotation from v0 (monotone in the angle, in [0, 4)): the centres
+    // all lie on the same circle, so (cos, sin) are scaled alike by rho^2.
+    const double inv_scale = 1.0 / std::max(v0.squaredNorm(), 1e-300);
+    const Vec3 uxv0 = u.cross(v0);  // sin term: u.(v0 x vk) = (u x v0).vk
 
     double best = std::numeric_limits<double>::infinity();
     std::uint32_t best_k = kNone;
-    p_->grid->forEachInBox(m - Vec3::Constant(reach), m + Vec3::Constant(reach), [&](std::uint32_t k, const float* q) {
+    p_->grid->forEachInBox(m - half, m + half, [&](std::uint32_t k, const float* q) {
       const Vec3 pk(q[0], q[1], q[2]);
-      if ((pk - m).squaredNorm() > reach2) return;
+      const Vec3 dm = pk - m;
+      const double dm2 = dm.squaredNorm();
+      if (dm2 > reach2) return;
+      const double along = dm.dot(u);
+      if (along * along > r2) return;
+      if ((pk - pa).squaredNorm() > four_r2 || (pk - pb).squaredNorm() > four_r2) return;
       if (k == a || k == b || k == o) return;
       const bool local = inRange(k);
       if (local && isInner(k)) return;
@@ -260,10 +277,14 @@ private:
         h2 = 0.0;
       }
       const Vec3 vk = pb + cc + (std::sqrt(h2) / wn) * w - m;
-      double theta = std::atan2(u.dot(v0.cross(vk)), v0.dot(vk));
-      if (theta < -1e-6) theta += kTwoPi;
-      if (theta < best) {
-        best = theta;
+      const double c = v0.dot(vk) * inv_scale, sn = uxv0.dot(vk) * inv_scale;
+      // Angles in (-1e-6, 0) count as 0: points on the starting sphere (co-circular ones).
+      double angle;
+      if (sn >= 0.0) angle = 1.0 - c;          // [0, 2]
+      else if (sn > -1e-6 && c > 0.0) angle = sn;  // just below 0
+      else angle = 3.0 + c;                    // (2, 4)
+      if (angle < best) {
+        best = angle;
         best_k = k;
       }
     });
@@ -402,6 +423,9 @@ void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
   const int threads = resolveThreads(threads_);
   stats_ = BallPivotingStats{};
   const Cloud& cloud = *cloud_;
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  auto t_phase = Clock::now();
 
   Points pts = collectPoints(cloud, true);
   mesh = geometry::TriangleMesh{};
@@ -485,6 +509,8 @@ void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
   const std::size_t slabs = slab_start.size() - 1;
   stats_.slabs = slabs;
 
+  stats_.seconds_setup = since(t_phase);
+  t_phase = Clock::now();
   std::vector<Front> fronts;
   fronts.reserve(slabs);
   for (std::size_t s = 0; s < slabs; ++s) fronts.emplace_back(&pass, slab_start[s], slab_start[s + 1]);
@@ -493,6 +519,8 @@ void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
 
   // Stitch: concatenate the slabs' edges and triangles (offsetting their ids) into one front
   // over the whole cloud, and re-pivot the frozen edges.
+  stats_.seconds_slabs = since(t_phase);
+  t_phase = Clock::now();
   Front global(&pass, 0, static_cast<std::uint32_t>(n));
   {
     std::vector<std::size_t> eoff(slabs + 1, 0), toff(slabs + 1, 0);
@@ -530,6 +558,8 @@ void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
     global.seedAndGrow();
   }
   stats_.triangles_per_radius.push_back(global.triangles.size());
+  stats_.seconds_stitch = since(t_phase);
+  t_phase = Clock::now();
 
   // Larger radii: every open edge pivots again, then unused points may seed.
   for (std::size_t ri = 1; ri < radii.size(); ++ri) {
@@ -550,6 +580,7 @@ void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
     pass.grid = nullptr;
     stats_.triangles_per_radius.push_back(global.triangles.size() - before);
   }
+  stats_.seconds_larger_radii = since(t_phase);
   stats_.seeds = global.seeds;
   std::size_t unused = 0;
   for (std::size_t v = 0; v < n; ++v) unused += vfirst[v] == kNone ? 1 : 0;

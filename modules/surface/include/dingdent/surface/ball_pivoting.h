@@ -48,6 +48,9 @@ struct BallPivotingStats {
   std::vector<std::size_t> triangles_per_radius;  // triangles added by each pass
   std::size_t unused_points = 0;      // finite points no triangle uses
   std::size_t skipped_points = 0;     // non-finite input points (never meshed)
+  // Wall-clock seconds of the phases: spacing + grid + reorder, slabs in parallel, stitching
+  // (frozen edges and remaining seeds of the first radius), the larger radii.
+  double seconds_setup = 0.0, seconds_slabs = 0.0, seconds_stitch = 0.0, seconds_larger_radii = 0.0;
 };
 
 class BallPivoting {
