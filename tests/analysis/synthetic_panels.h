@@ -3,6 +3,7 @@
 // surface, smooth cosine-bell dents of known position and size, Gaussian noise along z.
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -23,6 +24,11 @@ struct PanelSpec {
   float curvature_radius = 0.0f;           // 0: flat; else a cylinder bent along x
   float noise = 0.0f;                      // sd along z, mm
   std::vector<Bell> bells;
+  // A character line: a smooth step of this height (mm) across x = crease_x, width crease_width.
+  float crease_height = 0.0f, crease_x = 0.0f, crease_width = 4.0f;
+  // Uneven density: grid columns at x = size_x * (u + (warp - 1) u^2) / warp (u uniform),
+  // so the spacing grows from 1/warp to (2 warp - 1)/warp times the mean; 1 = even.
+  float warp = 1.0f;
   unsigned seed = 1;
 };
 
@@ -33,6 +39,8 @@ inline float bellHeight(const PanelSpec& spec, float x, float y) {
     z += spec.curvature_radius - std::sqrt(std::max(0.0f, spec.curvature_radius * spec.curvature_radius - dx * dx));
     z = -z;
   }
+  if (spec.crease_height != 0.0f)
+    z += spec.crease_height * 0.5f * (1.0f + std::tanh((x - spec.crease_x) / (0.5f * spec.crease_width)));
   for (const Bell& b : spec.bells) {
     const float r = std::hypot(x - b.x, y - b.y), R = 0.5f * b.diameter;
     if (r < R) z -= b.depth * 0.5f * (1.0f + std::cos(3.14159265f * r / R));
@@ -49,7 +57,9 @@ inline geometry::TriangleMesh makePanel(const PanelSpec& spec) {
   mesh.vertices.reserve(static_cast<std::size_t>(nx) * ny);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
-      const float x = i * spec.spacing, y = j * spec.spacing;
+      const float u = static_cast<float>(i) / static_cast<float>(nx - 1);
+      const float x = spec.warp == 1.0f ? i * spec.spacing : spec.size_x * (u + (spec.warp - 1.0f) * u * u) / spec.warp;
+      const float y = j * spec.spacing;
       float z = bellHeight(spec, x, y);
       if (spec.noise > 0.0f) z += noise(rng);
       mesh.vertices.emplace_back(x, y, z);

@@ -391,8 +391,10 @@ TEST(OctreeAnalysis, DerivedLevelFollowsTheSmallestSizeAndTheMeshResolution) {
   OctreeAnalysisResult r;
   a.compute(r);
   EXPECT_TRUE(r.level_derived);
-  EXPECT_EQ(r.analysis_level, 5);  // 100 / 2^5 = 3.125 <= 5 mm
-  EXPECT_LE(r.cellSize(r.analysis_level), 5.0);
+  // Default fraction 1: the coarsest level with cells <= 10 mm, 100 / 2^4 = 6.25 mm.
+  EXPECT_EQ(OctreeAnalysis::kDefaultCellFraction, 1.0);
+  EXPECT_EQ(r.analysis_level, 4);
+  EXPECT_LE(r.cellSize(r.analysis_level), 10.0);
 }
 
 TEST(OctreeAnalysis, BadInputThrowsInputError) {

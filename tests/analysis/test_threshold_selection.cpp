@@ -114,8 +114,9 @@ TEST(ThresholdSelection, AutoMethodsByName) {
   set(h, 256, 1);
   EXPECT_EQ(autoThresholdBin(h, "otsu"), otsuBin(h));
   EXPECT_EQ(autoThresholdBin(h, "triangle"), triangleBin(h));
-  EXPECT_EQ(autoThresholdBin(h, "noise_floor"), noiseFloorBin(h, 3.0));
-  EXPECT_EQ(autoThresholdBin(h, "triangle_floor"), std::max(triangleBin(h), noiseFloorBin(h, 3.0)));
+  EXPECT_EQ(autoThresholdBin(h, "noise_floor"), noiseFloorBin(h, 2.5));
+  EXPECT_EQ(autoThresholdBin(h, "triangle_floor"), std::max(triangleBin(h), noiseFloorBin(h, 2.5)));
+  EXPECT_EQ(std::string(kDefaultAutoMethod), "triangle_floor");
   EXPECT_THROW(autoThresholdBin(h, "magic"), std::invalid_argument);
   bool has_default = false;
   for (const auto& m : autoThresholdMethods()) has_default |= m == kDefaultAutoMethod;

@@ -7,6 +7,7 @@
 namespace dingdent::analysis {
 
 const char* const kDefaultAutoMethod = "triangle_floor";
+const double kNoiseFloorK = 2.5;
 
 Histogram Histogram::of(const std::vector<double>& values) {
   Histogram h;
@@ -168,8 +169,8 @@ std::vector<std::string> autoThresholdMethods() {
 int autoThresholdBin(const Histogram& h, const std::string& method) {
   if (method == "otsu") return otsuBin(h);
   if (method == "triangle") return triangleBin(h);
-  if (method == "noise_floor") return noiseFloorBin(h, 3.0);
-  if (method == "triangle_floor") return std::max(triangleBin(h), noiseFloorBin(h, 3.0));
+  if (method == "noise_floor") return noiseFloorBin(h, kNoiseFloorK);
+  if (method == "triangle_floor") return std::max(triangleBin(h), noiseFloorBin(h, kNoiseFloorK));
   throw std::invalid_argument("unknown automatic threshold method '" + method +
                               "' (otsu, triangle, noise_floor, triangle_floor)");
 }

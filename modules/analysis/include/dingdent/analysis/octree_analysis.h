@@ -141,7 +141,7 @@ public:
   // triangles.
   static int deriveLevel(double root_size, double min_size_mm, double fraction, double mean_edge_mm);
 
-  static constexpr double kDefaultCellFraction = 0.5;
+  static constexpr double kDefaultCellFraction = 1.0;
 
 private:
   geometry::TriangleMesh::ConstPtr mesh_;

@@ -50,11 +50,13 @@ int triangleBin(const Histogram& h);
 // (its value, in `value_out` when given).
 int noiseFloorBin(const Histogram& h, double k, double* value_out = nullptr);
 
-// The method `auto` uses, by name: "otsu", "triangle", "noise_floor" (k = 3),
-// "triangle_floor" (the higher of triangle and noise_floor with k = 3).
+// The methods `auto` can use, by name: "otsu", "triangle", "noise_floor" (k = kNoiseFloorK),
+// "triangle_floor" (the higher of triangle and noise_floor). The default, triangle_floor,
+// was chosen on synthetic panels (docs/analysis.md).
 std::vector<std::string> autoThresholdMethods();
 // Throws std::invalid_argument for an unknown name.
 int autoThresholdBin(const Histogram& h, const std::string& method);
 extern const char* const kDefaultAutoMethod;
+extern const double kNoiseFloorK;  // 2.5
 
 }  // namespace dingdent::analysis
