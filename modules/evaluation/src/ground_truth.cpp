@@ -1,0 +1,80 @@
+#include "dingdent/evaluation/ground_truth.h"
+
+#include <cmath>
+#include <fstream>
+
+#include "dingdent/common/error.h"
+#include "json_file.h"
+
+namespace dingdent::evaluation {
+
+using nlohmann::json;
+
+GroundTruth readGroundTruth(const std::string& path) {
+  const json doc = detail::readJsonFile(path, "truth");
+  if (!doc.is_object()) throw InputError(path, "truth file is not a JSON object");
+  if (!doc.contains("deformations") || !doc.at("deformations").is_array())
+    throw InputError(path, "truth file has no \"deformations\" array");
+  GroundTruth truth;
+  const json& list = doc.at("deformations");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string where = path + ": deformations[" + std::to_string(i) + "]";
+    const json& d = list[i];
+    if (!d.is_object()) throw InputError(where, "is not an object");
+    TruthDeformation t;
+    if (!d.contains("type") || !d.at("type").is_string()) throw InputError(where, "missing \"type\"");
+    t.type = d.at("type").get<std::string>();
+    if (t.type != "ding" && t.type != "dent") throw InputError(where, "type '" + t.type + "' is neither ding nor dent");
+    if (!d.contains("center")) throw InputError(where, "missing \"center\"");
+    t.center = detail::readVector3(d.at("center"), where + ".center");
+    t.radius_mm = detail::readNumber(d, "radius_mm", where);
+    t.depth_mm = detail::readNumber(d, "depth_mm", where);
+    if (!(t.radius_mm > 0.0)) throw InputError(where, "radius_mm must be positive");
+    if (d.contains("profile") && d.at("profile").is_string()) t.profile = d.at("profile").get<std::string>();
+    if (d.contains("minor_radius_mm") && d.at("minor_radius_mm").is_number()) t.minor_radius_mm = d.at("minor_radius_mm").get<double>();
+    if (d.contains("orientation_deg") && d.at("orientation_deg").is_number()) t.orientation_deg = d.at("orientation_deg").get<double>();
+    if (d.contains("normal")) t.normal = detail::readVector3(d.at("normal"), where + ".normal");
+    truth.deformations.push_back(t);
+  }
+  if (doc.contains("operator")) {
+    const json& op = doc.at("operator");
+    truth.min_size_mm = detail::readNumber(op, "min_size_mm", path + ": operator");
+    truth.max_size_mm = detail::readNumber(op, "max_size_mm", path + ": operator");
+    if (!(truth.min_size_mm > 0.0) || !(truth.max_size_mm >= truth.min_size_mm))
+      throw InputError(path + ": operator", "needs 0 < min_size_mm <= max_size_mm");
+  }
+  if (doc.contains("viewpoint") && !doc.at("viewpoint").is_null())
+    truth.viewpoint = detail::readVector3(doc.at("viewpoint"), path + ": viewpoint");
+  if (doc.contains("scan") && doc.at("scan").is_string()) truth.scan = doc.at("scan").get<std::string>();
+  return truth;
+}
+
+void writeGroundTruth(const std::string& path, const GroundTruth& truth) {
+  auto vec = [](const Eigen::Vector3d& v) {
+    auto r = [](double x) { return std::round(x * 1e4) / 1e4; };
+    return json::array({r(v.x()), r(v.y()), r(v.z())});
+  };
+  json doc;
+  doc["deformations"] = json::array();
+  for (const TruthDeformation& t : truth.deformations) {
+    json d;
+    d["type"] = t.type;
+    d["center"] = vec(t.center);
+    d["radius_mm"] = t.radius_mm;
+    d["depth_mm"] = t.depth_mm;
+    if (!t.profile.empty()) d["profile"] = t.profile;
+    if (t.minor_radius_mm > 0.0) d["minor_radius_mm"] = t.minor_radius_mm;
+    d["orientation_deg"] = t.orientation_deg;
+    if (t.normal.squaredNorm() > 0.0) d["normal"] = vec(t.normal);
+    doc["deformations"].push_back(d);
+  }
+  doc["operator"] = {{"min_size_mm", truth.min_size_mm}, {"max_size_mm", truth.max_size_mm}};
+  doc["viewpoint"] = truth.viewpoint ? vec(*truth.viewpoint) : json(nullptr);
+  if (!truth.scan.empty()) doc["scan"] = truth.scan;
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw InputError(path, "cannot write the truth file");
+  out << doc.dump(2) << "\n";
+  if (!out) throw InputError(path, "cannot write the truth file");
+}
+
+}  // namespace dingdent::evaluation

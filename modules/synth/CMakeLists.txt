@@ -1,0 +1,1 @@
+dingdent_module(NAME synth SOURCES src/random.cpp src/deformation.cpp src/design_feature.cpp src/panel_surface.cpp src/range_grid.cpp src/scanner_model.cpp src/exact_sampler.cpp src/scene_generator.cpp src/scene_spec_loader.cpp DEPENDS dingdent::common dingdent::geometry dingdent::io dingdent::evaluation yaml-cpp PCL)

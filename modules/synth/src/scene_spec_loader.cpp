@@ -1,0 +1,452 @@
+#include "dingdent/synth/scene_spec_loader.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "dingdent/common/error.h"
+
+namespace dingdent::synth {
+namespace {
+
+// Every read goes through a Reader that knows where it is, for messages.
+class Reader {
+public:
+  Reader(YAML::Node node, std::string where) : node_(std::move(node)), where_(std::move(where)) {}
+
+  const std::string& where() const { return where_; }
+  bool has(const char* key) const { return node_.IsMap() && node_[key] && !node_[key].IsNull(); }
+  Reader child(const char* key) const { return Reader(node_[key], where_ + "." + key); }
+  YAML::Node node() const { return node_; }
+
+  void allow(std::initializer_list<const char*> keys) const {
+    if (!node_.IsMap()) throw InputError(where_, "expected a map of keys");
+    std::set<std::string> allowed(keys.begin(), keys.end());
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.as<std::string>();
+      if (!allowed.count(key)) {
+        std::string list;
+        for (const auto& k : allowed) list += (list.empty() ? "" : ", ") + k;
+        throw InputError(where_ + "." + key, "unknown key (expected one of: " + list + ")");
+      }
+    }
+  }
+
+  double number(const char* key, double fallback) const {
+    if (!has(key)) return fallback;
+    try {
+      return node_[key].as<double>();
+    } catch (const YAML::Exception&) {
+      throw InputError(where_ + "." + key, "expected a number");
+    }
+  }
+  int integer(const char* key, int fallback) const {
+    if (!has(key)) return fallback;
+    try {
+      return node_[key].as<int>();
+    } catch (const YAML::Exception&) {
+      throw InputError(where_ + "." + key, "expected an integer");
+    }
+  }
+  bool boolean(const char* key, bool fallback) const {
+    if (!has(key)) return fallback;
+    try {
+      return node_[key].as<bool>();
+    } catch (const YAML::Exception&) {
+      throw InputError(where_ + "." + key, "expected true or false");
+    }
+  }
+  std::string text(const char* key, const std::string& fallback) const {
+    if (!has(key)) return fallback;
+    try {
+      return node_[key].as<std::string>();
+    } catch (const YAML::Exception&) {
+      throw InputError(where_ + "." + key, "expected a string");
+    }
+  }
+  std::vector<double> numbers(const char* key, std::size_t count) const {
+    const YAML::Node v = node_[key];
+    if (!v.IsSequence() || v.size() != count)
+      throw InputError(where_ + "." + key, "expected a list of " + std::to_string(count) + " numbers");
+    std::vector<double> out;
+    try {
+      for (const auto& x : v) out.push_back(x.as<double>());
+    } catch (const YAML::Exception&) {
+      throw InputError(where_ + "." + key, "expected a list of " + std::to_string(count) + " numbers");
+    }
+    return out;
+  }
+  Eigen::Vector2d vec2(const char* key, const Eigen::Vector2d& fallback) const {
+    if (!has(key)) return fallback;
+    const auto v = numbers(key, 2);
+    return {v[0], v[1]};
+  }
+  Eigen::Vector3d vec3(const char* key, const Eigen::Vector3d& fallback) const {
+    if (!has(key)) return fallback;
+    const auto v = numbers(key, 3);
+    return {v[0], v[1], v[2]};
+  }
+  // [lo, hi] range, or a single number for both.
+  void range(const char* key, double& lo, double& hi) const {
+    if (!has(key)) return;
+    if (node_[key].IsScalar()) {
+      lo = hi = number(key, lo);
+      return;
+    }
+    const auto v = numbers(key, 2);
+    lo = v[0];
+    hi = v[1];
+    if (lo > hi) throw InputError(where_ + "." + key, "range [lo, hi] with lo > hi");
+  }
+
+private:
+  YAML::Node node_;
+  std::string where_;
+};
+
+void requirePositive(double v, const std::string& where) {
+  if (!(v > 0.0)) throw InputError(where, "must be positive");
+}
+
+PanelShape readShape(const Reader& r, PanelOutline& outline) {
+  r.allow({"shape", "radius_mm", "axis", "radii_mm", "size_mm", "corner_radius_mm", "border_roll_mm"});
+  PanelShape shape;
+  try {
+    shape.type = parseShapeType(r.text("shape", "flat"));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(r.where() + ".shape", e.what());
+  }
+  shape.radius_mm = r.number("radius_mm", shape.radius_mm);
+  const std::string axis = r.text("axis", "y");
+  if (axis != "x" && axis != "y") throw InputError(r.where() + ".axis", "expected x or y");
+  shape.axis = axis[0];
+  shape.saddle_radii_mm = r.vec2("radii_mm", shape.saddle_radii_mm);
+  outline.size_mm = r.vec2("size_mm", outline.size_mm);
+  outline.corner_radius_mm = r.number("corner_radius_mm", 0.0);
+  outline.border_roll_mm = r.number("border_roll_mm", 0.0);
+  requirePositive(outline.size_mm.x(), r.where() + ".size_mm");
+  requirePositive(outline.size_mm.y(), r.where() + ".size_mm");
+  return shape;
+}
+
+DesignFeature readFeature(const Reader& r) {
+  DesignFeature f;
+  try {
+    f.type = parseFeatureType(r.text("type", ""));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(r.where() + ".type", e.what());
+  }
+  switch (f.type) {
+    case FeatureType::Crease:
+      r.allow({"type", "point", "direction_deg", "height_mm", "half_width_mm", "rounding_mm"});
+      break;
+    case FeatureType::Fold:
+      r.allow({"type", "point", "direction_deg", "angle_deg", "rounding_mm"});
+      break;
+    case FeatureType::Step:
+      r.allow({"type", "point", "direction_deg", "height_mm", "width_mm"});
+      break;
+    case FeatureType::Handle:
+      r.allow({"type", "center", "orientation_deg", "pocket_mm", "pocket_depth_mm", "corner_radius_mm", "wall_mm",
+               "grip_mm", "grip_offset_mm", "grip_height_mm"});
+      break;
+    case FeatureType::Emblem:
+      r.allow({"type", "center", "orientation_deg", "size_mm", "depth_mm", "corner_radius_mm", "wall_mm"});
+      break;
+    case FeatureType::Cutout:
+      r.allow({"type", "center", "orientation_deg", "size_mm", "corner_radius_mm"});
+      break;
+  }
+  f.point = r.has("point") ? r.vec2("point", f.point) : r.vec2("center", f.point);
+  f.direction_deg = r.has("direction_deg") ? r.number("direction_deg", 0.0) : r.number("orientation_deg", 0.0);
+  f.height_mm = r.number("height_mm", f.height_mm);
+  f.half_width_mm = r.number("half_width_mm", f.half_width_mm);
+  f.rounding_mm = r.number("rounding_mm", f.rounding_mm);
+  f.width_mm = r.number("width_mm", f.width_mm);
+  f.angle_deg = r.number("angle_deg", f.angle_deg);
+  f.size_mm = r.has("pocket_mm") ? r.vec2("pocket_mm", f.size_mm) : r.vec2("size_mm", f.size_mm);
+  f.corner_radius_mm = r.number("corner_radius_mm", f.corner_radius_mm);
+  f.depth_mm = r.has("pocket_depth_mm") ? r.number("pocket_depth_mm", f.depth_mm) : r.number("depth_mm", f.depth_mm);
+  f.wall_mm = r.number("wall_mm", f.wall_mm);
+  f.grip_size_mm = r.vec2("grip_mm", f.grip_size_mm);
+  f.grip_offset_mm = r.vec2("grip_offset_mm", f.grip_offset_mm);
+  f.grip_height_mm = r.number("grip_height_mm", f.grip_height_mm);
+  if (f.type == FeatureType::Crease) requirePositive(f.half_width_mm, r.where() + ".half_width_mm");
+  return f;
+}
+
+Deformation readDeformation(const Reader& r) {
+  r.allow({"type", "profile", "position", "diameter_mm", "depth_mm", "ellipticity", "orientation_deg", "rim"});
+  Deformation d;
+  try {
+    d.type = parseDeformationType(r.text("type", ""));
+    d.profile = parseDeformationProfile(r.text("profile", "cosine"));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(r.where(), e.what());
+  }
+  if (!r.has("position")) throw InputError(r.where(), "missing position: [x, y] on the panel");
+  d.position = r.vec2("position", d.position);
+  d.diameter_mm = r.number("diameter_mm", d.diameter_mm);
+  d.depth_mm = r.number("depth_mm", d.depth_mm);
+  d.ellipticity = r.number("ellipticity", 1.0);
+  d.orientation_deg = r.number("orientation_deg", 0.0);
+  d.rim = r.number("rim", d.rim);
+  requirePositive(d.diameter_mm, r.where() + ".diameter_mm");
+  requirePositive(d.depth_mm, r.where() + ".depth_mm");
+  if (!(d.ellipticity > 0.0 && d.ellipticity <= 1.0)) throw InputError(r.where() + ".ellipticity", "must be in (0, 1]");
+  return d;
+}
+
+ScannerParams readScanner(const Reader& r) {
+  r.allow({"viewpoint", "look_at", "rays", "spacing_mm", "target_points", "noise_sigma_mm", "noise_incidence_gain",
+           "dropout_deg", "holes", "border", "outliers", "density_patches", "ripple"});
+  ScannerParams p;
+  p.viewpoint = r.vec3("viewpoint", p.viewpoint);
+  if (r.has("look_at")) p.look_at = r.vec3("look_at", Eigen::Vector3d::Zero());
+  if (r.has("rays")) {
+    const auto v = r.numbers("rays", 2);
+    p.rays_x = static_cast<int>(v[0]);
+    p.rays_y = static_cast<int>(v[1]);
+    if (p.rays_x < 2 || p.rays_y < 2) throw InputError(r.where() + ".rays", "needs at least 2 x 2 rays");
+  }
+  p.spacing_mm = r.number("spacing_mm", p.spacing_mm);
+  requirePositive(p.spacing_mm, r.where() + ".spacing_mm");
+  const int target = r.integer("target_points", 0);
+  if (target < 0) throw InputError(r.where() + ".target_points", "must not be negative");
+  p.target_points = static_cast<std::size_t>(target);
+  p.noise_sigma_mm = r.number("noise_sigma_mm", 0.0);
+  p.noise_incidence_gain = r.number("noise_incidence_gain", 0.0);
+  if (p.noise_sigma_mm < 0.0) throw InputError(r.where() + ".noise_sigma_mm", "must not be negative");
+  r.range("dropout_deg", p.dropout_start_deg, p.dropout_full_deg);
+  if (!(p.dropout_full_deg > p.dropout_start_deg) || p.dropout_full_deg > 90.0)
+    throw InputError(r.where() + ".dropout_deg", "expected [start, full] with start < full <= 90");
+  if (r.has("holes")) {
+    const Reader h = r.child("holes");
+    h.allow({"count", "radius_mm", "on_border"});
+    p.holes = h.integer("count", 0);
+    h.range("radius_mm", p.hole_radius_min_mm, p.hole_radius_max_mm);
+    p.holes_on_border = h.boolean("on_border", false);
+  }
+  if (r.has("border")) {
+    const Reader b = r.child("border");
+    b.allow({"roughness_mm", "band_mm", "sigma_mm", "dropout", "mixed_pixel_fraction", "mixed_pixel_mm"});
+    p.border_roughness_mm = b.number("roughness_mm", 0.0);
+    p.border_band_mm = b.number("band_mm", 0.0);
+    p.border_sigma_mm = b.number("sigma_mm", 0.0);
+    p.border_dropout = b.number("dropout", p.border_dropout);
+    p.mixed_pixel_fraction = b.number("mixed_pixel_fraction", 0.0);
+    p.mixed_pixel_mm = b.number("mixed_pixel_mm", p.mixed_pixel_mm);
+  }
+  if (r.has("outliers")) {
+    const Reader o = r.child("outliers");
+    o.allow({"count", "distance_mm"});
+    p.outliers = o.integer("count", 0);
+    o.range("distance_mm", p.outlier_min_mm, p.outlier_max_mm);
+  }
+  if (r.has("density_patches")) {
+    const Reader d = r.child("density_patches");
+    d.allow({"count", "radius_mm", "keep_fraction"});
+    p.density_patches = d.integer("count", 0);
+    d.range("radius_mm", p.patch_radius_min_mm, p.patch_radius_max_mm);
+    p.patch_keep_fraction = d.number("keep_fraction", p.patch_keep_fraction);
+  }
+  if (r.has("ripple")) {
+    const Reader w = r.child("ripple");
+    w.allow({"amplitude_mm", "wavelength_mm", "direction_deg"});
+    p.ripple_amplitude_mm = w.number("amplitude_mm", 0.0);
+    p.ripple_wavelength_mm = w.number("wavelength_mm", p.ripple_wavelength_mm);
+    p.ripple_direction_deg = w.number("direction_deg", 0.0);
+    requirePositive(p.ripple_wavelength_mm, w.where() + ".wavelength_mm");
+  }
+  return p;
+}
+
+SceneSpec readScene(const Reader& r) {
+  r.allow({"name", "seed", "description", "panel", "features", "deformations", "sampling", "scanner", "exact",
+           "smoothing", "output", "operator", "pose"});
+  SceneSpec s;
+  s.name = r.text("name", "");
+  if (s.name.empty()) throw InputError(r.where(), "missing name");
+  if (s.name.find_first_of("/\\ ") != std::string::npos) throw InputError(r.where() + ".name", "must be a plain file name");
+  const int seed = r.integer("seed", 1);
+  s.seed = static_cast<std::uint64_t>(static_cast<std::int64_t>(seed));
+  s.description = r.text("description", "");
+  if (r.has("panel")) s.shape = readShape(r.child("panel"), s.outline);
+  if (r.has("features")) {
+    const YAML::Node list = r.node()["features"];
+    if (!list.IsSequence()) throw InputError(r.where() + ".features", "expected a list");
+    for (std::size_t i = 0; i < list.size(); ++i)
+      s.features.push_back(readFeature(Reader(list[i], r.where() + ".features[" + std::to_string(i) + "]")));
+  }
+  if (r.has("deformations")) {
+    const YAML::Node list = r.node()["deformations"];
+    if (!list.IsSequence()) throw InputError(r.where() + ".deformations", "expected a list");
+    for (std::size_t i = 0; i < list.size(); ++i)
+      s.deformations.push_back(readDeformation(Reader(list[i], r.where() + ".deformations[" + std::to_string(i) + "]")));
+  }
+  const std::string sampling = r.text("sampling", "scanner");
+  if (sampling == "scanner") s.sampling = Sampling::Scanner;
+  else if (sampling == "exact") s.sampling = Sampling::Exact;
+  else throw InputError(r.where() + ".sampling", "expected scanner or exact");
+  if (r.has("scanner")) s.scanner = readScanner(r.child("scanner"));
+  if (r.has("exact")) {
+    const Reader e = r.child("exact");
+    e.allow({"spacing_mm", "viewpoint"});
+    s.exact_spacing_mm = e.number("spacing_mm", s.exact_spacing_mm);
+    requirePositive(s.exact_spacing_mm, e.where() + ".spacing_mm");
+    s.exact_viewpoint = e.vec3("viewpoint", s.exact_viewpoint);
+  }
+  if (r.has("smoothing")) {
+    const Reader m = r.child("smoothing");
+    m.allow({"iterations", "lambda", "mu"});
+    s.smoothing.iterations = m.integer("iterations", 0);
+    s.smoothing.lambda = m.number("lambda", s.smoothing.lambda);
+    s.smoothing.mu = m.number("mu", 0.0);
+  }
+  if (r.has("output")) {
+    const Reader o = r.child("output");
+    o.allow({"format", "mesh", "normals"});
+    s.output.format = o.text("format", "ply");
+    s.output.mesh = o.boolean("mesh", false);
+    s.output.normals = o.boolean("normals", false);
+    const std::set<std::string> formats{"ply", "pcd", "xyz", "obj", "stl"};
+    if (!formats.count(s.output.format)) throw InputError(o.where() + ".format", "expected ply, pcd, xyz, obj or stl");
+    if (s.writesMesh() && (s.output.format == "pcd" || s.output.format == "xyz"))
+      throw InputError(o.where() + ".format", "a mesh (mesh: true or smoothing) needs ply, obj or stl");
+  }
+  if (r.has("operator")) {
+    const Reader o = r.child("operator");
+    o.allow({"min_size_mm", "max_size_mm"});
+    s.min_size_mm = o.number("min_size_mm", s.min_size_mm);
+    s.max_size_mm = o.number("max_size_mm", s.max_size_mm);
+  }
+  if (!(s.min_size_mm > 0.0 && s.max_size_mm >= s.min_size_mm))
+    throw InputError(r.where() + ".operator", "needs 0 < min_size_mm <= max_size_mm");
+  if (r.has("pose")) {
+    const Reader p = r.child("pose");
+    p.allow({"rotate_deg", "translate_mm"});
+    s.rotate_deg = p.vec3("rotate_deg", s.rotate_deg);
+    s.translate_mm = p.vec3("translate_mm", s.translate_mm);
+  }
+  return s;
+}
+
+// Maps merged recursively (overlay wins), anything else replaced.
+YAML::Node merge(const YAML::Node& base, const YAML::Node& overlay) {
+  if (!base || base.IsNull()) return YAML::Clone(overlay);
+  if (!overlay || overlay.IsNull()) return YAML::Clone(base);
+  if (!base.IsMap() || !overlay.IsMap()) return YAML::Clone(overlay);
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& kv : overlay) {
+    const std::string key = kv.first.as<std::string>();
+    out[key] = merge(base[key], kv.second);
+  }
+  return out;
+}
+
+void setDotted(YAML::Node node, const std::string& dotted, const YAML::Node& value, const std::string& where) {
+  const auto dot = dotted.find('.');
+  const std::string head = dotted.substr(0, dot);
+  if (head.empty()) throw InputError(where, "empty key in '" + dotted + "'");
+  if (dot == std::string::npos) {
+    node[head] = YAML::Clone(value);
+    return;
+  }
+  if (!node[head] || !node[head].IsMap()) node[head] = YAML::Node(YAML::NodeType::Map);
+  YAML::Node child = node[head];
+  setDotted(child, dotted.substr(dot + 1), value, where);
+}
+
+std::string valueLabel(const YAML::Node& value) {
+  std::string s = value.IsScalar() ? value.Scalar() : "x";
+  for (char& c : s) {
+    if (c == '.') c = 'p';
+    else if (c == '-') c = 'm';
+    else if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return s;
+}
+
+// One node per combination of the scan's `vary` entries.
+std::vector<YAML::Node> expandVariations(const YAML::Node& scan, const std::string& where) {
+  if (!scan.IsMap() || !scan["vary"]) return {scan};
+  const YAML::Node vary = scan["vary"];
+  if (!vary.IsSequence()) throw InputError(where + ".vary", "expected a list of {key, label, values}");
+  YAML::Node base = YAML::Clone(scan);
+  base.remove("vary");
+  std::vector<YAML::Node> out{base};
+  for (std::size_t v = 0; v < vary.size(); ++v) {
+    const std::string w = where + ".vary[" + std::to_string(v) + "]";
+    const YAML::Node entry = vary[v];
+    Reader(entry, w).allow({"key", "label", "values"});
+    if (!entry["key"] || !entry["values"] || !entry["values"].IsSequence() || entry["values"].size() == 0)
+      throw InputError(w, "needs key and a non-empty list of values");
+    const std::string key = entry["key"].as<std::string>();
+    const std::string label = entry["label"] ? entry["label"].as<std::string>() : std::string();
+    std::vector<YAML::Node> next;
+    for (const YAML::Node& partial : out)
+      for (const auto& value : entry["values"]) {
+        YAML::Node n = YAML::Clone(partial);
+        setDotted(n, key, value, w);
+        const std::string name = n["name"] ? n["name"].as<std::string>() : std::string("scan");
+        n["name"] = name + "_" + label + valueLabel(value);
+        next.push_back(n);
+      }
+    out = std::move(next);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<SceneSpec> parseSceneSpecs(const std::string& yaml_text, const std::string& where) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(where, std::string("not valid YAML (") + e.what() + ")");
+  }
+  if (!root || !root.IsMap()) throw InputError(where, "expected a YAML map (one scan, or defaults + scans)");
+  std::vector<YAML::Node> scans;
+  std::vector<std::string> wheres;
+  if (root["scans"]) {
+    Reader(root, where).allow({"defaults", "scans", "description"});
+    const YAML::Node list = root["scans"];
+    if (!list.IsSequence() || list.size() == 0) throw InputError(where + ": scans", "expected a non-empty list");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string w = where + ": scans[" + std::to_string(i) + "]";
+      for (const YAML::Node& n : expandVariations(merge(root["defaults"], list[i]), w)) {
+        scans.push_back(n);
+        wheres.push_back(w);
+      }
+    }
+  } else {
+    for (const YAML::Node& n : expandVariations(root, where)) {
+      scans.push_back(n);
+      wheres.push_back(where);
+    }
+  }
+  std::vector<SceneSpec> specs;
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < scans.size(); ++i) {
+    specs.push_back(readScene(Reader(scans[i], wheres[i])));
+    if (!names.insert(specs.back().name).second) throw InputError(wheres[i], "duplicate scan name '" + specs.back().name + "'");
+  }
+  return specs;
+}
+
+std::vector<SceneSpec> loadSceneSpecs(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "scan spec file does not exist");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "cannot open the scan spec file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parseSceneSpecs(buffer.str(), path);
+}
+
+}  // namespace dingdent::synth

@@ -1,0 +1,54 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "dingdent/evaluation/ground_truth.h"
+#include "test_support.h"
+
+namespace fs = std::filesystem;
+using dingdent::test::runCommand;
+
+namespace {
+bool haveBinary() { return fs::exists(dingdent::test::dingdentBinary()); }
+}  // namespace
+
+TEST(SynthCommand, WritesEachScanAndItsTruth) {
+  if (!haveBinary()) GTEST_SKIP() << "skipped: the dingdent binary is not built";
+  dingdent::test::TempDir dir;
+  dingdent::test::writeTextFile(dir / "spec.yaml", R"(
+scans:
+  - name: a
+    panel: {size_mm: [80, 60]}
+    deformations: [{type: dent, position: [0, 0], diameter_mm: 20, depth_mm: 1}]
+    scanner: {viewpoint: [0, 0, 400], spacing_mm: 2, noise_sigma_mm: 0.05}
+    operator: {min_size_mm: 10, max_size_mm: 30}
+  - name: b
+    sampling: exact
+    exact: {spacing_mm: 2}
+    output: {format: stl}
+)");
+  const auto out = dir / "out";
+  const auto r = runCommand(dingdent::test::dingdentBinary().string() + " synth " + (dir / "spec.yaml").string() +
+                            " --output " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out / "a.ply"));
+  EXPECT_TRUE(fs::exists(out / "b.stl"));
+  const auto truth = dingdent::evaluation::readGroundTruth((out / "a.truth.json").string());
+  ASSERT_EQ(truth.deformations.size(), 1u);
+  EXPECT_EQ(truth.deformations[0].type, "dent");
+  EXPECT_DOUBLE_EQ(truth.min_size_mm, 10.0);
+  ASSERT_TRUE(truth.viewpoint.has_value());
+  EXPECT_DOUBLE_EQ(truth.viewpoint->z(), 400.0);
+  EXPECT_TRUE(dingdent::evaluation::readGroundTruth((out / "b.truth.json").string()).deformations.empty());
+}
+
+TEST(SynthCommand, BadSpecExitsTwoWithTheErrorLine) {
+  if (!haveBinary()) GTEST_SKIP() << "skipped: the dingdent binary is not built";
+  dingdent::test::TempDir dir;
+  dingdent::test::writeTextFile(dir / "spec.yaml", "name: a\nscaner: {}\n");
+  const auto r = runCommand(dingdent::test::dingdentBinary().string() + " synth " + (dir / "spec.yaml").string() +
+                            " --output " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("dingdent: error:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("scaner"), std::string::npos) << r.err;
+}
