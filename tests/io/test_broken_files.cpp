@@ -151,6 +151,26 @@ TEST(BrokenFiles, FaceIndexOutOfRange) {
   expectInputError(writeFile(dir, "e.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n"), "face");
 }
 
+// VTK's OBJ reader segfaults on a normal or texture reference that does not exist, and
+// silently drops faces when the corner forms are mixed; both are caught before it runs.
+TEST(BrokenFiles, ObjReferencesVtkCannotHandle) {
+  TempDir dir;
+  const std::string v = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  expectInputError(writeFile(dir, "a.obj", v + "f 1//1 2//1 3//1\n"), "normal 1 but the file has 0");
+  expectInputError(writeFile(dir, "b.obj", v + "vn 0 0 1\nf 1//1 2//2 3//1\n"), "normal 2");
+  expectInputError(writeFile(dir, "c.obj", v + "f 1/1 2/1 3/1\n"), "texture coordinate 1");
+  expectInputError(writeFile(dir, "d.obj", v + "vt 0 0\nf 1/1 2/1 3/5\n"), ":5");
+  expectInputError(writeFile(dir, "e.obj", v + "vn 0 0 1\nf 1//1 2 3//1\n"), "mix");
+  expectInputError(writeFile(dir, "f.obj", v + "vn 0 0 1\nf 1//1 2//1 3//1\nf 1 2 3\n"), "mix");
+  expectInputError(writeFile(dir, "g.obj", v + "vn 0 0 1\nf 1//1 2//2//2 3//1\n"), "not a vertex reference");
+  expectInputError(writeFile(dir, "h.obj", v + "f 1 2\n"), "at least 3");
+  // Well-formed references of every kind are read.
+  const io::Scan ok = io::readScan(writeFile(dir, "ok.obj", v + "vt 0 0\nvn 0 0 1\nf 1/1/1 2/1/1 -1/-1/-1\n"));
+  ASSERT_TRUE(ok.mesh);
+  EXPECT_EQ(ok.mesh->triangles.size(), 1u);
+  EXPECT_TRUE(ok.has_normals);
+}
+
 TEST(BrokenFiles, MalformedPlyHeader) {
   TempDir dir;
   expectInputError(writeFile(dir, "a.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nend_header\n1 2\n"),
@@ -162,6 +182,9 @@ TEST(BrokenFiles, MalformedPlyHeader) {
   expectInputError(writeFile(dir, "d.ply", bad_token), "not a valid");
 }
 
+// Random bytes in a .pcd make PCL's own reader segfault (in its header parsing): our header
+// check runs first. Random bytes in a .stl are read by VTK as a binary STL of random
+// triangles: our size check rejects them.
 TEST(BrokenFiles, GarbageBytesInEveryExtension) {
   TempDir dir;
   for (const char* ext : kExtensions)

@@ -18,15 +18,22 @@
 namespace dingdent::io::detail {
 namespace {
 
-// OBJ must be text, and its faces must refer to vertices that exist ("f 1 2 3", "f 1/1 2/2
-// 3/3", "f 1//1 ...", negative indices count back from the latest vertex).
+// OBJ must be text, and its faces must be what VTK's reader copes with: it crashes on a
+// texture or normal reference that does not exist (e.g. "f 1//1 2//1 3//1" without any "vn"
+// line) and silently drops faces when some corners carry normal or texture references and
+// others do not. So: every corner is "v", "v/vt", "v//vn" or "v/vt/vn", every reference is
+// in range (negative ones count back from the end of the list so far), and all faces use the
+// same form.
 void checkObjText(const std::string& path) {
   const std::string all = readFileBytes(path);
   if (!looksLikeText(all)) throw InputError(path, "not an OBJ file (it contains binary bytes)");
-  std::int64_t vertices = 0;
-  std::size_t pos = 0, line_no = 0;
-  struct Ref { std::int64_t index; std::size_t line; };
+  std::int64_t counts[3] = {0, 0, 0};  // v, vt, vn lines
+  struct Ref { std::int64_t index; int kind; std::size_t line; };
   std::vector<Ref> refs;
+  int form = -1;  // bit 1: texture references, bit 2: normal references
+  std::size_t form_line = 0;
+  std::size_t pos = 0, line_no = 0;
+  static const char* const kKindName[3] = {"vertex", "texture coordinate", "normal"};
   while (pos < all.size()) {
     std::size_t end = all.find('\n', pos);
     if (end == std::string::npos) end = all.size();
@@ -34,23 +41,51 @@ void checkObjText(const std::string& path) {
     pos = end + 1;
     ++line_no;
     if (words.empty()) continue;
+    const std::string where = path + ":" + std::to_string(line_no);
     if (words[0] == "v") {
-      ++vertices;
+      ++counts[0];
+    } else if (words[0] == "vt") {
+      ++counts[1];
+    } else if (words[0] == "vn") {
+      ++counts[2];
     } else if (words[0] == "f") {
-      if (words.size() < 4) throw InputError(path + ":" + std::to_string(line_no), "a face needs at least 3 vertices");
+      if (words.size() < 4) throw InputError(where, "a face needs at least 3 vertices");
       for (std::size_t k = 1; k < words.size(); ++k) {
-        const std::string_view w = words[k].substr(0, words[k].find('/'));
-        std::int64_t idx = 0;
-        if (!parseSigned(w, idx) || idx == 0)
-          throw InputError(path + ":" + std::to_string(line_no), "'" + std::string(words[k]) + "' is not a vertex reference");
-        refs.push_back({idx < 0 ? vertices + 1 + idx : idx, line_no});
+        const std::string_view w = words[k];
+        std::string_view part[3];
+        int parts = 0;
+        std::size_t at = 0;
+        while (parts < 3) {
+          const std::size_t slash = w.find('/', at);
+          part[parts++] = w.substr(at, slash == std::string_view::npos ? std::string_view::npos : slash - at);
+          if (slash == std::string_view::npos) break;
+          at = slash + 1;
+          if (parts == 3) throw InputError(where, "'" + std::string(w) + "' is not a vertex reference");
+        }
+        int this_form = 0;
+        for (int p = 0; p < parts; ++p) {
+          if (p > 0 && part[p].empty()) continue;  // "v//vn" or a trailing "/"
+          std::int64_t idx = 0;
+          if (!parseSigned(part[p], idx) || idx == 0)
+            throw InputError(where, "'" + std::string(w) + "' is not a vertex reference");
+          this_form |= (p == 0 ? 0 : (1 << (p - 1)));
+          refs.push_back({idx < 0 ? counts[p] + 1 + idx : idx, p, line_no});
+        }
+        if (form < 0) {
+          form = this_form;
+          form_line = line_no;
+        } else if (this_form != form) {
+          throw InputError(where, "faces mix corners with and without texture/normal references (unlike line " +
+                                      std::to_string(form_line) + "); the OBJ reader cannot handle that");
+        }
       }
     }
   }
   for (const auto& r : refs)
-    if (r.index < 1 || r.index > vertices)
-      throw InputError(path + ":" + std::to_string(r.line), "face refers to vertex " + std::to_string(r.index) +
-                                                               " but the file has " + std::to_string(vertices) + " vertices");
+    if (r.index < 1 || r.index > counts[r.kind])
+      throw InputError(path + ":" + std::to_string(r.line), std::string("face refers to ") + kKindName[r.kind] + " " +
+                                                               std::to_string(r.index) + " but the file has " +
+                                                               std::to_string(counts[r.kind]));
 }
 
 // STL: binary when the size is exactly 84 + 50 n for the n in the header, ASCII when the
