@@ -119,7 +119,7 @@ std::map<std::uint64_t, BruteNode> bruteLevel(const geometry::TriangleMesh& m, V
   auto keyOf = [&](const Eigen::Vector3f& p) {
     std::uint32_t c[3];
     for (int a = 0; a < 3; ++a) {
-      double f = std::floor((double(p[a]) - origin[a]) / root * cells);
+      double f = std::floor((double(p[a]) - origin[a]) * (cells / root));
       c[a] = static_cast<std::uint32_t>(std::clamp(f, 0.0, cells - 1));
     }
     return analysis::mortonEncode(c[0], c[1], c[2]);

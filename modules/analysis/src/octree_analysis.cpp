@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -76,23 +77,8 @@ int resolveThreads(int requested) {
   return 1;
 #endif
 }
-int threadId() {
-#ifdef _OPENMP
-  return omp_get_thread_num();
-#else
-  return 0;
-#endif
-}
-int teamSize() {
-#ifdef _OPENMP
-  return omp_get_num_threads();
-#else
-  return 1;
-#endif
-}
-
 // Run starts of a non-decreasing group sequence g(0..n-1): starts[r] is the first index of
-// run r, starts.back() == n. Two passes (count, write) over fixed per-thread chunks.
+// run r, starts.back() == n. Two passes (count, write) over fixed chunks.
 template <class GroupOf>
 void runStarts(std::size_t n, const GroupOf& g, int threads, std::vector<std::uint32_t>& starts) {
   starts.clear();
@@ -100,25 +86,24 @@ void runStarts(std::size_t n, const GroupOf& g, int threads, std::vector<std::ui
     starts.push_back(0);
     return;
   }
-  const int team = n < (1u << 15) ? 1 : threads;
-  std::vector<std::size_t> counts(static_cast<std::size_t>(team) + 1, 0);
-#pragma omp parallel num_threads(team)
-  {
-    const int t = threadId(), nt = teamSize();
-    const std::size_t b = n * t / nt, e = n * (t + 1) / nt;
-    std::size_t c = 0;
-    for (std::size_t i = b; i < e; ++i)
-      if (i == 0 || g(i) != g(i - 1)) ++c;
-    counts[static_cast<std::size_t>(t) + 1] = c;
-#pragma omp barrier
-#pragma omp single
-    {
-      for (int u = 0; u < nt; ++u) counts[static_cast<std::size_t>(u) + 1] += counts[static_cast<std::size_t>(u)];
-      starts.resize(counts[static_cast<std::size_t>(nt)] + 1);
-      starts.back() = static_cast<std::uint32_t>(n);
-    }
-    std::size_t w = counts[static_cast<std::size_t>(t)];
-    for (std::size_t i = b; i < e; ++i)
+  const std::size_t chunks = std::clamp<std::size_t>(n / 32768, 1, 64);
+  const bool parallel = threads > 1 && chunks > 1;
+  auto chunkBegin = [&](std::size_t c) { return n * c / chunks; };
+  std::vector<std::size_t> counts(chunks + 1, 0);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (parallel)
+  for (std::ptrdiff_t c = 0; c < static_cast<std::ptrdiff_t>(chunks); ++c) {
+    std::size_t k = 0;
+    for (std::size_t i = chunkBegin(static_cast<std::size_t>(c)), e = chunkBegin(static_cast<std::size_t>(c) + 1); i < e; ++i)
+      if (i == 0 || g(i) != g(i - 1)) ++k;
+    counts[static_cast<std::size_t>(c) + 1] = k;
+  }
+  for (std::size_t c = 0; c < chunks; ++c) counts[c + 1] += counts[c];
+  starts.resize(counts[chunks] + 1);
+  starts.back() = static_cast<std::uint32_t>(n);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (parallel)
+  for (std::ptrdiff_t c = 0; c < static_cast<std::ptrdiff_t>(chunks); ++c) {
+    std::size_t w = counts[static_cast<std::size_t>(c)];
+    for (std::size_t i = chunkBegin(static_cast<std::size_t>(c)), e = chunkBegin(static_cast<std::size_t>(c) + 1); i < e; ++i)
       if (i == 0 || g(i) != g(i - 1)) starts[w++] = static_cast<std::uint32_t>(i);
   }
 }
@@ -126,7 +111,7 @@ void runStarts(std::size_t n, const GroupOf& g, int threads, std::vector<std::ui
 void computeSigma(LevelWork& lw, int threads) {
   const std::size_t n = lw.keys.size();
   lw.sigma.assign(n, 0.0f);
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 2048) if (threads > 1)
   for (std::ptrdiff_t j = 0; j < static_cast<std::ptrdiff_t>(n); ++j) {
     const Sums& a = lw.sums[static_cast<std::size_t>(j)];
     if (!(a.w > 0.0)) continue;
@@ -189,18 +174,19 @@ const OctreeLevel* OctreeAnalysisResult::level(int k) const {
 }
 
 namespace {
-inline std::uint32_t cellIndex(double coord, double origin, double root, int k) {
-  // u in root units, scaled by an exact power of two: consistent across levels.
-  const double u = (coord - origin) / root * static_cast<double>(1ull << k);
-  const double maxi = static_cast<double>((1ull << k) - 1);
-  const double f = std::floor(u);
-  return static_cast<std::uint32_t>(f < 0.0 ? 0.0 : (f > maxi ? maxi : f));
+// Cell index along one axis at a level with `cells` = 2^k cells: floor((coord - origin) * scale)
+// with scale = 2^k / root, clamped. scale differs between levels by exact powers of two, so a
+// cell's index at level k is its index at any finer level shifted right.
+inline std::uint32_t cellIndex(double coord, double origin, double scale, double max_index) {
+  const double f = std::floor((coord - origin) * scale);
+  return static_cast<std::uint32_t>(f < 0.0 ? 0.0 : (f > max_index ? max_index : f));
 }
 }  // namespace
 
 std::uint64_t OctreeAnalysisResult::cellKey(const Eigen::Vector3f& p, int k) const {
-  return mortonEncode(cellIndex(p.x(), origin.x(), root_size, k), cellIndex(p.y(), origin.y(), root_size, k),
-                      cellIndex(p.z(), origin.z(), root_size, k));
+  const double cells = static_cast<double>(1ull << k), scale = cells / root_size;
+  return mortonEncode(cellIndex(p.x(), origin.x(), scale, cells - 1), cellIndex(p.y(), origin.y(), scale, cells - 1),
+                      cellIndex(p.z(), origin.z(), scale, cells - 1));
 }
 
 int OctreeAnalysis::deriveLevel(double root_size, double min_size_mm, double fraction, double mean_edge_mm) {
@@ -232,14 +218,21 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
   if (threshold_mode_ == ThresholdMode::Bin && (threshold_bin_ < 1 || threshold_bin_ > kHistogramBins + 1))
     throw InputError(kWhere, "threshold bin must be in 1..257");
 
+  auto clock_last = std::chrono::steady_clock::now();
+  auto phase = [&](const char* name) {
+    const auto now = std::chrono::steady_clock::now();
+    result.phase_seconds.emplace_back(name, std::chrono::duration<double>(now - clock_last).count());
+    clock_last = now;
+  };
   // --- Pass 1: validation, bounding box, total area (fixed chunks: thread-count independent).
-  std::vector<std::array<double, 7>> part(kChunks);  // min xyz, max xyz, area
+  std::vector<std::array<double, 8>> part(kChunks);  // min xyz, max xyz, sampled area, samples
+  const std::size_t area_stride = std::max<std::size_t>(1, nt / 65536);
   std::vector<int> bad(kChunks, 0);
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (threads > 1)
   for (std::ptrdiff_t c = 0; c < static_cast<std::ptrdiff_t>(kChunks); ++c) {
     auto& p = part[static_cast<std::size_t>(c)];
     const double inf = std::numeric_limits<double>::infinity();
-    p = {inf, inf, inf, -inf, -inf, -inf, 0.0};
+    p = {inf, inf, inf, -inf, -inf, -inf, 0.0, 0.0};
     const std::size_t vb = nv * c / kChunks, ve = nv * (c + 1) / kChunks;
     for (std::size_t i = vb; i < ve; ++i) {
       const Eigen::Vector3f& v = mesh.vertices[i];
@@ -252,21 +245,26 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
     const std::size_t tb = nt * c / kChunks, te = nt * (c + 1) / kChunks;
     for (std::size_t t = tb; t < te; ++t) {
       const Eigen::Vector3i& f = mesh.triangles[t];
-      if (f.minCoeff() < 0 || static_cast<std::size_t>(f.maxCoeff()) >= nv) {
-        bad[static_cast<std::size_t>(c)] |= 2;
-        continue;
-      }
-      p[6] += 0.5 * double(mesh.faceNormalScaled(t).norm());
+      if (f.minCoeff() < 0 || static_cast<std::size_t>(f.maxCoeff()) >= nv) bad[static_cast<std::size_t>(c)] |= 2;
     }
+    // The mean triangle area (for the derived level) from every area_stride-th triangle.
+    if (bad[static_cast<std::size_t>(c)] == 0)
+      for (std::size_t t = (tb + area_stride - 1) / area_stride * area_stride; t < te; t += area_stride) {
+        p[6] += 0.5 * double(mesh.faceNormalScaled(t).norm());
+        p[7] += 1.0;
+      }
   }
-  std::array<double, 7> box = part[0];
+  std::array<double, 8> box = part[0];
   int badness = 0;
   for (std::size_t c = 0; c < kChunks; ++c) {
     for (int a = 0; a < 3; ++a) {
       box[a] = std::min(box[a], part[c][a]);
       box[3 + a] = std::max(box[3 + a], part[c][3 + a]);
     }
-    if (c > 0) box[6] += part[c][6];
+    if (c > 0) {
+      box[6] += part[c][6];
+      box[7] += part[c][7];
+    }
     badness |= bad[c];
   }
   if (badness & 1) throw InputError(kWhere, "the mesh has non-finite vertex coordinates");
@@ -280,11 +278,12 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
   result.variant = variant_;
   result.metric = metric_;
 
+  phase("pass1");
   // --- Levels.
   int L = analysis_level_;
   if (L < 0) {
     if (!(min_size_ > 0.0)) throw InputError(kWhere, "the minimum deformation size must be > 0");
-    const double mean_edge = std::sqrt(2.0 * box[6] / static_cast<double>(nt));
+    const double mean_edge = box[7] > 0 ? std::sqrt(2.0 * box[6] / box[7]) : 0.0;
     L = deriveLevel(root, min_size_, cell_fraction_, mean_edge);
     result.level_derived = true;
   }
@@ -326,8 +325,9 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
   std::vector<std::uint32_t> ids;  // only when keys and ids do not fit one word
   if (!packed) ids.resize(ne);
   const double ox = result.origin.x(), oy = result.origin.y(), oz = result.origin.z();
+  const double max_index = static_cast<double>((1ull << F) - 1), scale = (max_index + 1.0) / root;
   const Variant variant = variant_;
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 2048) if (threads > 1)
   for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(ne); ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     Eigen::Vector3f p, n;
@@ -349,8 +349,8 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
       }
     }
     elems[i] = e;
-    const std::uint64_t key =
-        mortonEncode(cellIndex(p.x(), ox, root, F), cellIndex(p.y(), oy, root, F), cellIndex(p.z(), oz, root, F));
+    const std::uint64_t key = mortonEncode(cellIndex(p.x(), ox, scale, max_index), cellIndex(p.y(), oy, scale, max_index),
+                                           cellIndex(p.z(), oz, scale, max_index));
     if (packed) {
       keys[i] = (key << idx_bits) | i;
     } else {
@@ -361,6 +361,7 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
   vertex_normals.clear();
   vertex_normals.shrink_to_fit();
 
+  phase("elements");
   // --- Sort by key (stable: equal keys keep element order).
   if (packed) {
     detail::radixSortBits(keys, scratch, idx_bits, idx_bits + 3 * F, threads);
@@ -385,6 +386,7 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
   scratch.clear();
   scratch.shrink_to_fit();
 
+  phase("sort");
   // --- Finest level from the sorted elements, then each coarser computed level from the
   // next finer one.
   std::vector<LevelWork> work(computed.size());  // ascending level
@@ -398,7 +400,7 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
     const std::size_t n = lw.elem_begin.size() - 1;
     lw.keys.resize(n);
     lw.sums.assign(n, Sums{});
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 2048) if (threads > 1)
     for (std::ptrdiff_t r = 0; r < static_cast<std::ptrdiff_t>(n); ++r) {
       const std::size_t b = lw.elem_begin[static_cast<std::size_t>(r)], e = lw.elem_begin[static_cast<std::size_t>(r) + 1];
       Sums a;
@@ -420,7 +422,7 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
     lw.sums.assign(n, Sums{});
     lw.elem_begin.resize(n + 1);
     lw.elem_begin[n] = static_cast<std::uint32_t>(ne);
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 2048) if (threads > 1)
     for (std::ptrdiff_t r = 0; r < static_cast<std::ptrdiff_t>(n); ++r) {
       const std::size_t b = lw.child_begin[static_cast<std::size_t>(r)], e = lw.child_begin[static_cast<std::size_t>(r) + 1];
       Sums a;
@@ -432,6 +434,7 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
   }
   for (LevelWork& lw : work) computeSigma(lw, threads);
 
+  phase("reduce");
   // --- s (eq. 7) at the analysis levels.
   for (std::size_t w = 0; w < work.size(); ++w) {
     LevelWork& lw = work[w];
@@ -444,13 +447,13 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
     if (coarse) {
       parent_sigma.resize(n);
       const std::size_t np = coarse->keys.size();
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 2048) if (threads > 1)
       for (std::ptrdiff_t p = 0; p < static_cast<std::ptrdiff_t>(np); ++p)
         for (std::size_t j = coarse->child_begin[static_cast<std::size_t>(p)];
              j < coarse->child_begin[static_cast<std::size_t>(p) + 1]; ++j)
           parent_sigma[j] = coarse->sigma[static_cast<std::size_t>(p)];
     }
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 2048) if (threads > 1)
     for (std::ptrdiff_t jj = 0; jj < static_cast<std::ptrdiff_t>(n); ++jj) {
       const std::size_t j = static_cast<std::size_t>(jj);
       double child_sum = 0.0;
@@ -467,6 +470,7 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
     }
   }
 
+  phase("s");
   // --- Output nodes.
   result.levels.resize(work.size());
   for (std::size_t w = 0; w < work.size(); ++w) {
@@ -477,7 +481,7 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
     out.has_s = !lw.s.empty();
     const std::size_t n = lw.keys.size();
     out.nodes.resize(n);
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 2048) if (threads > 1)
     for (std::ptrdiff_t jj = 0; jj < static_cast<std::ptrdiff_t>(n); ++jj) {
       const std::size_t j = static_cast<std::size_t>(jj);
       const Sums& a = lw.sums[j];
@@ -492,6 +496,7 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
     }
   }
 
+  phase("nodes");
   // --- Histogram and threshold at level L.
   std::size_t wl = 0;
   while (work[wl].level != L) ++wl;
@@ -529,19 +534,20 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
     if (feature) result.feature_nodes.push_back(static_cast<std::uint32_t>(j));
   }
 
+  phase("threshold");
   // --- Per-triangle and per-vertex s (level L).
   result.triangle_s.assign(nt, 0.0f);
   result.vertex_s.assign(nv, 0.0f);
   std::vector<float>& own = points ? result.vertex_s : result.triangle_s;
   const std::size_t n_l = lw.keys.size();
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 2048) if (threads > 1)
   for (std::ptrdiff_t jj = 0; jj < static_cast<std::ptrdiff_t>(n_l); ++jj) {
     const std::size_t j = static_cast<std::size_t>(jj);
     for (std::size_t i = lw.elem_begin[j]; i < lw.elem_begin[j + 1]; ++i) own[idAt(i)] = lw.s[j];
   }
   std::size_t derived_bytes = 0;
   if (points) {
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 2048) if (threads > 1)
     for (std::ptrdiff_t t = 0; t < static_cast<std::ptrdiff_t>(nt); ++t) {
       const Eigen::Vector3i& f = mesh.triangles[static_cast<std::size_t>(t)];
       result.triangle_s[static_cast<std::size_t>(t)] =
@@ -569,6 +575,7 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
   for (const auto& l : work) work_bytes += l.bytes();
   peak = std::max(peak, buffersBytes() + work_bytes + result_bytes + derived_bytes);
   result.peak_bytes = peak;
+  phase("display");
 
   std::ostringstream msg;
   msg << kWhere << ": " << variantName(variant_) << ", level " << L << (result.level_derived ? " (derived)" : "")

@@ -3,29 +3,11 @@
 #include <algorithm>
 #include <utility>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 namespace dingdent::analysis::detail {
 
-namespace {
-int threadId() {
-#ifdef _OPENMP
-  return omp_get_thread_num();
-#else
-  return 0;
-#endif
-}
-int teamSize() {
-#ifdef _OPENMP
-  return omp_get_num_threads();
-#else
-  return 1;
-#endif
-}
-}  // namespace
-
+// Fixed chunks (not one per thread): a thread that the OS parks on a busy machine holds up
+// only its current chunk, others take the rest; and the chunking never depends on the
+// thread count.
 void radixSortBits(std::vector<std::uint64_t>& a, std::vector<std::uint64_t>& tmp, int lo, int hi,
                    int threads) {
   const std::size_t n = a.size();
@@ -35,42 +17,45 @@ void radixSortBits(std::vector<std::uint64_t>& a, std::vector<std::uint64_t>& tm
   const int passes = (bits + 10) / 11;
   const int digit = (bits + passes - 1) / passes;
   const std::size_t buckets = std::size_t{1} << digit;
-  const int team = n < (1u << 16) ? 1 : std::max(1, threads);
-  std::vector<std::size_t> hist(static_cast<std::size_t>(team) * buckets);
+  const std::size_t chunks = std::clamp<std::size_t>(n / 32768, 1, 64);
+  const bool parallel = threads > 1 && chunks > 1;
+  std::vector<std::size_t> hist(chunks * buckets);
+  auto chunkBegin = [&](std::size_t c) { return n * c / chunks; };
 
   for (int p = 0; p < passes; ++p) {
     const int shift = lo + p * digit;
     const int width = std::min(digit, hi - shift);
     const std::uint64_t mask = (std::uint64_t{1} << width) - 1;
-    bool skip = false;
     std::fill(hist.begin(), hist.end(), 0);
-#pragma omp parallel num_threads(team)
-    {
-      const int t = threadId(), nt = teamSize();
-      const std::size_t b = n * t / nt, e = n * (t + 1) / nt;
-      std::size_t* h = hist.data() + static_cast<std::size_t>(t) * buckets;
-      for (std::size_t i = b; i < e; ++i) ++h[(a[i] >> shift) & mask];
-#pragma omp barrier
-#pragma omp single
-      {
-        // Offsets: bucket-major, thread-minor, so each thread's chunk keeps its order.
-        std::size_t sum = 0;
-        for (std::size_t k = 0; k < buckets; ++k) {
-          std::size_t bucket_total = 0;
-          for (int u = 0; u < nt; ++u) {
-            std::size_t& c = hist[static_cast<std::size_t>(u) * buckets + k];
-            bucket_total += c;
-            const std::size_t count = c;
-            c = sum;
-            sum += count;
-          }
-          if (bucket_total == n) skip = true;  // every word has this digit
-        }
-      }
-      if (!skip)
-        for (std::size_t i = b; i < e; ++i) tmp[h[(a[i] >> shift) & mask]++] = a[i];
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (parallel)
+    for (std::ptrdiff_t c = 0; c < static_cast<std::ptrdiff_t>(chunks); ++c) {
+      std::size_t* h = hist.data() + static_cast<std::size_t>(c) * buckets;
+      for (std::size_t i = chunkBegin(static_cast<std::size_t>(c)), e = chunkBegin(static_cast<std::size_t>(c) + 1);
+           i < e; ++i)
+        ++h[(a[i] >> shift) & mask];
     }
-    if (!skip) std::swap(a, tmp);
+    // Offsets, bucket-major and chunk-minor, so that every chunk keeps its order (stable).
+    bool skip = false;
+    std::size_t sum = 0;
+    for (std::size_t k = 0; k < buckets; ++k) {
+      const std::size_t start = sum;
+      for (std::size_t c = 0; c < chunks; ++c) {
+        std::size_t& slot = hist[c * buckets + k];
+        const std::size_t count = slot;
+        slot = sum;
+        sum += count;
+      }
+      if (sum - start == n) skip = true;  // every word has this digit: nothing to move
+    }
+    if (skip) continue;
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (parallel)
+    for (std::ptrdiff_t c = 0; c < static_cast<std::ptrdiff_t>(chunks); ++c) {
+      std::size_t* h = hist.data() + static_cast<std::size_t>(c) * buckets;
+      for (std::size_t i = chunkBegin(static_cast<std::size_t>(c)), e = chunkBegin(static_cast<std::size_t>(c) + 1);
+           i < e; ++i)
+        tmp[h[(a[i] >> shift) & mask]++] = a[i];
+    }
+    std::swap(a, tmp);
   }
 }
 

@@ -3,8 +3,9 @@
 //
 // Octree: the root is the axis-aligned cube centred on the bounding box of all mesh
 // vertices, its edge the box's largest side (1 mm when the box is a single point). Level k
-// has 2^k cells per axis (root = level 0); cell (i, j, l) spans origin + [i, i+1) * edge / 2^k
-// etc., points on the cube's far faces belong to the last cell. A triangle belongs to the
+// has 2^k cells per axis (root = level 0); a point p is in cell i = floor((p.x - origin.x) *
+// (2^k / edge)) along x (likewise j, l along y, z), clamped to 0..2^k-1, so points on the
+// cube's far faces belong to the last cell. A triangle belongs to the
 // cell holding its centroid; in the point_uniform variant each vertex belongs to the cell
 // holding it.
 //
@@ -24,6 +25,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dingdent/analysis/morton.h"
@@ -96,6 +98,7 @@ struct OctreeAnalysisResult {
                                   // the vertex's node); 0 for vertices of no triangle
 
   std::size_t peak_bytes = 0;     // the analysis's own buffers at their largest (results included)
+  std::vector<std::pair<std::string, double>> phase_seconds;  // wall time per phase, for benchmarks
 
   const OctreeLevel* level(int k) const;
   double cellSize(int k) const { return root_size / static_cast<double>(1ull << k); }
@@ -137,7 +140,8 @@ public:
 
   // The derived level: ceil(log2(root_size / (fraction * min_size))), clamped to 1..20,
   // then lowered (never below 1) until a level-L cell edge is >= 4 * the mean edge length
-  // (sqrt(2 * mean triangle area)) when that is > 0, so level L+1 cells still hold several
+  // (sqrt(2 * mean triangle area), the mean taken over at most
+  // 65536 evenly spaced triangles) when that is > 0, so level L+1 cells still hold several
   // triangles.
   static int deriveLevel(double root_size, double min_size_mm, double fraction, double mean_edge_mm);
 
