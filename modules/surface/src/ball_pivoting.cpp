@@ -29,6 +29,9 @@ using detail::SpatialGrid;
 using Vec3 = Eigen::Vector3d;
 constexpr std::uint32_t kNone = 0xffffffffu;
 constexpr double kTwoPi = 6.283185307179586476925286766559;
+// Grid cell edge as a multiple of the ball radius (the ball's diameter). Cells of 0.7 to 2 radii
+// measured within noise of each other on the 1 M panel; 2 keeps seed and pivot boxes at 2-3 cells.
+constexpr double kCellPerRadius = 2.0;
 
 int resolveThreads(unsigned requested) {
 #ifdef _OPENMP
@@ -455,7 +458,7 @@ void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
   // Internal order: sorted along the first radius's grid, so neighbours sit close in memory
   // and every slab is a contiguous index range.
   std::vector<SpatialGrid> grids(1);
-  grids[0].build(pts.pos, 2.0 * radii[0], pts.bounds.lo, pts.bounds.hi, threads);
+  grids[0].build(pts.pos, kCellPerRadius * radii[0], pts.bounds.lo, pts.bounds.hi, threads);
   {
     const auto& order = grids[0].order();
     std::vector<float> pos(3 * n), nrm(3 * n);
@@ -565,7 +568,7 @@ void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
   for (std::size_t ri = 1; ri < radii.size(); ++ri) {
     const std::size_t before = global.triangles.size();
     SpatialGrid grid;
-    grid.build(pts.pos, 2.0 * radii[ri], pts.bounds.lo, pts.bounds.hi, threads);
+    grid.build(pts.pos, kCellPerRadius * radii[ri], pts.bounds.lo, pts.bounds.hi, threads);
     pass.grid = &grid;
     pass.r = radii[ri];
     pass.r2 = radii[ri] * radii[ri];

@@ -62,28 +62,31 @@ void SpatialGrid::build(const std::vector<float>& pos, double cell, const Eigen:
     ids_[s] = id;
     cpos_[3 * s] = pos[3 * id]; cpos_[3 * s + 1] = pos[3 * id + 1]; cpos_[3 * s + 2] = pos[3 * id + 2];
   }
-  // Cells are the runs of equal keys.
+  // Cells are the runs of equal keys; rows the runs of equal (i0, i1).
   cell_start_.clear();
-  std::vector<std::uint64_t> cell_keys;
-  for (std::size_t s = 0; s < n; ++s)
-    if (s == 0 || sorted[s].first != sorted[s - 1].first) {
-      cell_start_.push_back(static_cast<std::uint32_t>(s));
-      cell_keys.push_back(sorted[s].first);
+  cell_i2_.clear();
+  row_i1_.clear();
+  row_first_cell_.clear();
+  col_first_row_.assign(ncol + 1, 0);
+  const std::uint64_t mask2 = (std::uint64_t(1) << kBits) - 1;
+  std::uint64_t last_row = ~std::uint64_t(0);
+  for (std::size_t s = 0; s < n; ++s) {
+    const std::uint64_t key = sorted[s].first;
+    if (s > 0 && key == sorted[s - 1].first) continue;
+    const std::uint64_t row = key >> kBits;
+    if (row != last_row) {
+      const auto i0 = static_cast<std::size_t>(row >> kBits);
+      ++col_first_row_[i0 + 1];
+      row_i1_.push_back(static_cast<std::uint32_t>(row & mask2));
+      row_first_cell_.push_back(static_cast<std::uint32_t>(cell_i2_.size()));
+      last_row = row;
     }
-  cell_start_.push_back(static_cast<std::uint32_t>(n));
-  std::size_t size = 16;
-  int bits = 4;
-  while (size < 2 * cell_keys.size() + 1) { size <<= 1; ++bits; }
-  mask_ = size - 1;
-  shift_ = 64 - bits;
-  hkeys_.assign(size, kEmptyKey);
-  hval_.assign(size, kNoCell);
-  for (std::size_t c = 0; c < cell_keys.size(); ++c) {
-    std::uint64_t h = (cell_keys[c] * 0x9E3779B97F4A7C15ull) >> shift_;
-    while (hkeys_[h] != kEmptyKey) h = (h + 1) & mask_;
-    hkeys_[h] = cell_keys[c];
-    hval_[h] = static_cast<std::uint32_t>(c);
+    cell_start_.push_back(static_cast<std::uint32_t>(s));
+    cell_i2_.push_back(static_cast<std::uint32_t>(key & mask2));
   }
+  cell_start_.push_back(static_cast<std::uint32_t>(n));
+  row_first_cell_.push_back(static_cast<std::uint32_t>(cell_i2_.size()));
+  for (std::size_t c = 0; c < ncol; ++c) col_first_row_[c + 1] += col_first_row_[c];
 }
 
 void SpatialGrid::setIdentityOrder() { std::iota(ids_.begin(), ids_.end(), 0u); }

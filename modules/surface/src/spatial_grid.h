@@ -39,41 +39,58 @@ public:
       a[k] = clampCoord(static_cast<std::int64_t>((lo[ax] - origin_[ax]) * inv_));
       b[k] = clampCoord(static_cast<std::int64_t>((hi[ax] - origin_[ax]) * inv_));
     }
-    for (std::int64_t i0 = a[0]; i0 <= b[0]; ++i0)
-      for (std::int64_t i1 = a[1]; i1 <= b[1]; ++i1)
-        for (std::int64_t i2 = a[2]; i2 <= b[2]; ++i2) {
-          const std::uint32_t c = find(makeKey(i0, i1, i2));
-          if (c == kNoCell) continue;
+    if (b[0] >= static_cast<std::int64_t>(col_first_row_.size()) - 1)
+      b[0] = static_cast<std::int64_t>(col_first_row_.size()) - 2;
+    const auto a1 = static_cast<std::uint32_t>(a[1]), b1 = static_cast<std::uint32_t>(b[1]);
+    const auto a2 = static_cast<std::uint32_t>(a[2]), b2 = static_cast<std::uint32_t>(b[2]);
+    for (std::int64_t i0 = a[0]; i0 <= b[0]; ++i0) {
+      const std::uint32_t* rows_begin = row_i1_.data() + col_first_row_[i0];
+      const std::uint32_t* rows_end = row_i1_.data() + col_first_row_[i0 + 1];
+      for (const std::uint32_t* r = lowerBound(rows_begin, rows_end, a1); r != rows_end && *r <= b1; ++r) {
+        const std::size_t row = static_cast<std::size_t>(r - row_i1_.data());
+        const std::uint32_t cend = row_first_cell_[row + 1];
+        for (std::uint32_t c = row_first_cell_[row]; c < cend; ++c) {
+          const std::uint32_t i2 = cell_i2_[c];
+          if (i2 < a2) continue;
+          if (i2 > b2) break;
           const std::uint32_t end = cell_start_[c + 1];
           for (std::uint32_t s = cell_start_[c]; s < end; ++s) f(ids_[s], &cpos_[3 * std::size_t(s)]);
         }
+      }
+    }
   }
 
 private:
-  static constexpr std::uint32_t kNoCell = 0xffffffffu;
   static std::int64_t clampCoord(std::int64_t c) { return c < 0 ? 0 : (c > kMaxCoord ? kMaxCoord : c); }
   static std::uint64_t makeKey(std::int64_t i0, std::int64_t i1, std::int64_t i2) {
     return (std::uint64_t(i0) << (2 * kBits)) | (std::uint64_t(i1) << kBits) | std::uint64_t(i2);
   }
-  std::uint32_t find(std::uint64_t key) const {
-    std::uint64_t h = (key * 0x9E3779B97F4A7C15ull) >> shift_;
-    while (true) {
-      const std::uint64_t k = hkeys_[h];
-      if (k == key) return hval_[h];
-      if (k == kEmptyKey) return kNoCell;
-      h = (h + 1) & mask_;
+  static const std::uint32_t* lowerBound(const std::uint32_t* first, const std::uint32_t* last, std::uint32_t v) {
+    // Rows per column are few: a short binary search, then the caller walks forward.
+    std::size_t count = static_cast<std::size_t>(last - first);
+    while (count > 0) {
+      const std::size_t step = count / 2;
+      const std::uint32_t* it = first + step;
+      if (*it < v) {
+        first = it + 1;
+        count -= step + 1;
+      } else {
+        count = step;
+      }
     }
+    return first;
   }
-  static constexpr std::uint64_t kEmptyKey = ~std::uint64_t(0);
 
   double cell_ = 1.0, inv_ = 1.0;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
   int axis_[3] = {0, 1, 2};
-  std::vector<std::uint64_t> hkeys_;
-  std::vector<std::uint32_t> hval_;
-  std::uint64_t mask_ = 0;
-  int shift_ = 63;
-  std::vector<std::uint32_t> cell_start_;
+  // Sorted cells, grouped in rows (same i0, i1), rows grouped in columns (same i0); every
+  // array follows the sorted point order, so a neighbourhood query stays in a few cache lines.
+  std::vector<std::uint32_t> col_first_row_;   // per i0 (dense), first row; size columns + 1
+  std::vector<std::uint32_t> row_i1_;          // per row, its i1 (sorted within a column)
+  std::vector<std::uint32_t> row_first_cell_;  // per row, first cell; size rows + 1
+  std::vector<std::uint32_t> cell_i2_;         // per cell, its i2 (sorted within a row)
+  std::vector<std::uint32_t> cell_start_;      // per cell, first point; size cells + 1
   std::vector<std::uint32_t> ids_;
   std::vector<float> cpos_;
   std::vector<std::uint32_t> col_start_;
