@@ -3,7 +3,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <pcl/console/print.h>
 #include <pcl/io/pcd_io.h>
+#include <vtkObject.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -17,6 +19,19 @@ namespace dingdent::test {
 namespace {
 
 const char* const kExtensions[] = {".pcd", ".ply", ".obj", ".stl", ".xyz", ".txt"};
+
+TEST(BrokenFiles, LibraryConsoleSettingsAreRestored) {
+  TempDir dir;
+  const auto before = pcl::console::getVerbosityLevel();
+  pcl::console::setVerbosityLevel(pcl::console::L_DEBUG);
+  vtkObject::GlobalWarningDisplayOn();
+  expectInputError(writeFile(dir, "g.stl", randomBytes(1000, 9)));
+  expectInputError(writeFile(dir, "t.ply", plyBinary(samplePoints()).substr(0, 200)));
+  io::readScan(writeFile(dir, "ok.obj", objText(samplePoints())));
+  EXPECT_EQ(pcl::console::getVerbosityLevel(), pcl::console::L_DEBUG);
+  EXPECT_EQ(vtkObject::GetGlobalWarningDisplay(), 1);
+  pcl::console::setVerbosityLevel(before);
+}
 
 TEST(BrokenFiles, MissingFile) {
   TempDir dir;

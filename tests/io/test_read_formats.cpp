@@ -199,6 +199,30 @@ TEST(ReadPly, DoubleCoordinates) {
   expectSamePoints({{1.5f, 2.5f, -3.5f}, {100.25f, 0.f, 7.f}}, scan);
 }
 
+TEST(ReadPly, VariantsOfTheFormat) {
+  TempDir dir;
+  const std::string v3 = "property float x\nproperty float y\nproperty float z\n";
+  const std::string face = "element face 1\nproperty list uchar int vertex_indices\n";
+  // Another element after the faces.
+  const io::Scan edge = io::readScan(writeFile(dir, "a.ply", "ply\nformat ascii 1.0\nelement vertex 3\n" + v3 + face +
+      "element edge 1\nproperty int vertex1\nproperty int vertex2\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0 1\n"));
+  ASSERT_TRUE(edge.mesh);
+  EXPECT_EQ(edge.mesh->triangles, std::vector<Eigen::Vector3i>{Eigen::Vector3i(0, 1, 2)});
+  // Faces before vertices, a list property on vertices, an extra face property, int counts.
+  const io::Scan first = io::readScan(writeFile(dir, "b.ply", "ply\nformat ascii 1.0\n" + face + "element vertex 3\n" + v3 +
+      "end_header\n3 0 1 2\n0 0 0\n1 0 0\n0 1 0\n"));
+  expectSamePoints({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, first);
+  ASSERT_TRUE(first.mesh);
+  EXPECT_EQ(first.mesh->triangles.size(), 1u);
+  const io::Scan list = io::readScan(writeFile(dir, "c.ply", "ply\nformat ascii 1.0\nelement vertex 3\n" + v3 +
+      "property list uchar float tex\n" + face + "end_header\n0 0 0 2 1 1\n1 0 0 0\n0 1 0 1 5\n3 0 1 2\n"));
+  expectSamePoints({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, list);
+  const io::Scan extra = io::readScan(writeFile(dir, "d.ply", "ply\nformat ascii 1.0\nelement vertex 3\n" + v3 +
+      "element face 1\nproperty list int int vertex_indices\nproperty uchar red\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 7\n"));
+  ASSERT_TRUE(extra.mesh);
+  EXPECT_EQ(extra.mesh->triangles.size(), 1u);
+}
+
 TEST(ReadObj, MeshWithoutNormals) {
   TempDir dir;
   const io::Scan scan = io::readScan(writeFile(dir, "m.obj", objText(withoutNormals(samplePoints()))));
@@ -273,6 +297,11 @@ TEST(ReadXyz, CommentsBlankLinesCommasAndTxtExtension) {
   const std::string text = "# exported by a scanner\n\n1 2 3   # first\r\n  \t\n4.5,5,6\n#7 8 9\n+1e1\t-2E-1 .5\n";
   const io::Scan scan = io::readScan(writeFile(dir, "p.TXT", text));
   expectSamePoints({{1.f, 2.f, 3.f}, {4.5f, 5.f, 6.f}, {10.f, -0.2f, 0.5f}}, scan);
+}
+
+TEST(ReadXyz, ByteOrderMarkIsSkipped) {
+  TempDir dir;
+  expectSamePoints({{1, 2, 3}}, io::readScan(writeFile(dir, "b.xyz", "\xEF\xBB\xBF" "1 2 3\n")));
 }
 
 TEST(ReadScan, UpperCaseExtensions) {

@@ -32,6 +32,19 @@ TEST(ReadValidation, NonFinitePointsInBinaryPcdAreDropped) {
   EXPECT_FLOAT_EQ((*scan.cloud)[2].normal_z, 0.8f) << "normals stay with their points";
 }
 
+TEST(ReadValidation, NanTokensInAsciiPcdAreDropped) {
+  TempDir dir;
+  TestPoints t = samplePoints();
+  t.normals.clear();
+  std::string text = pcdAscii(t);
+  const std::size_t line2 = text.find("1.5 0 0.25");
+  ASSERT_NE(line2, std::string::npos);
+  text.replace(line2, 10, "nan nan nan");
+  const io::Scan scan = io::readScan(writeFile(dir, "n.pcd", text));
+  EXPECT_EQ(scan.dropped_nonfinite, 1u);
+  expectSamePoints({t.points[0], t.points[2], t.points[3], t.points[4]}, scan);
+}
+
 TEST(ReadValidation, MeshFacesAreRemappedPastDroppedVertices) {
   TempDir dir;
   TestPoints t = samplePoints();
@@ -108,6 +121,14 @@ TEST(ReadValidation, HugeCoordinatesAreRejected) {
   expectInputError(writeFile(dir, "h.pcd", pcdBinary(t)), "coordinates out of range");
   expectInputError(writeFile(dir, "h.ply", plyBinary(t)), "coordinates out of range");
   expectInputError(writeFile(dir, "big.xyz", "1 2 1e400\n"), "coordinates out of range");
+}
+
+TEST(ReadValidation, HugeDoublesInBinaryFilesAreOutOfRangeNotInfinite) {
+  TempDir dir;
+  std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty double x\nproperty double y\n"
+                    "property double z\nend_header\n";
+  for (double v : {1.0, 2.0, 3.0, 1e300, 0.0, 0.0}) putBytes<double>(ply, v);
+  expectInputError(writeFile(dir, "d.ply", ply), "coordinates out of range");
 }
 
 TEST(ReadValidation, UnitScaleAppliesToPointsAndMeshNotNormals) {

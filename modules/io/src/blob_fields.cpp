@@ -2,6 +2,7 @@
 
 #include <pcl/PCLPointCloud2.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -38,8 +39,9 @@ T load(const std::uint8_t* p, bool swap) {
   return v;
 }
 
-// One field of one point as float (double values outside float's range become +-inf and
-// are then treated as non-finite; values beyond 1e15 are rejected later anyway).
+// One field of one point as float. A finite double beyond float's range becomes the largest
+// float of its sign, so that the range check rejects it ("coordinates out of range") rather
+// than it passing for infinity and being dropped quietly.
 float valueAt(const std::uint8_t* p, std::uint8_t datatype, bool swap) {
   switch (datatype) {
     case pcl::PCLPointField::INT8: return static_cast<float>(load<std::int8_t>(p, swap));
@@ -51,8 +53,8 @@ float valueAt(const std::uint8_t* p, std::uint8_t datatype, bool swap) {
     case pcl::PCLPointField::FLOAT32: return load<float>(p, swap);
     case pcl::PCLPointField::FLOAT64: {
       const double d = load<double>(p, swap);
-      if (d > std::numeric_limits<float>::max()) return std::numeric_limits<float>::infinity();
-      if (d < -std::numeric_limits<float>::max()) return -std::numeric_limits<float>::infinity();
+      if (std::isfinite(d) && d > std::numeric_limits<float>::max()) return std::numeric_limits<float>::max();
+      if (std::isfinite(d) && d < -std::numeric_limits<float>::max()) return -std::numeric_limits<float>::max();
       return static_cast<float>(d);
     }
     default: return static_cast<float>(load<std::int64_t>(p, swap));

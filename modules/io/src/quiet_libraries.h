@@ -1,7 +1,8 @@
 #pragma once
 // While an object of this class lives, PCL's console and VTK's warning/error output are
 // silenced: their complaints about a bad file are turned into an InputError by the caller
-// instead of being printed. The previous settings come back on destruction.
+// instead of being printed. The previous settings come back when the last such object
+// (on any thread) is destroyed.
 namespace dingdent::io::detail {
 
 class QuietLibraries {
@@ -10,10 +11,6 @@ public:
   ~QuietLibraries();
   QuietLibraries(const QuietLibraries&) = delete;
   QuietLibraries& operator=(const QuietLibraries&) = delete;
-
-private:
-  int pcl_level_;
-  int vtk_warnings_;
 };
 
 }  // namespace dingdent::io::detail

@@ -24,7 +24,8 @@ RawScan readXyz(const std::string& path, std::uintmax_t) {
   raw.format = "xyz";
   int columns = 0;  // 3 or 6 once the first point line is seen
   std::size_t first_line = 0;
-  std::size_t pos = 0, line_no = 0;
+  std::size_t pos = all.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // a UTF-8 byte order mark
+  std::size_t line_no = 0;
   std::string_view tokens[7];
   while (pos < all.size()) {
     std::size_t end = all.find('\n', pos);

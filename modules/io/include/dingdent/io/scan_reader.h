@@ -23,11 +23,17 @@ struct Scan {
   std::string path;
   std::string format;            // "pcd", "ply", "obj", "stl", "xyz"
   CloudPtr cloud;                // always set: the points (for a mesh, its vertices)
-  bool has_normals = false;      // the file carried normals (for a mesh: vertex normals)
+  // The file carried normals (for a mesh: vertex normals). Normals are all or nothing: when at
+  // most 1 in 100 points has an unusable normal (non-finite or zero), those points are dropped
+  // (counted in dropped_nonfinite); when more do, has_normals is false and the cloud's normals
+  // are zero.
+  bool has_normals = false;
   geometry::TriangleMesh::Ptr mesh;  // set when the file had faces
   std::optional<Eigen::Vector3f> viewpoint;  // a PCD file's VIEWPOINT line, scaled to mm
   std::size_t dropped_nonfinite = 0;  // points with NaN/inf coordinates (or normals) removed
-  std::size_t dropped_faces = 0;      // faces that used a dropped point or were degenerate
+  // Faces of the file that used a dropped point or had fewer than 3 corners, plus triangles
+  // (after fan triangulation of larger polygons) with a repeated vertex.
+  std::size_t dropped_faces = 0;
   bool organized = false;             // the file was an organised (width x height) cloud
   // The file's layout before dropping: width x height for an organised PCD, points x 1
   // otherwise. `cloud` itself is always unorganised (height 1, only finite points).
@@ -35,7 +41,8 @@ struct Scan {
   std::uint32_t source_height = 0;
 };
 
-// Throws dingdent::InputError("<path>", "<problem>").
+// Throws dingdent::InputError("<path>", "<problem>") (for text formats "<path>:<line>").
+// A coordinate beyond 1e15 in magnitude rejects the file ("coordinates out of range").
 Scan readScan(const std::string& path, const ScanReadOptions& options = {});
 
 // The lower-case extensions readScan accepts, for messages: ".pcd, .ply, .obj, .stl, .xyz, .txt".
