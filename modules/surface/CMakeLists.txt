@@ -1,1 +1,1 @@
-dingdent_module(NAME surface SOURCES src/ball_pivoting.cpp src/spatial_grid.cpp DEPENDS dingdent::geometry dingdent::common PCL)
+dingdent_module(NAME surface SOURCES src/ball_pivoting.cpp src/spatial_grid.cpp src/laplacian_smoothing.cpp src/greedy_projection.cpp DEPENDS dingdent::geometry dingdent::common PCL)
