@@ -15,5 +15,8 @@ using Action = std::function<int()>;
 void addRunCommand(CLI::App& app, Action& action);
 void addValidateCommand(CLI::App& app, Action& action);
 void addStagesCommand(CLI::App& app, Action& action);
+void addSynthCommand(CLI::App& app, Action& action);
+void addEvaluateCommand(CLI::App& app, Action& action);
+void addEvaluateSuiteCommand(CLI::App& app, Action& action);
 
 }  // namespace dingdent::app
