@@ -219,6 +219,40 @@ TEST(OctreeAnalysis, EqualsBruteForceOnRandomMeshesForEveryVariant) {
   }
 }
 
+TEST(OctreeAnalysis, LargeMeshMatchesBruteForceCountsAndWeights) {
+  // Large enough (300k triangles) for the sort and the reductions to split the work into
+  // several chunks, with one and two threads.
+  test::PanelSpec spec;
+  spec.size_x = 400;
+  spec.size_y = 375;
+  spec.noise = 0.05f;
+  spec.curvature_radius = 300;
+  spec.bells = {{100, 100, 40, 2.0f}};
+  auto mesh = share(test::makePanel(spec));
+  ASSERT_GT(mesh->triangleCount(), 290000u);
+  for (int threads : {1, 2}) {
+    const auto r = run(mesh, Variant::TriangleArea, 6, {}, threads);
+    for (int k : {5, 6, 7}) {
+      std::map<std::uint64_t, std::pair<std::uint32_t, double>> brute;
+      for (std::size_t t = 0; t < mesh->triangleCount(); ++t) {
+        auto& b = brute[r.cellKey(mesh->centroid(t), k)];
+        ++b.first;
+        b.second += mesh->triangleArea(t);
+      }
+      const auto* level = r.level(k);
+      ASSERT_NE(level, nullptr);
+      ASSERT_EQ(level->nodes.size(), brute.size()) << "level " << k << ", " << threads << " threads";
+      std::size_t j = 0;
+      for (const auto& [key, b] : brute) {
+        const auto& n = level->nodes[j++];
+        ASSERT_EQ(n.key, key);
+        ASSERT_EQ(n.count, b.first);
+        ASSERT_NEAR(n.weight, b.second, 1e-4 * b.second);
+      }
+    }
+  }
+}
+
 TEST(OctreeAnalysis, PerTriangleAndPerVertexSFollowTheLevelLNodes) {
   test::PanelSpec spec;
   spec.size_x = spec.size_y = 60;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -178,8 +179,10 @@ namespace {
 // with scale = 2^k / root, clamped. scale differs between levels by exact powers of two, so a
 // cell's index at level k is its index at any finer level shifted right.
 inline std::uint32_t cellIndex(double coord, double origin, double scale, double max_index) {
-  const double f = std::floor((coord - origin) * scale);
-  return static_cast<std::uint32_t>(f < 0.0 ? 0.0 : (f > max_index ? max_index : f));
+  const double u = (coord - origin) * scale;
+  // For u >= 0 truncation is floor (and needs no libm call on the generic x86-64 target).
+  if (!(u > 0.0)) return 0;
+  return static_cast<std::uint32_t>(u >= max_index ? max_index : u);
 }
 }  // namespace
 
@@ -242,17 +245,18 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
         p[3 + a] = std::max(p[3 + a], double(v[a]));
       }
     }
-    const std::size_t tb = nt * c / kChunks, te = nt * (c + 1) / kChunks;
-    for (std::size_t t = tb; t < te; ++t) {
-      const Eigen::Vector3i& f = mesh.triangles[t];
-      if (f.minCoeff() < 0 || static_cast<std::size_t>(f.maxCoeff()) >= nv) bad[static_cast<std::size_t>(c)] |= 2;
-    }
     // The mean triangle area (for the derived level) from every area_stride-th triangle.
-    if (bad[static_cast<std::size_t>(c)] == 0)
-      for (std::size_t t = (tb + area_stride - 1) / area_stride * area_stride; t < te; t += area_stride) {
-        p[6] += 0.5 * double(mesh.faceNormalScaled(t).norm());
-        p[7] += 1.0;
+    // (Every triangle's indices are checked where the triangles are read in full, below.)
+    const std::size_t tb = nt * c / kChunks, te = nt * (c + 1) / kChunks;
+    for (std::size_t t = (tb + area_stride - 1) / area_stride * area_stride; t < te; t += area_stride) {
+      const Eigen::Vector3i& f = mesh.triangles[t];
+      if (f.minCoeff() < 0 || static_cast<std::size_t>(f.maxCoeff()) >= nv) {
+        bad[static_cast<std::size_t>(c)] |= 2;
+        break;
       }
+      p[6] += 0.5 * double(mesh.faceNormalScaled(t).norm());
+      p[7] += 1.0;
+    }
   }
   std::array<double, 8> box = part[0];
   int badness = 0;
@@ -313,8 +317,10 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
     // for every thread count.
     vertex_normals.assign(nv, Eigen::Vector3f::Zero());
     for (std::size_t t = 0; t < nt; ++t) {
-      const Eigen::Vector3f n = mesh.faceNormalScaled(t);
       const Eigen::Vector3i& f = mesh.triangles[t];
+      if (f.minCoeff() < 0 || static_cast<std::size_t>(f.maxCoeff()) >= nv)
+        throw InputError(kWhere, "a triangle refers to a vertex that does not exist");
+      const Eigen::Vector3f n = mesh.faceNormalScaled(t);
       for (int a = 0; a < 3; ++a) vertex_normals[static_cast<std::size_t>(f[a])] += n;
     }
   }
@@ -327,6 +333,7 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
   const double ox = result.origin.x(), oy = result.origin.y(), oz = result.origin.z();
   const double max_index = static_cast<double>((1ull << F) - 1), scale = (max_index + 1.0) / root;
   const Variant variant = variant_;
+  std::atomic<bool> bad_index{false};
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 2048) if (threads > 1)
   for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(ne); ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
@@ -335,6 +342,12 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
       p = mesh.vertices[i];
       n = vertex_normals[i];
     } else {
+      const Eigen::Vector3i& f = mesh.triangles[i];
+      if (f.minCoeff() < 0 || static_cast<std::size_t>(f.maxCoeff()) >= nv) {
+        bad_index.store(true, std::memory_order_relaxed);
+        keys[i] = 0;
+        continue;
+      }
       p = mesh.centroid(i);
       n = mesh.faceNormalScaled(i);
     }
@@ -358,6 +371,7 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
       ids[i] = static_cast<std::uint32_t>(i);
     }
   }
+  if (bad_index.load()) throw InputError(kWhere, "a triangle refers to a vertex that does not exist");
   vertex_normals.clear();
   vertex_normals.shrink_to_fit();
 
@@ -555,17 +569,27 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
            result.vertex_s[static_cast<std::size_t>(f[2])]) / 3.0f;
     }
   } else {
-    std::vector<std::uint32_t> incident(nv, 0);
-    derived_bytes = incident.capacity() * sizeof(std::uint32_t);
-    for (std::size_t t = 0; t < nt; ++t) {
+    // Mean s of the incident triangles, summed in parallel as integers (so in any order
+    // with the same result): s in fixed point (2^-24) in the high bits, the count in the
+    // low 16 bits of one 64-bit word per vertex.
+    std::vector<std::uint64_t> acc(nv, 0);
+    derived_bytes = acc.capacity() * sizeof(std::uint64_t);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 8192) if (threads > 1)
+    for (std::ptrdiff_t tt = 0; tt < static_cast<std::ptrdiff_t>(nt); ++tt) {
+      const std::size_t t = static_cast<std::size_t>(tt);
       const Eigen::Vector3i& f = mesh.triangles[t];
-      for (int a = 0; a < 3; ++a) {
-        result.vertex_s[static_cast<std::size_t>(f[a])] += result.triangle_s[t];
-        ++incident[static_cast<std::size_t>(f[a])];
-      }
+      const std::uint64_t q = static_cast<std::uint64_t>(std::lround(double(result.triangle_s[t]) * 16777216.0));
+      const std::uint64_t packed_s = (q << 16) | 1u;
+      for (int a = 0; a < 3; ++a) __atomic_fetch_add(&acc[static_cast<std::size_t>(f[a])], packed_s, __ATOMIC_RELAXED);
     }
-    for (std::size_t v = 0; v < nv; ++v)
-      if (incident[v]) result.vertex_s[v] /= static_cast<float>(incident[v]);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 8192) if (threads > 1)
+    for (std::ptrdiff_t vv = 0; vv < static_cast<std::ptrdiff_t>(nv); ++vv) {
+      const std::uint64_t a = acc[static_cast<std::size_t>(vv)];
+      const std::uint64_t count = a & 0xffffu;
+      if (count)
+        result.vertex_s[static_cast<std::size_t>(vv)] =
+            static_cast<float>(static_cast<double>(a >> 16) / 16777216.0 / static_cast<double>(count));
+    }
   }
 
   std::size_t result_bytes = (result.triangle_s.capacity() + result.vertex_s.capacity()) * sizeof(float) +

@@ -14,22 +14,23 @@ void radixSortBits(std::vector<std::uint64_t>& a, std::vector<std::uint64_t>& tm
   const int bits = hi - lo;
   if (bits <= 0 || n < 2) return;
   tmp.resize(n);
-  const int passes = (bits + 10) / 11;
+  const int passes = (bits + 11) / 12;
   const int digit = (bits + passes - 1) / passes;
   const std::size_t buckets = std::size_t{1} << digit;
-  const std::size_t chunks = std::clamp<std::size_t>(n / 32768, 1, 64);
+  const std::size_t chunks = std::clamp<std::size_t>(n / 65536, 1, 32);
   const bool parallel = threads > 1 && chunks > 1;
-  std::vector<std::size_t> hist(chunks * buckets);
+  // hist[(pass * chunks + chunk) * buckets + bucket]
+  std::vector<std::size_t> hist(static_cast<std::size_t>(passes) * chunks * buckets, 0);
   auto chunkBegin = [&](std::size_t c) { return n * c / chunks; };
+  const std::uint64_t mask = (std::uint64_t{1} << digit) - 1;
 
   for (int p = 0; p < passes; ++p) {
     const int shift = lo + p * digit;
-    const int width = std::min(digit, hi - shift);
-    const std::uint64_t mask = (std::uint64_t{1} << width) - 1;
-    std::fill(hist.begin(), hist.end(), 0);
+    std::size_t* hp = hist.data() + static_cast<std::size_t>(p) * chunks * buckets;
+    // Per-chunk counts of this digit, on the array as the previous pass left it.
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (parallel)
     for (std::ptrdiff_t c = 0; c < static_cast<std::ptrdiff_t>(chunks); ++c) {
-      std::size_t* h = hist.data() + static_cast<std::size_t>(c) * buckets;
+      std::size_t* h = hp + static_cast<std::size_t>(c) * buckets;
       for (std::size_t i = chunkBegin(static_cast<std::size_t>(c)), e = chunkBegin(static_cast<std::size_t>(c) + 1);
            i < e; ++i)
         ++h[(a[i] >> shift) & mask];
@@ -40,7 +41,7 @@ void radixSortBits(std::vector<std::uint64_t>& a, std::vector<std::uint64_t>& tm
     for (std::size_t k = 0; k < buckets; ++k) {
       const std::size_t start = sum;
       for (std::size_t c = 0; c < chunks; ++c) {
-        std::size_t& slot = hist[c * buckets + k];
+        std::size_t& slot = hp[c * buckets + k];
         const std::size_t count = slot;
         slot = sum;
         sum += count;
@@ -50,7 +51,7 @@ void radixSortBits(std::vector<std::uint64_t>& a, std::vector<std::uint64_t>& tm
     if (skip) continue;
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (parallel)
     for (std::ptrdiff_t c = 0; c < static_cast<std::ptrdiff_t>(chunks); ++c) {
-      std::size_t* h = hist.data() + static_cast<std::size_t>(c) * buckets;
+      std::size_t* h = hp + static_cast<std::size_t>(c) * buckets;
       for (std::size_t i = chunkBegin(static_cast<std::size_t>(c)), e = chunkBegin(static_cast<std::size_t>(c) + 1);
            i < e; ++i)
         tmp[h[(a[i] >> shift) & mask]++] = a[i];
