@@ -24,6 +24,7 @@ option(DINGDENT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DINGDENT_BUILD_BENCH "Build the benchmarks in bench/" ON)
 
 find_package(PCL 1.12 REQUIRED COMPONENTS common io filters features kdtree search octree surface visualization)
+find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG QUIET)

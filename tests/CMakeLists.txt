@@ -24,8 +24,13 @@ function(dingdent_test)
                        WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/tests PROPERTIES TIMEOUT 600)
 endfunction()
 
+# DINGDENT_TEST_DIRS (a ;-list) builds only those test folders: handy while working on one.
+set(DINGDENT_TEST_DIRS "" CACHE STRING "test folders to build (empty: all)")
 file(GLOB _children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 list(SORT _children)
+if(DINGDENT_TEST_DIRS)
+  set(_children ${DINGDENT_TEST_DIRS})
+endif()
 foreach(d ${_children})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
     add_subdirectory(${d})

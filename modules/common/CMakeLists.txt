@@ -1,1 +1,1 @@
-dingdent_module(NAME common SOURCES src/log.cpp)
+dingdent_module(NAME common SOURCES src/log.cpp DEPENDS Eigen3::Eigen)

@@ -18,5 +18,6 @@ void addStagesCommand(CLI::App& app, Action& action);
 void addSynthCommand(CLI::App& app, Action& action);
 void addEvaluateCommand(CLI::App& app, Action& action);
 void addEvaluateSuiteCommand(CLI::App& app, Action& action);
+void addReconstructCommand(CLI::App& app, Action& action);
 
 }  // namespace dingdent::app

@@ -6,18 +6,40 @@
 #include <cstdio>
 #include <iostream>
 #include <mutex>
+#include <vector>
 
 namespace dingdent::log {
 namespace {
 std::atomic<Level> g_level{Level::Normal};
 std::mutex g_mutex;
+bool g_held = false;
+std::vector<std::string> g_kept;
 void emit(const std::string& text) {
   std::lock_guard<std::mutex> lock(g_mutex);
-  std::cerr << text << '\n';
+  if (g_held) g_kept.push_back(text);
+  else std::cerr << text << '\n';
 }
 }  // namespace
 
 void setLevel(Level level) { g_level = level; }
+
+void hold() {
+  std::lock_guard<std::mutex> lock(g_mutex);
+  g_held = true;
+}
+
+void discardHeld() {
+  std::lock_guard<std::mutex> lock(g_mutex);
+  g_held = false;
+  g_kept.clear();
+}
+
+void release() {
+  std::lock_guard<std::mutex> lock(g_mutex);
+  g_held = false;
+  for (const auto& text : g_kept) std::cerr << text << '\n';
+  g_kept.clear();
+}
 Level level() { return g_level; }
 
 void info(const std::string& message) {

@@ -14,6 +14,7 @@
 #include "dingdent/geometry/cloud_fwd.h"
 #include "dingdent/geometry/triangle_mesh.h"
 #include "dingdent/pipeline/data_kind.h"
+#include "dingdent/report/deformation.h"
 
 namespace dingdent::pipeline {
 
@@ -24,6 +25,9 @@ struct ChainData {
   CloudPtr cloud;            // points in mm; normals valid only when has_normals
   bool has_normals = false;
   geometry::TriangleMesh::Ptr mesh;
+  // Set (possibly empty) by the classification stages; rejected segments carry a reason.
+  std::shared_ptr<const report::DeformationList> deformations;
+  std::shared_ptr<const report::DeformationList> rejected;
 
   DataSet available() const;
 };
@@ -53,7 +57,7 @@ struct RunContext {
 
 private:
   std::optional<double> spacing_;
-  const void* spacing_of_ = nullptr;
+  std::weak_ptr<const Cloud> spacing_of_;  // the cloud the cached spacing belongs to
 };
 
 }  // namespace dingdent::pipeline

@@ -14,6 +14,13 @@ void info(const std::string& message);     // shown unless --quiet
 void detail(const std::string& message);   // shown with --verbose
 void warn(const std::string& message);     // shown unless --quiet, prefixed "warning: "
 
+// While held, info/detail/warn messages are kept back instead of printed: a command
+// holds its preliminary messages until the input and the chain have been checked, so bad
+// input yields exactly one line on stderr (the error). release() prints what was kept.
+void hold();
+void release();
+void discardHeld();  // drops what was kept and stops holding
+
 // Progress for long stages: prints "<label>: NN%" at most every few percent, only when
 // stderr is a terminal or verbose output is on, so logs from batch runs stay short.
 class Progress {

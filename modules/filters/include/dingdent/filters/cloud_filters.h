@@ -1,0 +1,33 @@
+#pragma once
+// Thin, checked wrappers over PCL's filters on dingdent::Cloud. Each returns a new cloud
+// (the input is never modified: see RunContext). Parameters are millimetres.
+#include <Eigen/Core>
+
+#include <string>
+
+#include "dingdent/geometry/cloud_fwd.h"
+
+namespace dingdent::filters {
+
+// Keeps the points inside (or, with negative, outside) the axis-aligned box.
+CloudPtr cropBox(const Cloud& cloud, const Eigen::Vector3f& min, const Eigen::Vector3f& max, bool negative);
+
+// Keeps the points whose field ("x", "y", "z") lies in [min, max] (or outside, with negative).
+CloudPtr passThrough(const Cloud& cloud, const std::string& field, float min, float max, bool negative);
+
+// pcl::StatisticalOutlierRemoval: drops points whose mean distance to their mean_k nearest
+// neighbours is more than stddev_mul standard deviations above the cloud's mean.
+CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev_mul);
+
+// pcl::RadiusOutlierRemoval: drops points with fewer than min_neighbors within radius.
+CloudPtr radiusOutlierRemoval(const Cloud& cloud, double radius, int min_neighbors);
+
+// pcl::VoxelGrid: one point (the centroid, normals averaged) per occupied leaf.
+CloudPtr voxelGrid(const Cloud& cloud, double leaf_size);
+
+// pcl::MovingLeastSquares surface smoothing (projects points onto a local polynomial);
+// also yields normals, which are oriented toward `viewpoint` afterwards.
+CloudPtr movingLeastSquares(const Cloud& cloud, double search_radius, int polynomial_order,
+                            const Eigen::Vector3f& viewpoint);
+
+}  // namespace dingdent::filters

@@ -1,0 +1,43 @@
+# The stage chain engine and the stage adapters: one library, so tests can run chains
+# without the command line.
+# Listed, not globbed: a half-written file of someone else's must not break the build.
+set(DINGDENT_STAGE_SOURCES
+  stages/stage_support.cpp
+  stages/filters_crop_box.cpp stages/filters_passthrough.cpp stages/filters_statistical_outlier.cpp
+  stages/filters_radius_outlier.cpp stages/filters_voxel_grid.cpp stages/filters_mls.cpp stages/filters_normals.cpp
+  stages/writers_ply.cpp stages/writers_pcd.cpp
+  stages/surface_ball_pivoting.cpp stages/surface_laplacian.cpp stages/surface_greedy_projection.cpp
+)
+
+# config/default.yaml compiled in, so `dingdent run` works from any folder.
+set(DEFAULT_CHAIN_FILE ${CMAKE_SOURCE_DIR}/config/default.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DEFAULT_CHAIN_FILE})
+file(READ ${DEFAULT_CHAIN_FILE} DINGDENT_DEFAULT_CHAIN_YAML)
+configure_file(src/default_chain.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_chain.cpp @ONLY)
+
+add_library(dingdent_pipeline STATIC
+  src/parameters.cpp src/data_kind.cpp src/run_context.cpp src/stage_registry.cpp src/chain.cpp
+  src/chain_runner.cpp src/scan_run.cpp src/builtin_stages.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/default_chain.cpp ${DINGDENT_STAGE_SOURCES})
+add_library(dingdent::pipeline ALIAS dingdent_pipeline)
+target_include_directories(dingdent_pipeline PUBLIC include PRIVATE stages)
+target_link_libraries(dingdent_pipeline
+  PUBLIC dingdent::geometry dingdent::common dingdent::report nlohmann_json::nlohmann_json
+  PRIVATE dingdent::io dingdent::filters yaml-cpp dingdent_pcl dingdent_warnings)
+foreach(extra surface analysis segmentation classification synth evaluation viz)
+  if(TARGET dingdent_${extra})
+    target_link_libraries(dingdent_pipeline PUBLIC dingdent_${extra})
+  endif()
+endforeach()
+
+set(DINGDENT_APP_SOURCES
+  app/main.cpp app/command_run.cpp app/command_validate.cpp app/command_stages.cpp
+  app/command_synth.cpp app/command_evaluate.cpp app/command_evaluate_suite.cpp
+  app/command_reconstruct.cpp
+)
+add_executable(dingdent_app ${DINGDENT_APP_SOURCES})
+set_target_properties(dingdent_app PROPERTIES OUTPUT_NAME dingdent)
+target_link_libraries(dingdent_app PRIVATE dingdent::pipeline dingdent::io dingdent::filters dingdent_pcl dingdent_warnings)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(dingdent_app PRIVATE CLI11::CLI11)
+endif()

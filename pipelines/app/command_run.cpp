@@ -1,0 +1,90 @@
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "commands.h"
+#include "dingdent/common/error.h"
+#include "dingdent/common/log.h"
+#include "dingdent/pipeline/scan_run.h"
+
+namespace dingdent::app {
+namespace {
+
+struct RunArgs {
+  std::string input, config, output, viewpoint, units = "mm";
+  double min_size = 5.0, max_size = 50.0;
+  std::vector<std::string> overrides;
+};
+
+Eigen::Vector3f parseViewpoint(const std::string& text) {
+  std::stringstream ss(text);
+  std::string part;
+  std::vector<float> values;
+  while (std::getline(ss, part, ',')) {
+    try {
+      std::size_t used = 0;
+      const float v = std::stof(part, &used);
+      if (used != part.size() || !std::isfinite(v)) throw std::invalid_argument(part);
+      values.push_back(v);
+    } catch (const std::exception&) {
+      throw InputError("--viewpoint", "'" + text + "' is not X,Y,Z in mm");
+    }
+  }
+  if (values.size() != 3) throw InputError("--viewpoint", "'" + text + "' is not X,Y,Z in mm");
+  return {values[0], values[1], values[2]};
+}
+
+void printTable(const nlohmann::json& report, const std::string& output_dir) {
+  const auto& found = report["deformations"];
+  std::printf("%zu deformation%s found in %s", found.size(), found.size() == 1 ? "" : "s",
+              report["input"].get<std::string>().c_str());
+  if (!report["rejected"].empty()) std::printf(" (%zu segments rejected)", report["rejected"].size());
+  std::printf("\n");
+  if (!found.empty()) {
+    std::printf("%4s  %-4s  %9s  %28s  %9s  %9s  %10s\n", "id", "type", "certainty", "centroid (mm)", "width mm",
+                "depth mm", "area mm2");
+    for (const auto& d : found) {
+      char centroid[64];
+      std::snprintf(centroid, sizeof centroid, "%.1f, %.1f, %.1f", d["centroid"][0].get<double>(),
+                    d["centroid"][1].get<double>(), d["centroid"][2].get<double>());
+      std::printf("%4d  %-4s  %9.3f  %28s  %9.2f  %9.2f  %10.1f\n", d["id"].get<int>(),
+                  d["type"].get<std::string>().c_str(), d["certainty"].get<double>(), centroid,
+                  d["width_mm"].get<double>(), d["depth_mm"].get<double>(), d["area_mm2"].get<double>());
+    }
+  }
+  std::printf("report: %s/report.json\n", output_dir.c_str());
+}
+
+}  // namespace
+
+void addRunCommand(CLI::App& app, Action& action) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* run = app.add_subcommand("run", "run a chain on a scan and write DIR/report.json");
+  run->add_option("input", args->input, "scan: .pcd .ply .obj .stl .xyz .txt (mm unless --units m)")->required();
+  run->add_option("--config", args->config, "chain YAML (default: the built-in default chain)");
+  run->add_option("--output", args->output, "output folder (default: out/<input stem>)");
+  run->add_option("--viewpoint", args->viewpoint, "where the scanner stood, X,Y,Z in mm: the panel's outside faces it");
+  run->add_option("--min-size", args->min_size, "smallest deformation diameter of interest, mm")->capture_default_str();
+  run->add_option("--max-size", args->max_size, "largest deformation diameter of interest, mm")->capture_default_str();
+  run->add_option("--set", args->overrides, "override a parameter: stage.key=value (stage: tag or type); repeatable");
+  run->add_option("--units", args->units, "units of the input coordinates")->check(CLI::IsMember({"mm", "m"}))->capture_default_str();
+  run->callback([args, &action] {
+    action = [args] {
+      pipeline::ScanRunOptions options;
+      options.input = args->input;
+      if (!args->config.empty()) options.config_path = args->config;
+      if (!args->output.empty()) options.output_dir = args->output;
+      if (!args->viewpoint.empty()) options.viewpoint = parseViewpoint(args->viewpoint);
+      options.min_size_mm = args->min_size;
+      options.max_size_mm = args->max_size;
+      options.unit_scale = args->units == "m" ? 1000.0 : 1.0;
+      options.overrides = args->overrides;
+      const auto result = pipeline::runScan(options);
+      printTable(result.report, result.output_dir.string());
+      return 0;
+    };
+  });
+}
+
+}  // namespace dingdent::app

@@ -1,0 +1,37 @@
+#include "dingdent/pipeline/stage_registry.h"
+
+// One declaration and one call per stage type; each is defined in pipelines/stages/.
+namespace dingdent::pipeline::stages {
+void registerFiltersCropBox(StageRegistry&);
+void registerFiltersPassthrough(StageRegistry&);
+void registerFiltersStatisticalOutlier(StageRegistry&);
+void registerFiltersRadiusOutlier(StageRegistry&);
+void registerFiltersVoxelGrid(StageRegistry&);
+void registerFiltersMls(StageRegistry&);
+void registerFiltersNormals(StageRegistry&);
+void registerWritersPly(StageRegistry&);
+void registerWritersPcd(StageRegistry&);
+void registerSurfaceBallPivoting(StageRegistry&);
+void registerSurfaceLaplacian(StageRegistry&);
+void registerSurfaceGreedyProjection(StageRegistry&);
+}  // namespace dingdent::pipeline::stages
+
+namespace dingdent::pipeline {
+
+void registerBuiltinStages(StageRegistry& registry) {
+  using namespace stages;
+  registerFiltersCropBox(registry);
+  registerFiltersPassthrough(registry);
+  registerFiltersStatisticalOutlier(registry);
+  registerFiltersRadiusOutlier(registry);
+  registerFiltersVoxelGrid(registry);
+  registerFiltersMls(registry);
+  registerFiltersNormals(registry);
+  registerWritersPly(registry);
+  registerWritersPcd(registry);
+  registerSurfaceBallPivoting(registry);
+  registerSurfaceLaplacian(registry);
+  registerSurfaceGreedyProjection(registry);
+}
+
+}  // namespace dingdent::pipeline

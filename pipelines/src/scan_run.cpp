@@ -1,0 +1,189 @@
+#include "dingdent/pipeline/scan_run.h"
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "dingdent/common/error.h"
+#include "dingdent/common/log.h"
+#include "dingdent/filters/normal_estimation.h"
+#include "dingdent/geometry/pcl_conversion.h"
+#include "dingdent/io/scan_reader.h"
+#include "dingdent/pipeline/chain.h"
+#include "dingdent/pipeline/chain_runner.h"
+#include "dingdent/pipeline/run_context.h"
+#include "dingdent/report/report_json.h"
+
+namespace dingdent::pipeline {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string vecText(const Eigen::Vector3f& v) {
+  std::ostringstream os;
+  os << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
+  return os.str();
+}
+
+// Makes the mesh's outside face the viewpoint: triangles are flipped all together when
+// most of the area faces away (a consistently wound mesh stays consistent).
+bool orientMeshToward(geometry::TriangleMesh& mesh, const Eigen::Vector3f& viewpoint) {
+  double facing = 0.0;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    facing += mesh.faceNormalScaled(t).dot(viewpoint - mesh.centroid(t)) >= 0.0f ? mesh.triangleArea(t) : -mesh.triangleArea(t);
+  if (facing >= 0.0) return false;
+  for (auto& f : mesh.triangles) std::swap(f[1], f[2]);
+  return true;
+}
+
+// Puts the scan into the context, deciding which side is the panel's outside.
+void prepareInput(io::Scan& scan, const ScanRunOptions& options, RunContext& context) {
+  context.data.cloud = scan.cloud;
+  context.data.has_normals = scan.has_normals;
+  if (options.viewpoint) {
+    context.viewpoint = {options.viewpoint, "--viewpoint"};
+  } else if (scan.viewpoint) {
+    context.viewpoint = {scan.viewpoint, "PCD VIEWPOINT"};
+  }
+  if (scan.mesh) {
+    auto mesh = scan.mesh;
+    if (context.viewpoint.position) {
+      if (orientMeshToward(*mesh, *context.viewpoint.position))
+        log::info("mesh winding flipped so its outside faces the viewpoint (" + context.viewpoint.source + ")");
+      geometry::computeVertexNormalsFromFaces(*mesh);
+    } else {
+      if (!mesh->hasVertexNormals()) geometry::computeVertexNormalsFromFaces(*mesh);
+      context.viewpoint.source = "mesh winding";
+    }
+    context.data.mesh = mesh;
+    context.data.cloud = geometry::cloudFromMeshVertices(*mesh);
+    context.data.has_normals = true;
+  } else if (scan.has_normals) {
+    if (context.viewpoint.position) {
+      context.data.cloud = filters::orientNormalsToward(*scan.cloud, *context.viewpoint.position);
+    } else {
+      context.viewpoint.source = "file normals";
+    }
+  }
+  if (context.viewpoint.position)
+    log::info("outside: facing the viewpoint " + vecText(*context.viewpoint.position) + " from " + context.viewpoint.source);
+  else if (!context.viewpoint.source.empty())
+    log::info("outside: as given by the " + context.viewpoint.source);
+  else
+    log::info("outside: no viewpoint, normals or winding in the input; the normals stage will use its heuristic");
+}
+
+// Moves `from` to `to`, replacing a previous run's folder there.
+void commitFolder(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  if (fs::exists(to, ec)) {
+    const fs::path old = to.string() + ".old-" + std::to_string(::getpid());
+    fs::rename(to, old, ec);
+    if (ec) throw InputError(to.string(), "cannot replace the previous output: " + ec.message());
+    fs::rename(from, to, ec);
+    if (ec) {
+      fs::rename(old, to);
+      throw InputError(to.string(), "cannot write the output folder: " + ec.message());
+    }
+    fs::remove_all(old, ec);
+    return;
+  }
+  fs::rename(from, to, ec);
+  if (ec) throw InputError(to.string(), "cannot write the output folder: " + ec.message());
+}
+
+}  // namespace
+
+fs::path defaultOutputDir(const std::string& input) { return fs::path("out") / fs::path(input).stem(); }
+
+void checkSizeRange(double min_size_mm, double max_size_mm) {
+  if (!std::isfinite(min_size_mm) || min_size_mm <= 0.0) throw InputError("--min-size", "must be a positive number of mm");
+  if (!std::isfinite(max_size_mm) || max_size_mm <= 0.0) throw InputError("--max-size", "must be a positive number of mm");
+  if (min_size_mm > max_size_mm)
+    throw InputError("--min-size", "is larger than --max-size (" + std::to_string(min_size_mm) + " > " +
+                                       std::to_string(max_size_mm) + ")");
+}
+
+ScanRunResult runScan(const ScanRunOptions& options) {
+  // Until input and chain are known to be good, messages are held back (see log::hold).
+  // If anything throws before release, the held messages are dropped: the error alone is
+  // printed. After release() the guard has nothing left to drop.
+  struct HoldLog {
+    HoldLog() { log::hold(); }
+    ~HoldLog() { log::discardHeld(); }
+  } hold_log;
+  checkSizeRange(options.min_size_mm, options.max_size_mm);
+  Chain chain = options.config_path ? loadChainFile(*options.config_path)
+                                    : loadChainText(defaultChainYaml(), "<built-in default chain>");
+  for (const auto& assignment : options.overrides) applyOverride(chain, assignment);
+
+  io::ScanReadOptions read_options;
+  read_options.unit_scale = options.unit_scale;
+  io::Scan scan = io::readScan(options.input, read_options);
+  {
+    std::ostringstream os;
+    os << "read " << options.input << ": " << scan.cloud->size() << " points";
+    if (scan.mesh) os << ", " << scan.mesh->triangles.size() << " triangles";
+    if (scan.has_normals) os << ", with normals";
+    if (scan.dropped_nonfinite) os << "; dropped " << scan.dropped_nonfinite << " non-finite points";
+    if (scan.dropped_faces) os << " and " << scan.dropped_faces << " faces";
+    log::info(os.str());
+  }
+
+  RunContext context;
+  context.input_path = options.input;
+  context.min_size_mm = options.min_size_mm;
+  context.max_size_mm = options.max_size_mm;
+  prepareInput(scan, options, context);
+  const bool input_is_mesh = static_cast<bool>(context.data.mesh);
+  if (input_is_mesh) log::info("input is a mesh: stages that build a mesh are skipped");
+  validateChain(chain, context.data.available());
+
+  const fs::path final_dir = options.output_dir ? fs::path(*options.output_dir) : defaultOutputDir(options.input);
+  std::error_code ec;
+  if (fs::exists(final_dir, ec) && !fs::is_directory(final_dir, ec))
+    throw InputError(final_dir.string(), "exists and is not a folder");
+  const fs::path parent = final_dir.has_parent_path() ? final_dir.parent_path() : fs::path(".");
+  fs::create_directories(parent, ec);
+  const fs::path tmp_dir = parent / ("." + final_dir.filename().string() + ".tmp-" + std::to_string(::getpid()));
+  fs::remove_all(tmp_dir, ec);
+  if (!fs::create_directory(tmp_dir, ec)) throw InputError(parent.string(), "cannot create the output folder: " + ec.message());
+  context.output_dir = tmp_dir;
+  log::release();
+
+  try {
+    const auto records = runChain(chain, context, input_is_mesh);
+    report::ReportContents contents;
+    contents.input = options.input;
+    if (context.data.deformations) contents.deformations = *context.data.deformations;
+    if (context.data.rejected) contents.rejected = *context.data.rejected;
+    for (const auto& r : records) {
+      nlohmann::json stage = {{"name", r.type}, {"ms", r.ms}, {"in", r.in}, {"out", r.out}};
+      if (r.name != r.type) stage["tag"] = r.name;
+      if (r.skipped) stage["skipped"] = r.skip_reason;
+      for (const auto& [key, value] : r.extra.items())
+        if (!stage.contains(key)) stage[key] = value;
+      contents.stages.push_back(stage);
+    }
+    contents.extra["chain"] = chain.source;
+    contents.extra["operator"] = {{"min_size_mm", options.min_size_mm}, {"max_size_mm", options.max_size_mm}};
+    if (context.viewpoint.position)
+      contents.extra["viewpoint"] = {context.viewpoint.position->x(), context.viewpoint.position->y(), context.viewpoint.position->z()};
+    contents.extra["viewpoint_source"] = context.viewpoint.source;
+    contents.extra["files"] = context.written_files;
+    ScanRunResult result;
+    result.report = report::makeReport(contents);
+    report::writeJsonFile((tmp_dir / "report.json").string(), result.report);
+    commitFolder(tmp_dir, final_dir);
+    result.output_dir = final_dir;
+    return result;
+  } catch (...) {
+    fs::remove_all(tmp_dir, ec);
+    throw;
+  }
+}
+
+}  // namespace dingdent::pipeline

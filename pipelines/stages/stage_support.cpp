@@ -1,0 +1,45 @@
+#include "stage_support.h"
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "dingdent/common/error.h"
+#include "dingdent/common/log.h"
+#include "dingdent/filters/normal_estimation.h"
+
+namespace dingdent::pipeline::stages {
+
+const Cloud& requireCloud(const RunContext& context) {
+  if (!context.data.cloud || context.data.cloud->empty()) throw InputError(context.input_path, "no points to work on");
+  return *context.data.cloud;
+}
+
+void setCloud(RunContext& context, CloudPtr cloud, bool has_normals) {
+  if (!cloud || cloud->empty()) throw InputError(context.input_path, "no points left");
+  context.data.cloud = std::move(cloud);
+  context.data.has_normals = has_normals;
+}
+
+Eigen::Vector3f resolveViewpoint(RunContext& context) {
+  if (context.viewpoint.position) return *context.viewpoint.position;
+  const Eigen::Vector3f vp = filters::heuristicViewpoint(requireCloud(context));
+  std::ostringstream os;
+  os << "no viewpoint given: assuming the scanner at (" << vp.x() << ", " << vp.y() << ", " << vp.z()
+     << ") mm, on the +z side of the cloud's least principal axis (use --viewpoint X,Y,Z)";
+  log::warn(os.str());
+  context.viewpoint.position = vp;
+  context.viewpoint.source = "heuristic (least principal axis, +z side)";
+  return vp;
+}
+
+std::string checkedOutputName(const std::string& name, const std::string& stage_type) {
+  const std::filesystem::path p(name);
+  if (name.empty() || p.is_absolute() || p.has_parent_path() || name == "." || name == "..")
+    throw InputError(stage_type, "filename '" + name + "' must be a plain file name (it is written in the output folder)");
+  return name;
+}
+
+}  // namespace dingdent::pipeline::stages

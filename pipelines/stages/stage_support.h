@@ -1,0 +1,55 @@
+#pragma once
+// Helpers shared by the stage adapters in this folder (not part of the public interface).
+#include <Eigen/Core>
+
+#include <memory>
+#include <string>
+#include <utility>
+
+#include "dingdent/geometry/cloud_fwd.h"
+#include "dingdent/pipeline/stage.h"
+#include "dingdent/pipeline/stage_registry.h"
+
+namespace dingdent::pipeline::stages {
+
+// The context's cloud; throws InputError when there is none or it is empty.
+const Cloud& requireCloud(const RunContext& context);
+
+// Puts a stage's result cloud into the context; an empty result is an InputError
+// ("no points left").
+void setCloud(RunContext& context, CloudPtr cloud, bool has_normals);
+
+// Where the scanner stood: --viewpoint, the file's VIEWPOINT, or (logged once) the
+// documented heuristic, which is then remembered in the context.
+Eigen::Vector3f resolveViewpoint(RunContext& context);
+
+// A stage whose run() is a member function of a small parameter struct: keeps each
+// adapter file down to its parameter list and the call into the module.
+template <typename Impl>
+class AdapterStage : public Stage {
+public:
+  explicit AdapterStage(const Parameters& params) : impl_(params) {}
+  void run(RunContext& context) override { impl_.run(context); }
+
+private:
+  Impl impl_;
+};
+
+template <typename Impl>
+StageInfo makeStageInfo(std::string type, std::string summary, std::vector<ParamSpec> params, DataSet needs,
+                        DataSet produces, bool skip_for_mesh_input) {
+  StageInfo info;
+  info.type = std::move(type);
+  info.summary = std::move(summary);
+  info.params = std::move(params);
+  info.needs = needs;
+  info.produces = produces;
+  info.skip_for_mesh_input = skip_for_mesh_input;
+  info.create = [](const Parameters& p) -> std::unique_ptr<Stage> { return std::make_unique<AdapterStage<Impl>>(p); };
+  return info;
+}
+
+// A file name for a writer: plain, relative, inside the output folder.
+std::string checkedOutputName(const std::string& name, const std::string& stage_type);
+
+}  // namespace dingdent::pipeline::stages

@@ -1,0 +1,60 @@
+#include <memory>
+#include <sstream>
+
+#include "dingdent/common/error.h"
+#include "dingdent/common/log.h"
+#include "dingdent/surface/laplacian_smoothing.h"
+#include "stage_support.h"
+
+namespace dingdent::pipeline::stages {
+namespace {
+struct LaplacianStage {
+  Parameters p;
+  explicit LaplacianStage(const Parameters& params) : p(params) {}
+  void run(RunContext& context) {
+    if (!context.data.mesh || context.data.mesh->triangles.empty())
+      throw InputError("surface.laplacian", "no mesh to smooth: put a mesher (surface.ball_pivoting) before this stage");
+    surface::LaplacianSmoothing smoothing;
+    smoothing.setInputMesh(context.data.mesh);
+    const bool taubin = p.getString("method") == "taubin";
+    smoothing.setMethod(taubin ? surface::LaplacianSmoothing::Method::Taubin : surface::LaplacianSmoothing::Method::Laplacian);
+    smoothing.setIterations(static_cast<int>(p.getInt("iterations")));
+    smoothing.setLambda(p.getDouble("lambda"));
+    smoothing.setMu(p.getDouble("mu"));
+    smoothing.setKeepBoundary(p.getBool("keep_boundary"));
+    smoothing.setMaxDisplacement(p.getDouble("max_displacement"));
+    auto mesh = std::make_shared<geometry::TriangleMesh>();
+    smoothing.compute(*mesh);
+    double moved = 0.0;
+    for (std::size_t v = 0; v < mesh->vertices.size(); ++v)
+      moved = std::max(moved, double((mesh->vertices[v] - context.data.mesh->vertices[v]).norm()));
+    auto& report = context.stageReport();
+    report["method"] = taubin ? "taubin" : "laplacian";
+    report["iterations"] = p.getInt("iterations");
+    report["max_vertex_displacement_mm"] = moved;
+    std::ostringstream os;
+    os << "surface.laplacian: " << (taubin ? "Taubin" : "Laplacian") << ", " << p.getInt("iterations")
+       << " iterations, largest vertex move " << moved << " mm";
+    log::detail(os.str());
+    context.data.mesh = std::move(mesh);
+  }
+};
+}  // namespace
+
+void registerSurfaceLaplacian(StageRegistry& registry) {
+  registry.add(makeStageInfo<LaplacianStage>(
+      "surface.laplacian",
+      "Smooths the mesh's noise with the umbrella Laplacian, by default Taubin's lambda/mu form that does not shrink "
+      "the panel; border vertices stay, and max_displacement caps how far a vertex moves so deformations survive.",
+      {ParamSpec::choice("method", "taubin", {"taubin", "laplacian"}, "taubin: lambda then mu per iteration (no "
+                                                                     "shrinking); laplacian: lambda only"),
+       ParamSpec::integer("iterations", 10, "smoothing iterations", 0, 10000),
+       ParamSpec::real("lambda", 0.5, "step toward the neighbours' mean", 1e-6, 1.0),
+       ParamSpec::real("mu", -0.53, "Taubin's inflating step (negative, |mu| > lambda)", -1.0, -1e-6),
+       ParamSpec::boolean("keep_boundary", true, "vertices on the mesh border do not move"),
+       ParamSpec::real("max_displacement", 0.0, "no vertex moves farther than this from its start (mm); 0: no limit", 0,
+                       1e6)},
+      bits(DataKind::Mesh), bits(DataKind::Mesh), false));
+}
+
+}  // namespace dingdent::pipeline::stages

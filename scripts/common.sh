@@ -1,0 +1,28 @@
+# Shared by the scripts in this folder: install what is missing (Debian 12 packages, by
+# name) and build into build/. Sourced, not run.
+set -euo pipefail
+DINGDENT_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+DINGDENT_BUILD="${DINGDENT_BUILD:-$DINGDENT_ROOT/build}"
+DINGDENT_PACKAGES=(build-essential cmake ccache pkg-config libpcl-dev libeigen3-dev libyaml-cpp-dev libgtest-dev
+                   libcli11-dev nlohmann-json3-dev libtbb-dev xvfb xauth)
+
+dingdent_install_deps() {
+  local missing=()
+  for p in "${DINGDENT_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ ${#missing[@]} -gt 0 ]; then
+    echo "dingdent: installing ${missing[*]}" >&2
+    local sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo="sudo"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  fi
+}
+
+dingdent_build() {
+  local jobs
+  jobs="$(nproc 2>/dev/null || echo 2)"
+  cmake -S "$DINGDENT_ROOT" -B "$DINGDENT_BUILD" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+  cmake --build "$DINGDENT_BUILD" -j "$jobs"
+}

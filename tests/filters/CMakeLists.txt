@@ -1,0 +1,1 @@
+dingdent_test(NAME filters SOURCES filters_test.cpp normals_test.cpp LIBS dingdent::filters dingdent_pcl)

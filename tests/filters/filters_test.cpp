@@ -1,0 +1,104 @@
+#include <gtest/gtest.h>
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <random>
+
+#include "cloud_factory.h"
+#include "dingdent/filters/cloud_filters.h"
+#include "dingdent/filters/point_spacing.h"
+
+using namespace dingdent;
+
+namespace {
+// Appends `count` points 3-20 mm above or below the plane at random positions over it.
+std::size_t addOutliers(Cloud& cloud, int count, float extent, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> pos(0.0f, extent), off(3.0f, 20.0f);
+  std::bernoulli_distribution sign(0.5);
+  for (int i = 0; i < count; ++i) {
+    pcl::PointNormal p;
+    p.x = pos(rng); p.y = pos(rng); p.z = sign(rng) ? off(rng) : -off(rng);
+    cloud.push_back(p);
+  }
+  return static_cast<std::size_t>(count);
+}
+bool isOutlier(const pcl::PointNormal& p) { return std::abs(p.z) > 1.0f; }
+}  // namespace
+
+TEST(StatisticalOutlier, DropsInjectedOutliersAndKeepsInliers) {
+  auto cloud = test::makeRandomPlane(10000, 50.0f, 0.05f);
+  const std::size_t inliers = cloud->size();
+  addOutliers(*cloud, 100, 50.0f, 7);
+  auto out = filters::statisticalOutlierRemoval(*cloud, 16, 3.0);
+  std::size_t kept_inliers = 0, kept_outliers = 0;
+  for (const auto& p : *out) (isOutlier(p) ? kept_outliers : kept_inliers)++;
+  EXPECT_GE(kept_inliers, static_cast<std::size_t>(0.99 * inliers));
+  EXPECT_LE(kept_outliers, 5u) << "most injected outliers must go";
+  EXPECT_EQ(cloud->size(), inliers + 100) << "the input is never modified";
+}
+
+TEST(StatisticalOutlier, LeavesTinyCloudsAlone) {
+  auto cloud = test::makeNoisyPlane(3, 1.0f, 0.0f);
+  EXPECT_EQ(filters::statisticalOutlierRemoval(*cloud, 16, 1.0)->size(), cloud->size());
+}
+
+TEST(RadiusOutlier, DropsIsolatedPoints) {
+  auto cloud = test::makeNoisyPlane(60, 0.5f, 0.02f);
+  const std::size_t inliers = cloud->size();
+  addOutliers(*cloud, 40, 30.0f, 3);
+  auto out = filters::radiusOutlierRemoval(*cloud, 1.5, 4);
+  std::size_t kept_outliers = 0;
+  for (const auto& p : *out) kept_outliers += isOutlier(p) ? 1 : 0;
+  EXPECT_EQ(kept_outliers, 0u);
+  EXPECT_GE(out->size(), inliers - 4) << "corners of the grid have fewest neighbours but still enough";
+}
+
+TEST(VoxelGrid, OnePointPerLeafAndUnitNormals) {
+  auto cloud = test::makeNoisyPlane(101, 0.1f, 0.0f);  // 10 x 10 mm at 0.1 mm
+  auto out = filters::voxelGrid(*cloud, 1.0);
+  // 10 x 10 leaves hold the grid (the last row/column at exactly 10.0 adds one more each).
+  EXPECT_GE(out->size(), 100u);
+  EXPECT_LE(out->size(), 121u);
+  for (const auto& p : *out) EXPECT_NEAR(p.getNormalVector3fMap().norm(), 1.0f, 1e-4f);
+  EXPECT_NEAR(filters::meanPointSpacing(*out), 1.0, 0.15);
+}
+
+TEST(CropBox, KeepsInsideOrOutside) {
+  auto cloud = test::makeNoisyPlane(10, 1.0f, 0.0f);  // x, y in 0..9
+  auto inside = filters::cropBox(*cloud, {-0.5f, -0.5f, -1.0f}, {4.5f, 9.5f, 1.0f}, false);
+  auto outside = filters::cropBox(*cloud, {-0.5f, -0.5f, -1.0f}, {4.5f, 9.5f, 1.0f}, true);
+  EXPECT_EQ(inside->size(), 50u);
+  EXPECT_EQ(outside->size(), 50u);
+  for (const auto& p : *inside) EXPECT_LT(p.x, 4.5f);
+}
+
+TEST(PassThrough, KeepsRangeOfOneField) {
+  auto cloud = test::makeNoisyPlane(10, 1.0f, 0.0f);
+  auto out = filters::passThrough(*cloud, "y", 2.5f, 5.5f, false);
+  EXPECT_EQ(out->size(), 30u);
+  for (const auto& p : *out) {
+    EXPECT_GT(p.y, 2.5f);
+    EXPECT_LT(p.y, 5.5f);
+  }
+}
+
+TEST(MovingLeastSquares, ReducesNoiseOnAPlane) {
+  auto cloud = test::makeNoisyPlane(60, 0.5f, 0.1f, 11);
+  auto out = filters::movingLeastSquares(*cloud, 2.0, 2, Eigen::Vector3f(0, 0, 100));
+  ASSERT_GT(out->size(), cloud->size() * 9 / 10);
+  auto rms = [](const Cloud& c) {
+    double s = 0;
+    for (const auto& p : c) s += p.z * p.z;
+    return std::sqrt(s / c.size());
+  };
+  EXPECT_LT(rms(*out), 0.5 * rms(*cloud));
+  for (const auto& p : *out)
+    if (p.x > 3 && p.y > 3 && p.x < 26 && p.y < 26) EXPECT_GT(p.normal_z, 0.95f) << "normals face the viewpoint above the plane";
+}
+
+TEST(PointSpacing, MeasuresGridSpacing) {
+  EXPECT_NEAR(filters::meanPointSpacing(*test::makeNoisyPlane(50, 0.8f, 0.0f)), 0.8, 1e-4);
+  EXPECT_EQ(filters::meanPointSpacing(*test::makeNoisyPlane(1, 0.8f, 0.0f)), 0.0);
+}

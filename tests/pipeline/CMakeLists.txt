@@ -1,0 +1,2 @@
+dingdent_test(NAME pipeline SOURCES chain_test.cpp runner_test.cpp registry_test.cpp
+              LIBS dingdent::pipeline dingdent::filters dingdent_pcl)
