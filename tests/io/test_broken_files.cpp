@@ -186,6 +186,20 @@ TEST(BrokenFiles, ObjReferencesVtkCannotHandle) {
   EXPECT_TRUE(ok.has_normals);
 }
 
+TEST(BrokenFiles, AsciiStlWithBadVertexLines) {
+  TempDir dir;
+  std::string text = stlAscii(samplePoints());
+  std::string bad = text;
+  bad.replace(bad.find("vertex 1.5"), 10, "vertex abc");
+  expectInputError(writeFile(dir, "a.stl", bad), "'abc' is not a number");
+  bad = text;
+  bad.replace(bad.find("vertex 1.5 0 0.25"), 17, "vertex 1.5 0");
+  expectInputError(writeFile(dir, "b.stl", bad), "3 numbers");
+  bad = text;
+  bad.erase(bad.find("   vertex"), bad.find('\n', bad.find("   vertex")) + 1 - bad.find("   vertex"));
+  expectInputError(writeFile(dir, "c.stl", bad), "multiple of 3");
+}
+
 TEST(BrokenFiles, MalformedPlyHeader) {
   TempDir dir;
   expectInputError(writeFile(dir, "a.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nend_header\n1 2\n"),

@@ -62,6 +62,28 @@ TEST(ReadValidation, MeshFacesAreRemappedPastDroppedVertices) {
   EXPECT_EQ(scan.cloud->size(), 4u);
 }
 
+TEST(ReadValidation, NonFiniteVerticesInStlAndObjAreDroppedWithTheirFaces) {
+  TempDir dir;
+  TestPoints t = samplePoints();
+  t.normals.clear();
+  t.points[3] = Eigen::Vector3f(kNaN, 1.0f, 1.0f);  // used by triangle {1,3,2} only
+  const io::Scan stl = io::readScan(writeFile(dir, "n.stl", stlBinary(t)));
+  EXPECT_EQ(stl.dropped_nonfinite, 1u);
+  EXPECT_EQ(stl.dropped_faces, 1u);
+  ASSERT_TRUE(stl.mesh);
+  EXPECT_EQ(stl.mesh->triangles.size(), 3u);
+  EXPECT_EQ(stl.mesh->vertices.size(), 4u);
+  // VTK's OBJ parser garbles "nan" and "inf" silently (it shifts the other values), so such
+  // an OBJ file is rejected rather than read wrong.
+  const std::string v = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  expectInputError(writeFile(dir, "n.obj", objText(t)), "'nan' is not a finite number");
+  expectInputError(writeFile(dir, "i.obj", v + "v inf 1 1\nf 1 2 3\n"), ":4");
+  expectInputError(writeFile(dir, "h.obj", v + "v 0x10 1 1\nf 1 2 3\n"), "'0x10' is not a number");
+  expectInputError(writeFile(dir, "b.obj", v + "v 1e39 1 1\nf 1 2 3\n"), "coordinates out of range");
+  expectInputError(writeFile(dir, "s.obj", v + "v 1 1\nf 1 2 3\n"), "needs 3 numbers");
+  expectInputError(writeFile(dir, "vn.obj", v + "vn nan 0 1\nf 1//1 2//1 3//1\n"), "not a finite number");
+}
+
 TEST(ReadValidation, DegenerateFacesAreDroppedAndCounted) {
   TempDir dir;
   TestPoints t = samplePoints();

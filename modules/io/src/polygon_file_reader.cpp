@@ -4,6 +4,7 @@
 #include <pcl/PolygonMesh.h>
 #include <pcl/io/vtk_lib_io.h>
 
+#include <cmath>
 #include <exception>
 #include <string_view>
 
@@ -13,6 +14,7 @@
 #include "format_readers.h"
 #include "polygon_faces.h"
 #include "quiet_libraries.h"
+#include "scan_limits.h"
 #include "text_tokens.h"
 
 namespace dingdent::io::detail {
@@ -42,12 +44,23 @@ void checkObjText(const std::string& path) {
     ++line_no;
     if (words.empty()) continue;
     const std::string where = path + ":" + std::to_string(line_no);
-    if (words[0] == "v") {
-      ++counts[0];
+    if (words[0] == "v" || words[0] == "vn") {
+      // VTK's parser garbles what it cannot read as a number ("nan", "inf", "0x10"): it
+      // shifts the following values or leaves zeros, silently. So vertices and normals must
+      // be finite numbers; a non-finite one cannot be dropped here, it is an error.
+      if (words.size() < 4) throw InputError(where, "'" + std::string(words[0]) + "' needs 3 numbers");
+      for (std::size_t k = 1; k < words.size(); ++k) {
+        double value = 0;
+        if (!parseDouble(words[k], value))
+          throw InputError(where, "'" + std::string(words[k]) + "' is not a number");
+        if (!std::isfinite(value))
+          throw InputError(where, "'" + std::string(words[k]) + "' is not a finite number (VTK's OBJ reader cannot read it)");
+        if (k <= 3 && words[0] == "v" && std::fabs(value) > kMaxCoordinate)
+          throw InputError(where, "coordinates out of range (" + std::string(words[k]) + ")");
+      }
+      ++counts[words[0] == "v" ? 0 : 2];
     } else if (words[0] == "vt") {
       ++counts[1];
-    } else if (words[0] == "vn") {
-      ++counts[2];
     } else if (words[0] == "f") {
       if (words.size() < 4) throw InputError(where, "a face needs at least 3 vertices");
       for (std::size_t k = 1; k < words.size(); ++k) {
@@ -88,6 +101,29 @@ void checkObjText(const std::string& path) {
                                                                std::to_string(counts[r.kind]));
 }
 
+// ASCII STL: every "vertex" line holds three numbers (VTK's parser would take a bad token
+// for something else without saying so), and the vertices come in threes.
+void checkAsciiStlVertices(const std::string& path, const std::string& all) {
+  std::size_t pos = 0, line_no = 0, vertices = 0;
+  while (pos < all.size()) {
+    std::size_t end = all.find('\n', pos);
+    if (end == std::string::npos) end = all.size();
+    const auto words = splitWords(std::string_view(all.data() + pos, end - pos));
+    pos = end + 1;
+    ++line_no;
+    if (words.empty() || words[0] != "vertex") continue;
+    const std::string where = path + ":" + std::to_string(line_no);
+    if (words.size() != 4) throw InputError(where, "a vertex line needs 3 numbers");
+    for (std::size_t k = 1; k < 4; ++k) {
+      double v = 0;
+      if (!parseDouble(words[k], v)) throw InputError(where, "'" + std::string(words[k]) + "' is not a number");
+    }
+    ++vertices;
+  }
+  if (vertices % 3 != 0)
+    throw InputError(path, "ASCII STL has " + std::to_string(vertices) + " vertex lines, not a multiple of 3");
+}
+
 // STL: binary when the size is exactly 84 + 50 n for the n in the header, ASCII when the
 // file is text starting with "solid". Anything else is rejected.
 void checkStl(const std::string& path, std::uintmax_t file_size) {
@@ -98,7 +134,13 @@ void checkStl(const std::string& path, std::uintmax_t file_size) {
     if (file_size == 84 + 50 * static_cast<std::uintmax_t>(n)) return;
   }
   const std::size_t start = head.find_first_not_of(" \t\r\n");
-  if (start != std::string::npos && head.compare(start, 5, "solid") == 0 && looksLikeText(readFileBytes(path))) return;
+  if (start != std::string::npos && head.compare(start, 5, "solid") == 0) {
+    const std::string all = readFileBytes(path);
+    if (looksLikeText(all)) {
+      checkAsciiStlVertices(path, all);
+      return;
+    }
+  }
   if (file_size >= 84) {
     std::uint32_t n = 0;
     for (int i = 3; i >= 0; --i) n = (n << 8) | static_cast<unsigned char>(head[80 + i]);
