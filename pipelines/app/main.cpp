@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   app::addSynthCommand(app, action);
   app::addEvaluateCommand(app, action);
   app::addEvaluateSuiteCommand(app, action);
+  app::addReconstructCommand(app, action);
 
   try {
     app.parse(argc, argv);
