@@ -13,6 +13,7 @@
 #include <random>
 
 #include "dingdent/io/scan_reader.h"
+#include "dingdent/io/scan_writer.h"
 #include "test_io_helpers.h"
 
 namespace dingdent::test {
@@ -295,6 +296,32 @@ TEST(BrokenFiles, PrefixesAndCorruptionsNeverCrash) {
   fuzz(dir, "f.stl", stlBinary(samplePoints()), 7);
   fuzz(dir, "f.obj", objText(samplePoints()), 5);
   fuzz(dir, "a.stl", stlAscii(samplePoints()), 11);
+}
+
+TEST(BrokenFiles, CorruptionsOfFilesFromTheWritersNeverCrash) {
+  TempDir dir;
+  pcl::PointCloud<pcl::PointXYZ> cloud(6, 4);
+  for (std::size_t i = 0; i < cloud.size(); ++i) cloud[i] = pcl::PointXYZ(float(i), 0.5f * float(i), 1.0f);
+  const auto compressed = (dir / "src.pcd").string();
+  ASSERT_EQ(pcl::io::savePCDFileBinaryCompressed(compressed, cloud), 0);
+  fuzz(dir, "c.pcd", readTextFile(compressed), 5);
+  Cloud points;
+  for (int i = 0; i < 6; ++i) {
+    pcl::PointNormal p;
+    p.x = float(i); p.y = 1.0f; p.z = 0.25f * float(i);
+    p.normal_x = 0.0f; p.normal_y = 0.0f; p.normal_z = 1.0f; p.curvature = 0.0f;
+    points.push_back(p);
+  }
+  const auto pcl_ply = (dir / "src.ply").string();
+  io::writeCloud(pcl_ply, points, true);  // PCL's writer: with its camera element
+  fuzz(dir, "w.ply", readTextFile(pcl_ply), 9);
+  geometry::TriangleMesh mesh = makeGridMesh(3, 1.0f);
+  io::MeshExtras extras;
+  extras.scalars.push_back({"s", std::vector<float>(mesh.vertices.size(), 0.5f)});
+  extras.colors.assign(mesh.vertices.size(), {10, 20, 30});
+  const auto mesh_ply = (dir / "srcm.ply").string();
+  io::writeMesh(mesh_ply, mesh, extras);
+  fuzz(dir, "m.ply", readTextFile(mesh_ply), 5);
 }
 
 }  // namespace
