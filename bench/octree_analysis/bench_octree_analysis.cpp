@@ -13,6 +13,7 @@
 #include <pcl/point_types.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -69,10 +70,17 @@ bool resetPeakRss() {
 double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
+// CPU time of the calling thread: what a single-threaded run costs, whatever else the
+// machine is doing.
+double threadCpu() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
 
 struct Row {
   std::size_t triangles = 0;
-  double ours = 1e30, pcl = 1e30, ours_1t = 1e30;
+  double ours = 1e30, pcl = 1e30, ours_1t = 1e30, ours_cpu = 1e30, pcl_cpu = 1e30;
   double bytes_own = 0, bytes_rss = 0;
   int level = 0;
   double cell = 0;
@@ -107,7 +115,6 @@ int main(int argc, char** argv) {
     }
     for (int r = 0; r < repeat; ++r) {
       for (int threads : {0, 1}) {
-        if (threads == 1 && r > 0) continue;  // one single-thread run, for information
         analysis::OctreeAnalysis a;
         a.setInputMesh(mesh);
         a.setAnalysisLevel(level);
@@ -115,9 +122,11 @@ int main(int argc, char** argv) {
         const long rss0 = statusKb("VmRSS:");
         const bool reset = resetPeakRss();
         analysis::OctreeAnalysisResult result;
+        const double c0 = threadCpu();
         const auto t0 = std::chrono::steady_clock::now();
         a.compute(result);
         const auto t1 = std::chrono::steady_clock::now();
+        const double c1 = threadCpu();
         const long hwm = statusKb("VmHWM:");
         if (threads == 0) {
           row.ours = std::min(row.ours, seconds(t0, t1));
@@ -133,27 +142,34 @@ int main(int argc, char** argv) {
           }
         } else {
           row.ours_1t = std::min(row.ours_1t, seconds(t0, t1));
+          row.ours_cpu = std::min(row.ours_cpu, c1 - c0);
         }
       }
       {
         pcl::octree::OctreePointCloud<pcl::PointXYZ> tree(row.cell > 0 ? row.cell : 1000.0 / (1 << level));
+        const double c0 = threadCpu();
         const auto t0 = std::chrono::steady_clock::now();
         tree.setInputCloud(centroids);
         tree.addPointsFromInputCloud();
         const auto t1 = std::chrono::steady_clock::now();
+        const double c1 = threadCpu();
         row.pcl = std::min(row.pcl, seconds(t0, t1));
+        row.pcl_cpu = std::min(row.pcl_cpu, c1 - c0);
       }
     }
     rows.push_back(row);
     std::fprintf(stderr, "%zu triangles done\n", row.triangles);
   }
-  std::printf("| triangles | level (cell mm) | level-L nodes | ours s (2 threads) | ours s (1 thread) | PCL octree build s | PCL / ours | our bytes/triangle (own buffers) | peak RSS growth bytes/triangle |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| triangles | level (cell mm) | level-L nodes | ours s (all threads) | ours s (1 thread) | PCL octree build s | PCL / ours (all threads) | PCL / ours (1 thread) | CPU s ours 1 thread / PCL | our bytes/triangle (own buffers) | peak RSS growth bytes/triangle |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& r : rows)
-    std::printf("| %zu | %d (%.2f) | %zu | %.3f | %.3f | %.3f | %.2f | %.1f | %.1f |\n", r.triangles, r.level, r.cell,
-                r.nodes, r.ours, r.ours_1t, r.pcl, r.pcl / r.ours, r.bytes_own, r.bytes_rss);
+    std::printf("| %zu | %d (%.2f) | %zu | %.3f | %.3f | %.3f | %.2f | %.2f | %.3f / %.3f | %.1f | %.1f |\n", r.triangles, r.level,
+                r.cell, r.nodes, r.ours, r.ours_1t, r.pcl, r.pcl / r.ours, r.pcl / r.ours_1t, r.ours_cpu, r.pcl_cpu,
+                r.bytes_own, r.bytes_rss);
   if (rows.size() >= 2)
-    std::printf("\ntime ratio %zu / %zu triangles: ours %.2f, PCL %.2f\n", rows.back().triangles, rows.front().triangles,
-                rows.back().ours / rows.front().ours, rows.back().pcl / rows.front().pcl);
+    std::printf("\ntime ratio %zu / %zu triangles: ours %.2f (1 thread %.2f, CPU %.2f), PCL %.2f (CPU %.2f)\n",
+                rows.back().triangles, rows.front().triangles, rows.back().ours / rows.front().ours,
+                rows.back().ours_1t / rows.front().ours_1t, rows.back().ours_cpu / rows.front().ours_cpu,
+                rows.back().pcl / rows.front().pcl, rows.back().pcl_cpu / rows.front().pcl_cpu);
   return 0;
 }

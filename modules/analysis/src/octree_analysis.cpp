@@ -12,11 +12,8 @@
 
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
+#include "parallel.h"
 #include "radix_sort.h"
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace dingdent::analysis {
 
@@ -70,56 +67,47 @@ struct LevelWork {
   }
 };
 
-int resolveThreads(int requested) {
-#ifdef _OPENMP
-  return requested > 0 ? requested : std::max(1, omp_get_max_threads());
-#else
-  (void)requested;
-  return 1;
-#endif
-}
 // Run starts of a non-decreasing group sequence g(0..n-1): starts[r] is the first index of
 // run r, starts.back() == n. Two passes (count, write) over fixed chunks.
 template <class GroupOf>
-void runStarts(std::size_t n, const GroupOf& g, int threads, std::vector<std::uint32_t>& starts) {
+void runStarts(std::size_t n, const GroupOf& g, const detail::Parallel& par, std::vector<std::uint32_t>& starts) {
   starts.clear();
   if (n == 0) {
     starts.push_back(0);
     return;
   }
   const std::size_t chunks = std::clamp<std::size_t>(n / 32768, 1, 64);
-  const bool parallel = threads > 1 && chunks > 1;
   auto chunkBegin = [&](std::size_t c) { return n * c / chunks; };
   std::vector<std::size_t> counts(chunks + 1, 0);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (parallel)
-  for (std::ptrdiff_t c = 0; c < static_cast<std::ptrdiff_t>(chunks); ++c) {
+  par.forEach(chunks, 1, [&](std::size_t c_index) {
+    const std::ptrdiff_t c = static_cast<std::ptrdiff_t>(c_index);
     std::size_t k = 0;
     for (std::size_t i = chunkBegin(static_cast<std::size_t>(c)), e = chunkBegin(static_cast<std::size_t>(c) + 1); i < e; ++i)
       if (i == 0 || g(i) != g(i - 1)) ++k;
     counts[static_cast<std::size_t>(c) + 1] = k;
-  }
+  });
   for (std::size_t c = 0; c < chunks; ++c) counts[c + 1] += counts[c];
   starts.resize(counts[chunks] + 1);
   starts.back() = static_cast<std::uint32_t>(n);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (parallel)
-  for (std::ptrdiff_t c = 0; c < static_cast<std::ptrdiff_t>(chunks); ++c) {
+  par.forEach(chunks, 1, [&](std::size_t c_index) {
+    const std::ptrdiff_t c = static_cast<std::ptrdiff_t>(c_index);
     std::size_t w = counts[static_cast<std::size_t>(c)];
     for (std::size_t i = chunkBegin(static_cast<std::size_t>(c)), e = chunkBegin(static_cast<std::size_t>(c) + 1); i < e; ++i)
       if (i == 0 || g(i) != g(i - 1)) starts[w++] = static_cast<std::uint32_t>(i);
-  }
+  });
 }
 
-void computeSigma(LevelWork& lw, int threads) {
+void computeSigma(LevelWork& lw, const detail::Parallel& par) {
   const std::size_t n = lw.keys.size();
   lw.sigma.assign(n, 0.0f);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 2048) if (threads > 1)
-  for (std::ptrdiff_t j = 0; j < static_cast<std::ptrdiff_t>(n); ++j) {
+  par.forEach(n, 2048, [&](std::size_t j_index) {
+    const std::ptrdiff_t j = static_cast<std::ptrdiff_t>(j_index);
     const Sums& a = lw.sums[static_cast<std::size_t>(j)];
-    if (!(a.w > 0.0)) continue;
+    if (!(a.w > 0.0)) return;
     const double mx = a.bx / a.w, my = a.by / a.w, mz = a.bz / a.w;
     const double var = a.c / a.w - (mx * mx + my * my + mz * mz);
     lw.sigma[static_cast<std::size_t>(j)] = static_cast<float>(std::sqrt(std::max(var, 0.0)));
-  }
+  });
 }
 
 // Fixed-size chunks for reductions whose result must not depend on the thread count.
@@ -211,7 +199,7 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
   if (nt >= std::numeric_limits<std::uint32_t>::max() || nv >= std::numeric_limits<std::uint32_t>::max())
     throw InputError(kWhere, "the mesh has more than 2^32 triangles or vertices");
   if (!(cell_fraction_ > 0.0)) throw InputError(kWhere, "cell fraction must be > 0");
-  const int threads = resolveThreads(threads_);
+  const detail::Parallel par(threads_);
   const std::string method = auto_method_.empty() ? std::string(kDefaultAutoMethod) : auto_method_;
   if (threshold_mode_ == ThresholdMode::Auto) {
     const auto names = autoThresholdMethods();
@@ -231,8 +219,8 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
   std::vector<std::array<double, 8>> part(kChunks);  // min xyz, max xyz, sampled area, samples
   const std::size_t area_stride = std::max<std::size_t>(1, nt / 65536);
   std::vector<int> bad(kChunks, 0);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (threads > 1)
-  for (std::ptrdiff_t c = 0; c < static_cast<std::ptrdiff_t>(kChunks); ++c) {
+  par.forEach(kChunks, 1, [&](std::size_t c_index) {
+    const std::ptrdiff_t c = static_cast<std::ptrdiff_t>(c_index);
     auto& p = part[static_cast<std::size_t>(c)];
     const double inf = std::numeric_limits<double>::infinity();
     p = {inf, inf, inf, -inf, -inf, -inf, 0.0, 0.0};
@@ -257,7 +245,7 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
       p[6] += 0.5 * double(mesh.faceNormalScaled(t).norm());
       p[7] += 1.0;
     }
-  }
+  });
   std::array<double, 8> box = part[0];
   int badness = 0;
   for (std::size_t c = 0; c < kChunks; ++c) {
@@ -309,7 +297,7 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
   // --- Elements: contribution and Morton key at level F.
   const bool points = variant_ == Variant::PointUniform;
   const std::size_t ne = points ? nv : nt;
-  std::vector<Contribution> elems(ne);
+  detail::Buffer<Contribution> elems(ne);
   std::size_t peak = 0;
   std::vector<Eigen::Vector3f> vertex_normals;
   if (points) {
@@ -327,15 +315,15 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
   int idx_bits = 1;
   while ((std::uint64_t{1} << idx_bits) < ne) ++idx_bits;
   const bool packed = 3 * F + idx_bits <= 64;
-  std::vector<std::uint64_t> keys(ne), scratch;
-  std::vector<std::uint32_t> ids;  // only when keys and ids do not fit one word
+  detail::Buffer<std::uint64_t> keys(ne), scratch;
+  detail::Buffer<std::uint32_t> ids;  // only when keys and ids do not fit one word
   if (!packed) ids.resize(ne);
   const double ox = result.origin.x(), oy = result.origin.y(), oz = result.origin.z();
   const double max_index = static_cast<double>((1ull << F) - 1), scale = (max_index + 1.0) / root;
   const Variant variant = variant_;
   std::atomic<bool> bad_index{false};
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 2048) if (threads > 1)
-  for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(ne); ++ii) {
+  par.forEach(ne, 2048, [&](std::size_t ii_index) {
+    const std::ptrdiff_t ii = static_cast<std::ptrdiff_t>(ii_index);
     const std::size_t i = static_cast<std::size_t>(ii);
     Eigen::Vector3f p, n;
     if (points) {
@@ -346,14 +334,16 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
       if (f.minCoeff() < 0 || static_cast<std::size_t>(f.maxCoeff()) >= nv) {
         bad_index.store(true, std::memory_order_relaxed);
         keys[i] = 0;
-        continue;
+        return;
       }
       p = mesh.centroid(i);
       n = mesh.faceNormalScaled(i);
     }
-    const float len = n.norm();
+    // Branch on the squared length: the branch then does not wait for the square root.
+    const float sq = n.squaredNorm();
     Contribution e{0.0f, 0.0f, 0.0f, 0.0f};
-    if (len > 0.0f && std::isfinite(len)) {
+    if (sq > 0.0f && sq <= std::numeric_limits<float>::max()) {
+      const float len = std::sqrt(sq);
       if (variant == Variant::TriangleArea) {
         e = {0.5f * len, 0.5f * n.x(), 0.5f * n.y(), 0.5f * n.z()};
       } else {
@@ -370,7 +360,7 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
       keys[i] = key;
       ids[i] = static_cast<std::uint32_t>(i);
     }
-  }
+  });
   if (bad_index.load()) throw InputError(kWhere, "a triangle refers to a vertex that does not exist");
   vertex_normals.clear();
   vertex_normals.shrink_to_fit();
@@ -378,7 +368,7 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
   phase("elements");
   // --- Sort by key (stable: equal keys keep element order).
   if (packed) {
-    detail::radixSortBits(keys, scratch, idx_bits, idx_bits + 3 * F, threads);
+    detail::radixSortBits(keys, scratch, idx_bits, idx_bits + 3 * F, par);
   } else {
     std::vector<std::pair<std::uint64_t, std::uint32_t>> pairs(ne);
     for (std::size_t i = 0; i < ne; ++i) pairs[i] = {keys[i], ids[i]};
@@ -410,18 +400,18 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
   }
   {
     LevelWork& lw = work.back();
-    runStarts(ne, keyAt, threads, lw.elem_begin);
+    runStarts(ne, keyAt, par, lw.elem_begin);
     const std::size_t n = lw.elem_begin.size() - 1;
     lw.keys.resize(n);
     lw.sums.assign(n, Sums{});
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 2048) if (threads > 1)
-    for (std::ptrdiff_t r = 0; r < static_cast<std::ptrdiff_t>(n); ++r) {
+    par.forEach(n, 2048, [&](std::size_t r_index) {
+      const std::ptrdiff_t r = static_cast<std::ptrdiff_t>(r_index);
       const std::size_t b = lw.elem_begin[static_cast<std::size_t>(r)], e = lw.elem_begin[static_cast<std::size_t>(r) + 1];
       Sums a;
       for (std::size_t i = b; i < e; ++i) a.add(elems[idAt(i)]);
       lw.sums[static_cast<std::size_t>(r)] = a;
       lw.keys[static_cast<std::size_t>(r)] = keyAt(b);
-    }
+    });
   }
   peak = std::max(peak, buffersBytes() + work.back().bytes());
   elems.clear();
@@ -430,23 +420,23 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
     LevelWork& lw = work[w];
     const LevelWork& fine = work[w + 1];
     const int shift = 3 * (fine.level - lw.level);
-    runStarts(fine.keys.size(), [&](std::size_t j) { return fine.keys[j] >> shift; }, threads, lw.child_begin);
+    runStarts(fine.keys.size(), [&](std::size_t j) { return fine.keys[j] >> shift; }, par, lw.child_begin);
     const std::size_t n = lw.child_begin.size() - 1;
     lw.keys.resize(n);
     lw.sums.assign(n, Sums{});
     lw.elem_begin.resize(n + 1);
     lw.elem_begin[n] = static_cast<std::uint32_t>(ne);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 2048) if (threads > 1)
-    for (std::ptrdiff_t r = 0; r < static_cast<std::ptrdiff_t>(n); ++r) {
+    par.forEach(n, 2048, [&](std::size_t r_index) {
+      const std::ptrdiff_t r = static_cast<std::ptrdiff_t>(r_index);
       const std::size_t b = lw.child_begin[static_cast<std::size_t>(r)], e = lw.child_begin[static_cast<std::size_t>(r) + 1];
       Sums a;
       for (std::size_t j = b; j < e; ++j) a.add(fine.sums[j]);
       lw.sums[static_cast<std::size_t>(r)] = a;
       lw.keys[static_cast<std::size_t>(r)] = fine.keys[b] >> shift;
       lw.elem_begin[static_cast<std::size_t>(r)] = fine.elem_begin[b];
-    }
+    });
   }
-  for (LevelWork& lw : work) computeSigma(lw, threads);
+  for (LevelWork& lw : work) computeSigma(lw, par);
 
   phase("reduce");
   // --- s (eq. 7) at the analysis levels.
@@ -461,14 +451,12 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
     if (coarse) {
       parent_sigma.resize(n);
       const std::size_t np = coarse->keys.size();
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 2048) if (threads > 1)
-      for (std::ptrdiff_t p = 0; p < static_cast<std::ptrdiff_t>(np); ++p)
-        for (std::size_t j = coarse->child_begin[static_cast<std::size_t>(p)];
-             j < coarse->child_begin[static_cast<std::size_t>(p) + 1]; ++j)
-          parent_sigma[j] = coarse->sigma[static_cast<std::size_t>(p)];
+      par.forEach(np, 2048, [&](std::size_t p) {
+        for (std::size_t j = coarse->child_begin[p]; j < coarse->child_begin[p + 1]; ++j) parent_sigma[j] = coarse->sigma[p];
+      });
     }
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 2048) if (threads > 1)
-    for (std::ptrdiff_t jj = 0; jj < static_cast<std::ptrdiff_t>(n); ++jj) {
+    par.forEach(n, 2048, [&](std::size_t jj_index) {
+      const std::ptrdiff_t jj = static_cast<std::ptrdiff_t>(jj_index);
       const std::size_t j = static_cast<std::size_t>(jj);
       double child_sum = 0.0;
       int children = 0;
@@ -481,7 +469,7 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
       const double s = coarse ? (double(parent_sigma[j]) + lw.sigma[j] + child_mean) / 3.0
                               : (double(lw.sigma[j]) + child_mean) / 2.0;
       lw.s[j] = static_cast<float>(s);
-    }
+    });
   }
 
   phase("s");
@@ -495,8 +483,8 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
     out.has_s = !lw.s.empty();
     const std::size_t n = lw.keys.size();
     out.nodes.resize(n);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 2048) if (threads > 1)
-    for (std::ptrdiff_t jj = 0; jj < static_cast<std::ptrdiff_t>(n); ++jj) {
+    par.forEach(n, 2048, [&](std::size_t jj_index) {
+      const std::ptrdiff_t jj = static_cast<std::ptrdiff_t>(jj_index);
       const std::size_t j = static_cast<std::size_t>(jj);
       const Sums& a = lw.sums[j];
       OctreeNode& node = out.nodes[j];
@@ -507,7 +495,7 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
                                    : Eigen::Vector3f::Zero();
       node.sigma = lw.sigma[j];
       node.s = out.has_s ? lw.s[j] : std::numeric_limits<float>::quiet_NaN();
-    }
+    });
   }
 
   phase("nodes");
@@ -554,42 +542,47 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
   result.vertex_s.assign(nv, 0.0f);
   std::vector<float>& own = points ? result.vertex_s : result.triangle_s;
   const std::size_t n_l = lw.keys.size();
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 2048) if (threads > 1)
-  for (std::ptrdiff_t jj = 0; jj < static_cast<std::ptrdiff_t>(n_l); ++jj) {
+  par.forEach(n_l, 2048, [&](std::size_t jj_index) {
+    const std::ptrdiff_t jj = static_cast<std::ptrdiff_t>(jj_index);
     const std::size_t j = static_cast<std::size_t>(jj);
     for (std::size_t i = lw.elem_begin[j]; i < lw.elem_begin[j + 1]; ++i) own[idAt(i)] = lw.s[j];
-  }
+  });
   std::size_t derived_bytes = 0;
   if (points) {
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 2048) if (threads > 1)
-    for (std::ptrdiff_t t = 0; t < static_cast<std::ptrdiff_t>(nt); ++t) {
+    par.forEach(nt, 2048, [&](std::size_t t_index) {
+      const std::ptrdiff_t t = static_cast<std::ptrdiff_t>(t_index);
       const Eigen::Vector3i& f = mesh.triangles[static_cast<std::size_t>(t)];
       result.triangle_s[static_cast<std::size_t>(t)] =
           (result.vertex_s[static_cast<std::size_t>(f[0])] + result.vertex_s[static_cast<std::size_t>(f[1])] +
            result.vertex_s[static_cast<std::size_t>(f[2])]) / 3.0f;
-    }
+    });
   } else {
     // Mean s of the incident triangles, summed in parallel as integers (so in any order
     // with the same result): s in fixed point (2^-24) in the high bits, the count in the
     // low 16 bits of one 64-bit word per vertex.
     std::vector<std::uint64_t> acc(nv, 0);
     derived_bytes = acc.capacity() * sizeof(std::uint64_t);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 8192) if (threads > 1)
-    for (std::ptrdiff_t tt = 0; tt < static_cast<std::ptrdiff_t>(nt); ++tt) {
+    const bool serial = par.threads() == 1;  // plain adds: same sums, no locked instructions
+    par.forEach(nt, 8192, [&](std::size_t tt_index) {
+      const std::ptrdiff_t tt = static_cast<std::ptrdiff_t>(tt_index);
       const std::size_t t = static_cast<std::size_t>(tt);
       const Eigen::Vector3i& f = mesh.triangles[t];
-      const std::uint64_t q = static_cast<std::uint64_t>(std::lround(double(result.triangle_s[t]) * 16777216.0));
+      const std::uint64_t q = static_cast<std::uint64_t>(double(result.triangle_s[t]) * 16777216.0 + 0.5);
       const std::uint64_t packed_s = (q << 16) | 1u;
-      for (int a = 0; a < 3; ++a) __atomic_fetch_add(&acc[static_cast<std::size_t>(f[a])], packed_s, __ATOMIC_RELAXED);
-    }
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 8192) if (threads > 1)
-    for (std::ptrdiff_t vv = 0; vv < static_cast<std::ptrdiff_t>(nv); ++vv) {
+      if (serial) {
+        for (int a = 0; a < 3; ++a) acc[static_cast<std::size_t>(f[a])] += packed_s;
+      } else {
+        for (int a = 0; a < 3; ++a) __atomic_fetch_add(&acc[static_cast<std::size_t>(f[a])], packed_s, __ATOMIC_RELAXED);
+      }
+    });
+    par.forEach(nv, 8192, [&](std::size_t vv_index) {
+      const std::ptrdiff_t vv = static_cast<std::ptrdiff_t>(vv_index);
       const std::uint64_t a = acc[static_cast<std::size_t>(vv)];
       const std::uint64_t count = a & 0xffffu;
       if (count)
         result.vertex_s[static_cast<std::size_t>(vv)] =
             static_cast<float>(static_cast<double>(a >> 16) / 16777216.0 / static_cast<double>(count));
-    }
+    });
   }
 
   std::size_t result_bytes = (result.triangle_s.capacity() + result.vertex_s.capacity()) * sizeof(float) +

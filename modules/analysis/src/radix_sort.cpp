@@ -8,8 +8,8 @@ namespace dingdent::analysis::detail {
 // Fixed chunks (not one per thread): a thread that the OS parks on a busy machine holds up
 // only its current chunk, others take the rest; and the chunking never depends on the
 // thread count.
-void radixSortBits(std::vector<std::uint64_t>& a, std::vector<std::uint64_t>& tmp, int lo, int hi,
-                   int threads) {
+void radixSortBits(Buffer<std::uint64_t>& a, Buffer<std::uint64_t>& tmp, int lo, int hi,
+                   const Parallel& par) {
   const std::size_t n = a.size();
   const int bits = hi - lo;
   if (bits <= 0 || n < 2) return;
@@ -18,7 +18,6 @@ void radixSortBits(std::vector<std::uint64_t>& a, std::vector<std::uint64_t>& tm
   const int digit = (bits + passes - 1) / passes;
   const std::size_t buckets = std::size_t{1} << digit;
   const std::size_t chunks = std::clamp<std::size_t>(n / 65536, 1, 32);
-  const bool parallel = threads > 1 && chunks > 1;
   // hist[(pass * chunks + chunk) * buckets + bucket]
   std::vector<std::size_t> hist(static_cast<std::size_t>(passes) * chunks * buckets, 0);
   auto chunkBegin = [&](std::size_t c) { return n * c / chunks; };
@@ -28,13 +27,10 @@ void radixSortBits(std::vector<std::uint64_t>& a, std::vector<std::uint64_t>& tm
     const int shift = lo + p * digit;
     std::size_t* hp = hist.data() + static_cast<std::size_t>(p) * chunks * buckets;
     // Per-chunk counts of this digit, on the array as the previous pass left it.
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (parallel)
-    for (std::ptrdiff_t c = 0; c < static_cast<std::ptrdiff_t>(chunks); ++c) {
-      std::size_t* h = hp + static_cast<std::size_t>(c) * buckets;
-      for (std::size_t i = chunkBegin(static_cast<std::size_t>(c)), e = chunkBegin(static_cast<std::size_t>(c) + 1);
-           i < e; ++i)
-        ++h[(a[i] >> shift) & mask];
-    }
+    par.forEach(chunks, 1, [&](std::size_t c) {
+      std::size_t* h = hp + c * buckets;
+      for (std::size_t i = chunkBegin(c), e = chunkBegin(c + 1); i < e; ++i) ++h[(a[i] >> shift) & mask];
+    });
     // Offsets, bucket-major and chunk-minor, so that every chunk keeps its order (stable).
     bool skip = false;
     std::size_t sum = 0;
@@ -49,13 +45,10 @@ void radixSortBits(std::vector<std::uint64_t>& a, std::vector<std::uint64_t>& tm
       if (sum - start == n) skip = true;  // every word has this digit: nothing to move
     }
     if (skip) continue;
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (parallel)
-    for (std::ptrdiff_t c = 0; c < static_cast<std::ptrdiff_t>(chunks); ++c) {
-      std::size_t* h = hp + static_cast<std::size_t>(c) * buckets;
-      for (std::size_t i = chunkBegin(static_cast<std::size_t>(c)), e = chunkBegin(static_cast<std::size_t>(c) + 1);
-           i < e; ++i)
-        tmp[h[(a[i] >> shift) & mask]++] = a[i];
-    }
+    par.forEach(chunks, 1, [&](std::size_t c) {
+      std::size_t* h = hp + c * buckets;
+      for (std::size_t i = chunkBegin(c), e = chunkBegin(c + 1); i < e; ++i) tmp[h[(a[i] >> shift) & mask]++] = a[i];
+    });
     std::swap(a, tmp);
   }
 }
