@@ -113,6 +113,31 @@ TEST(ReadValidation, FewBadNormalsDropThosePointsOnly) {
   for (const auto& p : *scan.cloud) EXPECT_FLOAT_EQ(p.normal_z, 1.0f);
 }
 
+TEST(ReadValidation, FewBadNormalsInAMeshAreRepairedFromTheFaces) {
+  TempDir dir;
+  // A 25 x 25 grid in z = 0 (625 vertices, CCW from +z) with normals (0,0,1), one of them
+  // zero, one NaN, and one isolated extra vertex with a zero normal.
+  const geometry::TriangleMesh grid = makeGridMesh(25, 1.0f);
+  TestPoints t;
+  t.points = grid.vertices;
+  t.normals.assign(t.points.size(), Eigen::Vector3f(0, 0, 1));
+  t.normals[7] = Eigen::Vector3f::Zero();
+  t.normals[312] = Eigen::Vector3f(kNaN, 0, 1);
+  t.points.emplace_back(50.f, 50.f, 50.f);
+  t.normals.emplace_back(0.f, 0.f, 0.f);
+  for (const auto& tri : grid.triangles) t.faces.push_back({tri[0], tri[1], tri[2]});
+  const io::Scan scan = io::readScan(writeFile(dir, "m.ply", plyBinary(t)));
+  EXPECT_TRUE(scan.has_normals);
+  EXPECT_EQ(scan.dropped_nonfinite, 1u) << "only the isolated vertex has no face to take a normal from";
+  EXPECT_EQ(scan.dropped_faces, 0u);
+  ASSERT_TRUE(scan.mesh);
+  ASSERT_EQ(scan.mesh->vertices.size(), 625u);
+  EXPECT_EQ(scan.mesh->triangles.size(), grid.triangles.size());
+  EXPECT_TRUE(scan.mesh->vertex_normals[7].isApprox(Eigen::Vector3f(0, 0, 1)));
+  EXPECT_TRUE(scan.mesh->vertex_normals[312].isApprox(Eigen::Vector3f(0, 0, 1)));
+  EXPECT_FLOAT_EQ((*scan.cloud)[312].normal_z, 1.0f);
+}
+
 TEST(ReadValidation, ManyBadNormalsMeanNoNormals) {
   TempDir dir;
   std::string text;

@@ -23,6 +23,36 @@ std::string describe(const Eigen::Vector3f& p) {
   return s.str();
 }
 
+// Gives each vertex whose normal is unusable the area-weighted mean of the normals of the
+// faces around it (faces with an index out of range or a non-finite corner are skipped here;
+// the range check comes later). A vertex without usable faces keeps its bad normal.
+void repairNormalsFromFaces(RawScan& raw, const std::vector<char>& keep) {
+  const std::size_t n = raw.points.size();
+  std::vector<char> needs(n, 0);
+  for (std::size_t i = 0; i < n; ++i) needs[i] = keep[i] && badNormal(raw.normals[i]);
+  std::vector<Eigen::Vector3f> sum(n, Eigen::Vector3f::Zero());
+  std::size_t at = 0;
+  for (const std::uint32_t corners : raw.face_sizes) {
+    const std::int64_t* idx = raw.face_indices.data() + at;
+    at += corners;
+    bool usable = corners >= 3;
+    bool touches = false;
+    for (std::size_t k = 0; k < corners && usable; ++k) {
+      usable = idx[k] >= 0 && static_cast<std::uint64_t>(idx[k]) < n && keep[static_cast<std::size_t>(idx[k])];
+      touches = touches || (usable && needs[static_cast<std::size_t>(idx[k])]);
+    }
+    if (!usable || !touches) continue;
+    for (std::size_t k = 2; k < corners; ++k) {
+      const Eigen::Vector3f& a = raw.points[idx[0]];
+      const Eigen::Vector3f face = (raw.points[idx[k - 1]] - a).cross(raw.points[idx[k]] - a);  // 2 x area
+      for (const std::int64_t v : {idx[0], idx[k - 1], idx[k]})
+        if (needs[static_cast<std::size_t>(v)]) sum[static_cast<std::size_t>(v)] += face;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (needs[i] && finite(sum[i]) && sum[i].squaredNorm() > 0.0f) raw.normals[i] = sum[i].normalized();
+}
+
 }  // namespace
 
 Scan finalizeScan(const std::string& path, RawScan raw, const ScanReadOptions& options) {
@@ -52,19 +82,23 @@ Scan finalizeScan(const std::string& path, RawScan raw, const ScanReadOptions& o
   }
 
   // 2. Normals policy. A file's normals are all-or-nothing for the scan. When only a few of
-  //    the kept points (at most 1 in 100) have an unusable normal (non-finite or zero),
-  //    those points are dropped like non-finite ones (counted in dropped_nonfinite) and the
-  //    scan keeps its normals; when more are bad, the normals are not trusted at all:
-  //    has_normals is false and every point is kept (with a zero normal).
+  //    the kept points (at most 1 in 100) have an unusable normal (non-finite or zero), the
+  //    scan keeps its normals: in a mesh, such a vertex gets the area-weighted normal of its
+  //    faces; a point without faces to take one from is dropped like a non-finite one
+  //    (counted in dropped_nonfinite). When more are bad, the normals are not trusted at
+  //    all: has_normals is false and every point is kept (with a zero normal).
   bool has_normals = !raw.normals.empty() && raw.normals.size() == n;
   if (has_normals) {
     std::size_t bad = 0;
     for (std::size_t i = 0; i < n; ++i)
       if (keep[i] && badNormal(raw.normals[i])) ++bad;
     if (bad > 0 && bad * 100 <= kept) {
+      if (raw.has_faces) repairNormalsFromFaces(raw, keep);
       for (std::size_t i = 0; i < n; ++i)
-        if (keep[i] && badNormal(raw.normals[i])) keep[i] = 0;
-      kept -= bad;
+        if (keep[i] && badNormal(raw.normals[i])) {
+          keep[i] = 0;
+          --kept;
+        }
     } else if (bad > 0) {
       has_normals = false;
     }

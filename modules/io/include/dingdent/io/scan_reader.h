@@ -24,9 +24,9 @@ struct Scan {
   std::string format;            // "pcd", "ply", "obj", "stl", "xyz"
   CloudPtr cloud;                // always set: the points (for a mesh, its vertices)
   // The file carried normals (for a mesh: vertex normals). Normals are all or nothing: when at
-  // most 1 in 100 points has an unusable normal (non-finite or zero), those points are dropped
-  // (counted in dropped_nonfinite); when more do, has_normals is false and the cloud's normals
-  // are zero.
+  // most 1 in 100 points has an unusable normal (non-finite or zero), a mesh vertex among them
+  // gets the area-weighted normal of its faces and any other is dropped (counted in
+  // dropped_nonfinite); when more do, has_normals is false and the cloud's normals are zero.
   bool has_normals = false;
   geometry::TriangleMesh::Ptr mesh;  // set when the file had faces
   std::optional<Eigen::Vector3f> viewpoint;  // a PCD file's VIEWPOINT line, scaled to mm
