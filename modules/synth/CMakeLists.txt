@@ -1,1 +1,9 @@
 dingdent_module(NAME synth SOURCES src/random.cpp src/deformation.cpp src/design_feature.cpp src/panel_surface.cpp src/range_grid.cpp src/scanner_model.cpp src/exact_sampler.cpp src/scene_generator.cpp src/scene_spec_loader.cpp DEPENDS dingdent::common dingdent::geometry dingdent::io dingdent::evaluation yaml-cpp PCL)
+
+# `cmake --build <build> --target scans`: every scan set into <build>/scans/{chapter,sweep}.
+add_custom_target(scans
+  COMMAND $<TARGET_FILE:dingdent_app> synth ${CMAKE_SOURCE_DIR}/scans/chapter.yaml --output ${CMAKE_BINARY_DIR}/scans/chapter
+  COMMAND $<TARGET_FILE:dingdent_app> synth ${CMAKE_SOURCE_DIR}/scans/sweep.yaml --output ${CMAKE_BINARY_DIR}/scans/sweep
+  COMMENT "Synthesizing the scan sets into ${CMAKE_BINARY_DIR}/scans"
+  VERBATIM)
+add_dependencies(scans dingdent_app)

@@ -348,6 +348,30 @@ YAML::Node merge(const YAML::Node& base, const YAML::Node& overlay) {
   return out;
 }
 
+// YAML merge keys ("<<: *anchor" or "<<: [*a, *b]"), which yaml-cpp leaves as plain keys:
+// the merged maps go under the map's own keys.
+YAML::Node resolveMergeKeys(const YAML::Node& node) {
+  if (node.IsSequence()) {
+    YAML::Node out(YAML::NodeType::Sequence);
+    for (const auto& item : node) out.push_back(resolveMergeKeys(item));
+    return out;
+  }
+  if (!node.IsMap()) return YAML::Clone(node);
+  YAML::Node own(YAML::NodeType::Map), merged(YAML::NodeType::Map);
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    if (key == "<<") {
+      if (kv.second.IsSequence())
+        for (const auto& m : kv.second) merged = merge(merged, resolveMergeKeys(m));
+      else
+        merged = merge(merged, resolveMergeKeys(kv.second));
+    } else {
+      own[key] = resolveMergeKeys(kv.second);
+    }
+  }
+  return merged.size() ? merge(merged, own) : own;
+}
+
 void setDotted(YAML::Node node, const std::string& dotted, const YAML::Node& value, const std::string& where) {
   const auto dot = dotted.find('.');
   const std::string head = dotted.substr(0, dot);
@@ -362,7 +386,7 @@ void setDotted(YAML::Node node, const std::string& dotted, const YAML::Node& val
 }
 
 std::string valueLabel(const YAML::Node& value) {
-  std::string s = value.IsScalar() ? value.Scalar() : "x";
+  std::string s = value.Scalar();
   for (char& c : s) {
     if (c == '.') c = 'p';
     else if (c == '-') c = 'm';
@@ -382,18 +406,24 @@ std::vector<YAML::Node> expandVariations(const YAML::Node& scan, const std::stri
   for (std::size_t v = 0; v < vary.size(); ++v) {
     const std::string w = where + ".vary[" + std::to_string(v) + "]";
     const YAML::Node entry = vary[v];
-    Reader(entry, w).allow({"key", "label", "values"});
+    Reader(entry, w).allow({"key", "label", "values", "names"});
     if (!entry["key"] || !entry["values"] || !entry["values"].IsSequence() || entry["values"].size() == 0)
       throw InputError(w, "needs key and a non-empty list of values");
     const std::string key = entry["key"].as<std::string>();
     const std::string label = entry["label"] ? entry["label"].as<std::string>() : std::string();
+    const YAML::Node values = entry["values"], names = entry["names"];
+    if (names && (!names.IsSequence() || names.size() != values.size()))
+      throw InputError(w + ".names", "needs one name per value");
     std::vector<YAML::Node> next;
     for (const YAML::Node& partial : out)
-      for (const auto& value : entry["values"]) {
+      for (std::size_t i = 0; i < values.size(); ++i) {
         YAML::Node n = YAML::Clone(partial);
-        setDotted(n, key, value, w);
+        setDotted(n, key, values[i], w);
         const std::string name = n["name"] ? n["name"].as<std::string>() : std::string("scan");
-        n["name"] = name + "_" + label + valueLabel(value);
+        // Scalars name themselves; lists and maps need `names`, or get their position.
+        const std::string suffix = names ? names[i].as<std::string>()
+                                         : values[i].IsScalar() ? valueLabel(values[i]) : std::to_string(i + 1);
+        n["name"] = name + "_" + label + suffix;
         next.push_back(n);
       }
     out = std::move(next);
@@ -411,6 +441,7 @@ std::vector<SceneSpec> parseSceneSpecs(const std::string& yaml_text, const std::
     throw InputError(where, std::string("not valid YAML (") + e.what() + ")");
   }
   if (!root || !root.IsMap()) throw InputError(where, "expected a YAML map (one scan, or defaults + scans)");
+  root = resolveMergeKeys(root);
   std::vector<YAML::Node> scans;
   std::vector<std::string> wheres;
   if (root["scans"]) {

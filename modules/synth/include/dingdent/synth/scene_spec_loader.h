@@ -17,6 +17,7 @@
 //       pose: {rotate_deg: [0, 0, 0], translate_mm: [0, 0, 0]}
 //       vary:                 # optional: one scan per combination, named name_<label><value>
 //         - {key: scanner.noise_sigma_mm, label: n, values: [0.02, 0.05, 0.1, 0.2]}
+//         (lists or maps as values: give `names: [...]`, one per value, for the suffixes)
 // Unknown keys are errors (a typo must not silently fall back to a default). docs/scans.md
 // lists every key.
 #include <string>
