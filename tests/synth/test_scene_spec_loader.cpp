@@ -80,3 +80,21 @@ TEST(SceneSpecLoader, CommittedSpecsAllLoad) {
   EXPECT_GE(files, 2u);
   EXPECT_GE(scans, 20u);
 }
+
+TEST(SceneSpecLoader, YamlMergeKeysAreResolved) {
+  const std::string yaml = R"(
+scans:
+  - name: a
+    scanner: &s {viewpoint: [0, 0, 700], spacing_mm: 1.5, noise_sigma_mm: 0.05}
+  - name: b
+    scanner:
+      <<: *s
+      spacing_mm: 3
+)";
+  const auto specs = parseSceneSpecs(yaml, "inline");
+  ASSERT_EQ(specs.size(), 2u);
+  EXPECT_DOUBLE_EQ(specs[1].scanner.spacing_mm, 3.0);
+  EXPECT_DOUBLE_EQ(specs[1].scanner.noise_sigma_mm, 0.05);
+  EXPECT_DOUBLE_EQ(specs[1].scanner.viewpoint.z(), 700.0);
+  EXPECT_DOUBLE_EQ(specs[0].scanner.spacing_mm, 1.5);
+}
