@@ -14,6 +14,10 @@ void registerWritersPcd(StageRegistry&);
 void registerSurfaceBallPivoting(StageRegistry&);
 void registerSurfaceLaplacian(StageRegistry&);
 void registerSurfaceGreedyProjection(StageRegistry&);
+void registerAnalysisOctree(StageRegistry&);
+void registerSegmentationBlobs(StageRegistry&);
+void registerClassificationPlane(StageRegistry&);
+void registerClassificationBounds(StageRegistry&);
 }  // namespace dingdent::pipeline::stages
 
 namespace dingdent::pipeline {
@@ -32,6 +36,10 @@ void registerBuiltinStages(StageRegistry& registry) {
   registerSurfaceBallPivoting(registry);
   registerSurfaceLaplacian(registry);
   registerSurfaceGreedyProjection(registry);
+  registerAnalysisOctree(registry);
+  registerSegmentationBlobs(registry);
+  registerClassificationPlane(registry);
+  registerClassificationBounds(registry);
 }
 
 }  // namespace dingdent::pipeline

@@ -14,6 +14,8 @@ DataSet ChainData::available() const {
     if (has_normals) set |= bits(DataKind::Normals);
   }
   if (mesh && !mesh->triangles.empty()) set |= bits(DataKind::Mesh);
+  if (analysis) set |= bits(DataKind::Analysis);
+  if (segments) set |= bits(DataKind::Segments);
   if (deformations) set |= bits(DataKind::Deformations);
   return set;
 }
