@@ -15,9 +15,6 @@ void registerSurfaceBallPivoting(StageRegistry&);
 void registerSurfaceLaplacian(StageRegistry&);
 void registerSurfaceGreedyProjection(StageRegistry&);
 void registerAnalysisOctree(StageRegistry&);
-void registerSegmentationBlobs(StageRegistry&);
-void registerClassificationPlane(StageRegistry&);
-void registerClassificationBounds(StageRegistry&);
 }  // namespace dingdent::pipeline::stages
 
 namespace dingdent::pipeline {
@@ -37,9 +34,6 @@ void registerBuiltinStages(StageRegistry& registry) {
   registerSurfaceLaplacian(registry);
   registerSurfaceGreedyProjection(registry);
   registerAnalysisOctree(registry);
-  registerSegmentationBlobs(registry);
-  registerClassificationPlane(registry);
-  registerClassificationBounds(registry);
 }
 
 }  // namespace dingdent::pipeline
