@@ -94,8 +94,12 @@ void runOne(const SuiteArgs& args, const fs::path& scan, const evaluation::Groun
     return;
   }
   // A separate process per scan: a crash in one scan cannot take the suite down.
+  // (Resolved here: inside the shell, /proc/self/exe would be the shell.)
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw InputError("--subprocess", "cannot find the dingdent executable (" + ec.message() + ")");
   std::ostringstream cmd;
-  cmd << "/proc/self/exe -q run " << shellQuote(scan.string()) << " --output " << shellQuote(run_dir.string())
+  cmd << shellQuote(self.string()) << " -q run " << shellQuote(scan.string()) << " --output " << shellQuote(run_dir.string())
       << " --min-size " << min_size << " --max-size " << max_size;
   if (truth.viewpoint) cmd << " --viewpoint " << formatVector(*truth.viewpoint);
   if (!args.config.empty()) cmd << " --config " << shellQuote(args.config);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "test_support.h"
@@ -48,4 +49,51 @@ TEST(EvaluateSuiteCommand, EmptyFolderIsAnError) {
   const auto r = runCommand(bin() + " evaluate-suite " + dir.path().string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("truth"), std::string::npos) << r.err;
+}
+
+TEST(EvaluateSuiteCommand, RunsEveryScanWithATruthAndWritesTheTables) {
+  if (!haveBinary()) GTEST_SKIP() << "skipped: the dingdent binary is not built";
+  dingdent::test::TempDir dir;
+  writeTextFile(dir / "spec.yaml", R"(
+defaults:
+  panel: {size_mm: [80, 60]}
+  scanner: {viewpoint: [0, 0, 400], spacing_mm: 1.5, noise_sigma_mm: 0.02}
+  operator: {min_size_mm: 10, max_size_mm: 30}
+scans:
+  - name: one_dent
+    deformations: [{type: dent, position: [5, 0], diameter_mm: 20, depth_mm: 1.5}]
+  - name: clean
+)");
+  const auto scans = dir / "scans";
+  auto r = runCommand(bin() + " -q synth " + (dir / "spec.yaml").string() + " --output " + scans.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  writeTextFile(scans / "stray.ply", "not a scan without a truth: ignored");
+  for (const char* mode : {"", " --subprocess"}) {
+    SCOPED_TRACE(mode);
+    const auto out = dir / (std::string("suite") + (*mode ? "-sub" : ""));
+    r = runCommand(bin() + " -q evaluate-suite " + scans.string() + " --output " + out.string() + mode);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string csv = dingdent::test::readTextFile(out / "suite.csv");
+    EXPECT_NE(csv.find("\nclean,ok,0,"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("\none_dent,ok,1,"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("\ntotal,ok,1,"), std::string::npos) << csv;
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << csv;
+    EXPECT_TRUE(fs::exists(out / "suite.md"));
+    EXPECT_TRUE(fs::exists(out / "runs" / "one_dent" / "report.json"));
+    EXPECT_NE(r.out.find("| one_dent | 1 |"), std::string::npos) << r.out;
+  }
+}
+
+TEST(EvaluateSuiteCommand, AScanThatFailsIsARowNotAnAbort) {
+  if (!haveBinary()) GTEST_SKIP() << "skipped: the dingdent binary is not built";
+  dingdent::test::TempDir dir;
+  writeTextFile(dir / "broken.truth.json", R"({"deformations": [{"type": "dent", "center": [0,0,0], "radius_mm": 5, "depth_mm": 1}]})");
+  writeTextFile(dir / "broken.ply", "ply\nformat ascii 1.0\nelement vertex 3\n");  // truncated
+  writeTextFile(dir / "orphan.truth.json", R"({"deformations": []})");        // no scan beside it
+  const auto r = runCommand(bin() + " -q evaluate-suite " + dir.path().string() + " --output " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string csv = dingdent::test::readTextFile(dir / "out" / "suite.csv");
+  EXPECT_NE(csv.find("\nbroken,failed: "), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\norphan,failed: "), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\ntotal,ok,1,0,0,0,1,0.000,"), std::string::npos) << csv;
 }

@@ -15,8 +15,7 @@ std::string formatRatio(double value, bool for_csv) {
 
 EvaluationMetrics SuiteTable::total() const {
   EvaluationMetrics sum;
-  for (const SuiteRow& r : rows_)
-    if (r.ran) sum += r.metrics;
+  for (const SuiteRow& r : rows_) sum += r.metrics;  // a failed row holds only its truths
   return sum;
 }
 
@@ -52,7 +51,11 @@ std::string SuiteTable::markdown() const {
       line(r.scan, r.metrics, r.seconds);
     } else {
       ++failed;
-      out << "| " << r.scan << " | " << r.metrics.truths << " | failed: " << r.error << " |||||||||" << seconds(r.seconds) << " |\n";
+      std::string error = r.error;
+      for (char& c : error)
+        if (c == '|' || c == '\n') c = ' ';
+      out << "| " << r.scan << " | " << r.metrics.truths << " | failed: " << error << " | | | | | | | | | " << seconds(r.seconds)
+          << " |\n";
     }
   }
   line("**total** (" + std::to_string(rows_.size() - failed) + " scans" +

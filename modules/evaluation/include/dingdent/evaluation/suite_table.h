@@ -1,6 +1,7 @@
 #pragma once
 // The table `dingdent evaluate-suite` writes: one row per scan and a total row
-// (micro-averaged: counts summed over the scans, the ratios computed from the sums).
+// (micro-averaged: counts summed over the scans, the ratios computed from the sums; a scan
+// whose run failed counts its truths as missed).
 #include <string>
 #include <vector>
 
@@ -12,7 +13,7 @@ struct SuiteRow {
   std::string scan;
   bool ran = false;       // the chain ran and left a report
   std::string error;      // why not, when !ran
-  EvaluationMetrics metrics;
+  EvaluationMetrics metrics;  // for a failed row: only truths
   double seconds = 0.0;
 };
 
@@ -20,7 +21,7 @@ class SuiteTable {
 public:
   void add(SuiteRow row) { rows_.push_back(std::move(row)); }
   const std::vector<SuiteRow>& rows() const { return rows_; }
-  // Over the rows that ran.
+  // Over all rows; a failed row contributes its truths (as misses) and nothing else.
   EvaluationMetrics total() const;
 
   std::string markdown() const;
