@@ -6,3 +6,7 @@ target_link_libraries(bench_octree_analysis PRIVATE dingdent::analysis dingdent_
 add_executable(auto_threshold_eval auto_threshold_eval.cpp)
 target_include_directories(auto_threshold_eval PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../tests/analysis)
 target_link_libraries(auto_threshold_eval PRIVATE dingdent::analysis dingdent_warnings)
+
+add_executable(chapter_experiments chapter_experiments.cpp)
+target_include_directories(chapter_experiments PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../tests/analysis)
+target_link_libraries(chapter_experiments PRIVATE dingdent::analysis dingdent::io nlohmann_json::nlohmann_json dingdent_warnings)
