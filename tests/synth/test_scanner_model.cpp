@@ -201,3 +201,35 @@ TEST(ScannerModel, HolesRoughBordersAndSparsePatchesRemovePoints) {
   EXPECT_LT(with_holes, full);
   EXPECT_GT(with_holes, full - 5 * static_cast<std::size_t>(M_PI * 25 * 1.1) - 1);
 }
+
+TEST(ScannerModel, BordersAreNoisierThanTheInterior) {
+  const PanelSurface s = flatPanel(200, 150);
+  ScannerParams p;
+  p.viewpoint = {0, 0, 500};
+  p.spacing_mm = 0.8;
+  p.noise_sigma_mm = 0.05;
+  p.border_band_mm = 6;
+  p.border_sigma_mm = 0.5;
+  p.border_dropout = 0.0;
+  ScannerModel m;
+  m.setParams(p);
+  const RangeGrid g = m.scan(s, 8);
+  double edge2 = 0, inner2 = 0;
+  std::size_t edge_n = 0, inner_n = 0;
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    if (!g.valid[k]) continue;
+    const double e = (g.points[k] - g.ideal[k]).dot(g.rays[k]);
+    const double d = s.edgeDistance({g.ideal[k].x(), g.ideal[k].y()});
+    if (d < 1.5) {
+      edge2 += e * e;
+      ++edge_n;
+    } else if (d > 10) {
+      inner2 += e * e;
+      ++inner_n;
+    }
+  }
+  ASSERT_GT(edge_n, 500u);
+  EXPECT_NEAR(std::sqrt(inner2 / inner_n), 0.05, 0.003);
+  // Within 1.5 mm of the edge the extra sigma is 0.5 x (0.75..1): well above 0.3 mm.
+  EXPECT_GT(std::sqrt(edge2 / edge_n), 0.3);
+}

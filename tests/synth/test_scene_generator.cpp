@@ -7,6 +7,7 @@
 
 #include "dingdent/common/error.h"
 #include "dingdent/synth/scene_generator.h"
+#include "dingdent/io/scan_reader.h"
 #include "dingdent/synth/scene_spec_loader.h"
 #include "test_support.h"
 
@@ -163,5 +164,35 @@ TEST(SceneGenerator, ImpossibleSpecIsAnInputErrorNamingTheScan) {
     FAIL() << "expected an InputError";
   } catch (const dingdent::InputError& e) {
     EXPECT_EQ(e.where(), "t");
+  }
+}
+
+TEST(SceneGenerator, EveryOutputFormatReadsBack) {
+  dingdent::test::TempDir dir;
+  for (const char* format : {"ply", "pcd", "xyz", "obj", "stl"}) {
+    SCOPED_TRACE(format);
+    SceneSpec s = noisyScan(4);
+    s.name = std::string("scan_") + format;
+    s.output.format = format;
+    s.output.mesh = std::string(format) == "obj" || std::string(format) == "stl";
+    // io::writeCloud carries the sensor origin into the PCD VIEWPOINT line only on its
+    // with-normals path at present, so the PCD case writes normals.
+    s.output.normals = std::string(format) == "pcd";
+    SceneGenerator g;
+    g.setSpec(s);
+    const GeneratedScene scene = g.generate();
+    const auto files = g.write(scene, dir.path().string());
+    const auto read = dingdent::io::readScan((dir / files[0]).string());
+    if (std::string(format) == "stl") {
+      EXPECT_GT(read.cloud->size(), 0u);  // STL repeats or merges vertices; the faces are what count
+    } else {
+      EXPECT_EQ(read.cloud->size(), scene.cloud->size());
+    }
+    EXPECT_EQ(static_cast<bool>(read.mesh), s.output.mesh);
+    if (read.mesh) EXPECT_EQ(read.mesh->triangleCount(), scene.mesh->triangleCount());
+    if (std::string(format) == "pcd") {
+      ASSERT_TRUE(read.viewpoint.has_value());
+      EXPECT_NEAR((read.viewpoint->cast<double>() - scene.viewpoint).norm(), 0.0, 1e-3);
+    }
   }
 }
