@@ -1,9 +1,9 @@
 // The chapter's experiments on meshes with ground truth (scans/chapter/*.truth.json, meshed
 // with `dingdent reconstruct` when the scan is a cloud):
 //
-//   chapter_experiments auto MESH TRUTH          auto-threshold methods at the derived level
+//   chapter_experiments auto MESH TRUTH [L]      auto-threshold methods at the derived level (or L)
 //   chapter_experiments sensitivity MESH TRUTH L  sigma vs s, the threshold moved 50 bins
-//   chapter_experiments weighting                 uniform vs area weights, levels 4..10, on a
+//   chapter_experiments weighting [--noisy-fine]  uniform vs area weights, levels 4..10, on a
 //                                                 flat synthetic mesh whose right half is 4x denser
 //
 // A deformation is "covered" when a feature node's cell centre lies within its radius (plus
@@ -89,7 +89,7 @@ analysis::OctreeAnalysisResult analyse(geometry::TriangleMesh::ConstPtr mesh, co
   return r;
 }
 
-int autoMode(const std::string& mesh_path, const std::string& truth_path) {
+int autoMode(const std::string& mesh_path, const std::string& truth_path, int level) {
   const io::Scan scan = io::readScan(mesh_path);
   if (!scan.mesh) {
     std::fprintf(stderr, "%s has no faces: mesh it first (dingdent reconstruct)\n", mesh_path.c_str());
@@ -98,7 +98,7 @@ int autoMode(const std::string& mesh_path, const std::string& truth_path) {
   const Truth t = readTruth(truth_path);
   std::printf("| scan | triangles | level (cell mm) | metric | method | bin | covered | far nodes | features / nodes |\n|---|---|---|---|---|---|---|---|---|\n");
   for (auto m : {analysis::Metric::S, analysis::Metric::Sigma}) {
-    const auto r = analyse(scan.mesh, t, -1, analysis::Variant::TriangleArea, m);
+    const auto r = analyse(scan.mesh, t, level, analysis::Variant::TriangleArea, m);
     for (const auto& method : analysis::autoThresholdMethods()) {
       const int bin = analysis::autoThresholdBin(r.histogram, method);
       const Score s = score(r, t, bin, m == analysis::Metric::Sigma);
@@ -151,7 +151,7 @@ void splitInFour(geometry::TriangleMesh& m, std::size_t t) {
   m.triangles.emplace_back(ab, ab + 1, ab + 2);
 }
 
-int weightingMode() {
+int weightingMode(bool noisy_fine) {
   // Flat 256 x 256 mm, 2 mm grid; right half (x > 128) split 1 -> 4 twice (16x the triangles),
   // small noise on the vertices of the coarse grid only; dents in both halves.
   test::PanelSpec spec;
@@ -165,12 +165,14 @@ int weightingMode() {
     for (std::size_t t = 0; t < n; ++t)
       if (m.centroid(t).x() > 128.0f) splitInFour(m, t);
   }
-  // Noise on the new (fine) vertices too, so that the dense half is noisier per triangle, as
-  // a denser scan of the same scanner would be.
-  std::mt19937 rng(3);
-  std::normal_distribution<float> noise(0.0f, 0.02f);
-  const std::size_t coarse_vertices = static_cast<std::size_t>(129) * 129;
-  for (std::size_t i = coarse_vertices; i < m.vertices.size(); ++i) m.vertices[i].z() += noise(rng);
+  // With --noisy-fine: noise on the new (fine) vertices too, so that the dense half is
+  // noisier per triangle, as a denser scan of the same scanner would be.
+  if (noisy_fine) {
+    std::mt19937 rng(3);
+    std::normal_distribution<float> noise(0.0f, 0.02f);
+    const std::size_t coarse_vertices = static_cast<std::size_t>(129) * 129;
+    for (std::size_t i = coarse_vertices; i < m.vertices.size(); ++i) m.vertices[i].z() += noise(rng);
+  }
   auto mesh = std::make_shared<const geometry::TriangleMesh>(std::move(m));
   Truth t;
   for (const auto& b : spec.bells) {
@@ -215,9 +217,10 @@ int weightingMode() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc >= 4 && !std::strcmp(argv[1], "auto")) return autoMode(argv[2], argv[3]);
+  if (argc >= 4 && !std::strcmp(argv[1], "auto")) return autoMode(argv[2], argv[3], argc >= 5 ? std::atoi(argv[4]) : -1);
   if (argc >= 5 && !std::strcmp(argv[1], "sensitivity")) return sensitivityMode(argv[2], argv[3], std::atoi(argv[4]));
-  if (argc >= 2 && !std::strcmp(argv[1], "weighting")) return weightingMode();
+  if (argc >= 2 && !std::strcmp(argv[1], "weighting"))
+    return weightingMode(argc >= 3 && !std::strcmp(argv[2], "--noisy-fine"));
   std::fprintf(stderr, "usage: chapter_experiments auto MESH TRUTH | sensitivity MESH TRUTH LEVEL | weighting\n");
   return 2;
 }

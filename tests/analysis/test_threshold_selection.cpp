@@ -117,6 +117,14 @@ TEST(ThresholdSelection, AutoMethodsByName) {
   EXPECT_EQ(autoThresholdBin(h, "noise_floor"), noiseFloorBin(h, 2.5));
   EXPECT_EQ(autoThresholdBin(h, "triangle_floor"), std::max(triangleBin(h), noiseFloorBin(h, 2.5)));
   EXPECT_EQ(std::string(kDefaultAutoMethod), "triangle_floor");
+  // Peak in the last bin: no knee, the noise floor decides alone.
+  Histogram top = unitHistogram();
+  set(top, 100, 300);
+  set(top, 101, 300);
+  set(top, 256, 350);
+  ASSERT_EQ(triangleBin(top), 257);
+  EXPECT_EQ(autoThresholdBin(top, "triangle_floor"), noiseFloorBin(top, 2.5));
+  EXPECT_LT(autoThresholdBin(top, "triangle_floor"), 257);
   EXPECT_THROW(autoThresholdBin(h, "magic"), std::invalid_argument);
   bool has_default = false;
   for (const auto& m : autoThresholdMethods()) has_default |= m == kDefaultAutoMethod;

@@ -170,7 +170,12 @@ int autoThresholdBin(const Histogram& h, const std::string& method) {
   if (method == "otsu") return otsuBin(h);
   if (method == "triangle") return triangleBin(h);
   if (method == "noise_floor") return noiseFloorBin(h, kNoiseFloorK);
-  if (method == "triangle_floor") return std::max(triangleBin(h), noiseFloorBin(h, kNoiseFloorK));
+  if (method == "triangle_floor") {
+    // The triangle method has no knee when the peak is the highest non-empty bin (257):
+    // then the noise floor alone decides.
+    const int tri = triangleBin(h), floor = noiseFloorBin(h, kNoiseFloorK);
+    return tri > kHistogramBins ? floor : std::max(tri, floor);
+  }
   throw std::invalid_argument("unknown automatic threshold method '" + method +
                               "' (otsu, triangle, noise_floor, triangle_floor)");
 }

@@ -51,7 +51,8 @@ int triangleBin(const Histogram& h);
 int noiseFloorBin(const Histogram& h, double k, double* value_out = nullptr);
 
 // The methods `auto` can use, by name: "otsu", "triangle", "noise_floor" (k = kNoiseFloorK),
-// "triangle_floor" (the higher of triangle and noise_floor). The default, triangle_floor,
+// "triangle_floor" (the higher of triangle and noise_floor; noise_floor alone when the
+// triangle method finds no knee, i.e. returns 257). The default, triangle_floor,
 // was chosen on synthetic panels (docs/analysis.md).
 std::vector<std::string> autoThresholdMethods();
 // Throws std::invalid_argument for an unknown name.
