@@ -4,6 +4,7 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -210,10 +211,19 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
     throw InputError(kWhere, "threshold bin must be in 1..257");
 
   auto clock_last = std::chrono::steady_clock::now();
+  auto threadCpu = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+  };
+  double cpu_last = threadCpu();
   auto phase = [&](const char* name) {
     const auto now = std::chrono::steady_clock::now();
+    const double cpu = threadCpu();
     result.phase_seconds.emplace_back(name, std::chrono::duration<double>(now - clock_last).count());
+    result.phase_cpu_seconds.emplace_back(name, cpu - cpu_last);
     clock_last = now;
+    cpu_last = cpu;
   };
   // --- Pass 1: validation, bounding box, total area (fixed chunks: thread-count independent).
   std::vector<std::array<double, 8>> part(kChunks);  // min xyz, max xyz, sampled area, samples
@@ -297,7 +307,6 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
   // --- Elements: contribution and Morton key at level F.
   const bool points = variant_ == Variant::PointUniform;
   const std::size_t ne = points ? nv : nt;
-  detail::Buffer<Contribution> elems(ne);
   std::size_t peak = 0;
   std::vector<Eigen::Vector3f> vertex_normals;
   if (points) {
@@ -325,10 +334,9 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
   par.forEach(ne, 2048, [&](std::size_t ii_index) {
     const std::ptrdiff_t ii = static_cast<std::ptrdiff_t>(ii_index);
     const std::size_t i = static_cast<std::size_t>(ii);
-    Eigen::Vector3f p, n;
+    Eigen::Vector3f p;
     if (points) {
       p = mesh.vertices[i];
-      n = vertex_normals[i];
     } else {
       const Eigen::Vector3i& f = mesh.triangles[i];
       if (f.minCoeff() < 0 || static_cast<std::size_t>(f.maxCoeff()) >= nv) {
@@ -336,8 +344,30 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
         keys[i] = 0;
         return;
       }
-      p = mesh.centroid(i);
-      n = mesh.faceNormalScaled(i);
+      p = (mesh.vertices[static_cast<std::size_t>(f[0])] + mesh.vertices[static_cast<std::size_t>(f[1])] +
+           mesh.vertices[static_cast<std::size_t>(f[2])]) / 3.0f;  // as TriangleMesh::centroid
+    }
+    const std::uint64_t key = mortonEncode(cellIndex(p.x(), ox, scale, max_index), cellIndex(p.y(), oy, scale, max_index),
+                                           cellIndex(p.z(), oz, scale, max_index));
+    if (packed) {
+      keys[i] = (key << idx_bits) | i;
+    } else {
+      keys[i] = key;
+      ids[i] = static_cast<std::uint32_t>(i);
+    }
+  });
+  if (bad_index.load()) throw InputError(kWhere, "a triangle refers to a vertex that does not exist");
+
+  // An element's weight and w * n, computed where the sorted elements are reduced (storing
+  // them would cost 16 bytes per element).
+  auto contribution = [&](std::size_t i) {
+    Eigen::Vector3f n;
+    if (points) {
+      n = vertex_normals[i];
+    } else {
+      const Eigen::Vector3i& f = mesh.triangles[i];
+      const Eigen::Vector3f v0 = mesh.vertices[static_cast<std::size_t>(f[0])];
+      n = (mesh.vertices[static_cast<std::size_t>(f[1])] - v0).cross(mesh.vertices[static_cast<std::size_t>(f[2])] - v0);
     }
     // Branch on the squared length: the branch then does not wait for the square root.
     const float sq = n.squaredNorm();
@@ -351,19 +381,8 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
         e = {1.0f, u.x(), u.y(), u.z()};
       }
     }
-    elems[i] = e;
-    const std::uint64_t key = mortonEncode(cellIndex(p.x(), ox, scale, max_index), cellIndex(p.y(), oy, scale, max_index),
-                                           cellIndex(p.z(), oz, scale, max_index));
-    if (packed) {
-      keys[i] = (key << idx_bits) | i;
-    } else {
-      keys[i] = key;
-      ids[i] = static_cast<std::uint32_t>(i);
-    }
-  });
-  if (bad_index.load()) throw InputError(kWhere, "a triangle refers to a vertex that does not exist");
-  vertex_normals.clear();
-  vertex_normals.shrink_to_fit();
+    return e;
+  };
 
   phase("elements");
   // --- Sort by key (stable: equal keys keep element order).
@@ -384,9 +403,9 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
   auto idAt = [&](std::size_t i) -> std::size_t { return packed ? keys[i] & id_mask : ids[i]; };
   auto buffersBytes = [&]() {
     return keys.capacity() * sizeof(std::uint64_t) + scratch.capacity() * sizeof(std::uint64_t) +
-           ids.capacity() * sizeof(std::uint32_t) + elems.capacity() * sizeof(Contribution);
+           ids.capacity() * sizeof(std::uint32_t) + vertex_normals.capacity() * sizeof(Eigen::Vector3f);
   };
-  peak = std::max(peak, buffersBytes() + nv * (points ? sizeof(Eigen::Vector3f) : 0));
+  peak = std::max(peak, buffersBytes());
   scratch.clear();
   scratch.shrink_to_fit();
 
@@ -408,14 +427,14 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
       const std::ptrdiff_t r = static_cast<std::ptrdiff_t>(r_index);
       const std::size_t b = lw.elem_begin[static_cast<std::size_t>(r)], e = lw.elem_begin[static_cast<std::size_t>(r) + 1];
       Sums a;
-      for (std::size_t i = b; i < e; ++i) a.add(elems[idAt(i)]);
+      for (std::size_t i = b; i < e; ++i) a.add(contribution(idAt(i)));
       lw.sums[static_cast<std::size_t>(r)] = a;
       lw.keys[static_cast<std::size_t>(r)] = keyAt(b);
     });
   }
   peak = std::max(peak, buffersBytes() + work.back().bytes());
-  elems.clear();
-  elems.shrink_to_fit();
+  vertex_normals.clear();
+  vertex_normals.shrink_to_fit();
   for (std::size_t w = work.size() - 1; w-- > 0;) {
     LevelWork& lw = work[w];
     const LevelWork& fine = work[w + 1];

@@ -99,7 +99,8 @@ struct OctreeAnalysisResult {
                                   // (Vertices with more than 65535 triangles are not supported.)
 
   std::size_t peak_bytes = 0;     // the analysis's own buffers at their largest (results included)
-  std::vector<std::pair<std::string, double>> phase_seconds;  // wall time per phase, for benchmarks
+  std::vector<std::pair<std::string, double>> phase_seconds;      // wall time per phase, for benchmarks
+  std::vector<std::pair<std::string, double>> phase_cpu_seconds;  // CPU time of the calling thread
 
   const OctreeLevel* level(int k) const;
   double cellSize(int k) const { return root_size / static_cast<double>(1ull << k); }
