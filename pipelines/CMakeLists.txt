@@ -7,6 +7,8 @@ set(DINGDENT_STAGE_SOURCES
   stages/filters_radius_outlier.cpp stages/filters_voxel_grid.cpp stages/filters_mls.cpp stages/filters_normals.cpp
   stages/writers_ply.cpp stages/writers_pcd.cpp
   stages/surface_ball_pivoting.cpp stages/surface_laplacian.cpp stages/surface_greedy_projection.cpp
+  stages/analysis_octree.cpp
+  stages/segmentation_blobs.cpp stages/classification_plane.cpp stages/classification_bounds.cpp
 )
 
 # config/default.yaml compiled in, so `dingdent run` works from any folder.

@@ -15,6 +15,9 @@ void registerSurfaceBallPivoting(StageRegistry&);
 void registerSurfaceLaplacian(StageRegistry&);
 void registerSurfaceGreedyProjection(StageRegistry&);
 void registerAnalysisOctree(StageRegistry&);
+void registerSegmentationBlobs(StageRegistry&);
+void registerClassificationPlane(StageRegistry&);
+void registerClassificationBounds(StageRegistry&);
 }  // namespace dingdent::pipeline::stages
 
 namespace dingdent::pipeline {
@@ -34,6 +37,9 @@ void registerBuiltinStages(StageRegistry& registry) {
   registerSurfaceLaplacian(registry);
   registerSurfaceGreedyProjection(registry);
   registerAnalysisOctree(registry);
+  registerSegmentationBlobs(registry);
+  registerClassificationPlane(registry);
+  registerClassificationBounds(registry);
 }
 
 }  // namespace dingdent::pipeline

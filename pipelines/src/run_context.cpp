@@ -15,6 +15,7 @@ DataSet ChainData::available() const {
   }
   if (mesh && !mesh->triangles.empty()) set |= bits(DataKind::Mesh);
   if (analysis) set |= bits(DataKind::Analysis);
+  if (segments) set |= bits(DataKind::Segments);
   if (deformations) set |= bits(DataKind::Deformations);
   return set;
 }

@@ -19,6 +19,12 @@
 namespace dingdent::analysis {
 struct OctreeAnalysisResult;
 }
+namespace dingdent::segmentation {
+struct SegmentSet;
+}
+namespace dingdent::classification {
+struct SegmentMeasurement;
+}
 
 namespace dingdent::pipeline {
 
@@ -30,6 +36,9 @@ struct ChainData {
   bool has_normals = false;
   geometry::TriangleMesh::Ptr mesh;
   std::shared_ptr<const analysis::OctreeAnalysisResult> analysis;  // set by analysis.octree
+  std::shared_ptr<const segmentation::SegmentSet> segments;        // set by segmentation.blobs
+  // Set by the classification stages: every segment's plane, type, certainty and size.
+  std::shared_ptr<const std::vector<classification::SegmentMeasurement>> measurements;
   // Set (possibly empty) by the classification stages; rejected segments carry a reason.
   std::shared_ptr<const report::DeformationList> deformations;
   std::shared_ptr<const report::DeformationList> rejected;

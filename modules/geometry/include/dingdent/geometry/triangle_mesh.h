@@ -3,6 +3,7 @@
 // included everywhere without cost. Vertices are millimetres. Triangles are wound
 // counter-clockwise seen from the panel's outside (the scanner side).
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross()
 
 #include <cstdint>
 #include <memory>

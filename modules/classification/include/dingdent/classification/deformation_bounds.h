@@ -1,0 +1,32 @@
+#pragma once
+// Which measured segments are deformations of the size asked for, and why the others are
+// not (chapter 5.2's bounds, plus the shape and noise tests of ALGORITHM.md section 6).
+#include <string>
+
+#include "dingdent/classification/deformation_classifier.h"
+
+namespace dingdent::classification {
+
+struct DeformationBounds {
+  double min_diameter_mm = 0.0;   // on the footprint's largest in-plane extent (width)
+  double max_diameter_mm = 1e9;
+  double min_depth_mm = 0.0;
+  double max_depth_mm = 1e9;
+  double min_depth_to_noise = 0.0;  // depth / noise of the surrounding surface
+  double min_area_mm2 = 0.0;
+  double max_area_mm2 = 1e18;
+  double min_compactness = 0.0;     // height / width: character lines are long and thin
+  bool reject_border = false;       // segments touching the scan's border
+
+  // The defaults for an operator's diameter range [min_size, max_size]: footprints from half
+  // the smallest to 1.5 x the largest diameter (the footprint is measured where the surface
+  // leaves the noise band, so it reads smaller than the nominal diameter for shallow
+  // profiles and larger at coarse voxels), depth at most the largest diameter, depth at
+  // least 3 x the local noise, compactness >= 0.3, segments on the scan border rejected.
+  static DeformationBounds fromSizeRange(double min_size_mm, double max_size_mm);
+
+  // Empty when the measurement passes; otherwise one sentence saying which bound failed.
+  std::string rejectionReason(const SegmentMeasurement& m) const;
+};
+
+}  // namespace dingdent::classification

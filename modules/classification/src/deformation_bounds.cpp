@@ -1,0 +1,45 @@
+#include "dingdent/classification/deformation_bounds.h"
+
+#include <cstdio>
+
+namespace dingdent::classification {
+namespace {
+std::string format(const char* pattern, double a, double b) {
+  char text[200];
+  std::snprintf(text, sizeof text, pattern, a, b);
+  return text;
+}
+}  // namespace
+
+DeformationBounds DeformationBounds::fromSizeRange(double min_size_mm, double max_size_mm) {
+  DeformationBounds b;
+  b.min_diameter_mm = 0.5 * min_size_mm;
+  b.max_diameter_mm = 1.5 * max_size_mm;
+  b.min_depth_mm = 0.0;
+  b.max_depth_mm = max_size_mm;
+  b.min_depth_to_noise = 3.0;
+  b.min_area_mm2 = 0.0;
+  b.max_area_mm2 = 4.0 * max_size_mm * max_size_mm;
+  b.min_compactness = 0.3;
+  b.reject_border = true;
+  return b;
+}
+
+std::string DeformationBounds::rejectionReason(const SegmentMeasurement& m) const {
+  if (!m.problem.empty()) return m.problem;
+  if (reject_border && m.touches_mesh_border) return "touches the scan's border";
+  if (m.width_mm < min_diameter_mm) return format("%.2f mm wide, below the smallest diameter %.2f mm", m.width_mm, min_diameter_mm);
+  if (m.width_mm > max_diameter_mm) return format("%.1f mm wide, above the largest diameter %.1f mm", m.width_mm, max_diameter_mm);
+  if (m.depth_mm < min_depth_mm) return format("%.3f mm deep, below the minimum depth %.3f mm", m.depth_mm, min_depth_mm);
+  if (m.depth_mm > max_depth_mm) return format("%.2f mm deep, above the maximum depth %.2f mm", m.depth_mm, max_depth_mm);
+  if (m.depth_mm < min_depth_to_noise * m.noise_mm)
+    return format("%.3f mm deep, within the noise (%.3f mm) of the surface around it", m.depth_mm, m.noise_mm);
+  if (m.area_mm2 < min_area_mm2) return format("area %.1f mm2 below the minimum %.1f mm2", m.area_mm2, min_area_mm2);
+  if (m.area_mm2 > max_area_mm2) return format("area %.0f mm2 above the maximum %.0f mm2", m.area_mm2, max_area_mm2);
+  if (m.width_mm > 0 && m.height_mm / m.width_mm < min_compactness)
+    return format("elongated (%.2f of its width across, below %.2f): a line, not a deformation", m.height_mm / m.width_mm,
+                  min_compactness);
+  return "";
+}
+
+}  // namespace dingdent::classification

@@ -1,0 +1,179 @@
+#include "dingdent/classification/deformation_classifier.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "dingdent/common/error.h"
+
+namespace dingdent::classification {
+
+report::Deformation SegmentMeasurement::toDeformation(CertaintyMethod method) const {
+  report::Deformation d;
+  d.id = segment_id;
+  d.type = method == CertaintyMethod::PointCount ? point_count_type : weighted_type;
+  d.certainty = method == CertaintyMethod::PointCount ? point_count_certainty : weighted_certainty;
+  d.centroid = centroid;
+  d.normal = plane.normal;
+  d.area_mm2 = area_mm2;
+  d.depth_mm = depth_mm;
+  d.width_mm = width_mm;
+  d.height_mm = height_mm;
+  d.bbox_min = bbox_min;
+  d.bbox_max = bbox_max;
+  d.reason = problem;
+  return d;
+}
+
+void DeformationClassifier::compute(std::vector<SegmentMeasurement>& out) const {
+  if (!mesh_) throw InputError("classification", "no mesh");
+  if (!segments_) throw InputError("classification", "no segments");
+  out.clear();
+  out.resize(segments_->segments.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long i = 0; i < static_cast<long>(out.size()); ++i) out[static_cast<std::size_t>(i)] = measure(segments_->segments[static_cast<std::size_t>(i)]);
+}
+
+SegmentMeasurement DeformationClassifier::measure(const segmentation::Segment& segment) const {
+  const geometry::TriangleMesh& mesh = *mesh_;
+  SegmentMeasurement m;
+  m.segment_id = segment.id;
+  m.touches_mesh_border = segment.touches_mesh_border;
+
+  // Size and box first: even a segment that cannot be classified is reported with them.
+  Eigen::Vector3d outside = Eigen::Vector3d::Zero();
+  std::vector<double> vertex_area(segment.vertices.size(), 0.0);
+  auto slot = [&](int v) {
+    return static_cast<std::size_t>(std::lower_bound(segment.vertices.begin(), segment.vertices.end(),
+                                                     static_cast<std::uint32_t>(v)) - segment.vertices.begin());
+  };
+  for (std::uint32_t t : segment.triangles) {
+    const Eigen::Vector3f n = mesh.faceNormalScaled(t);  // wound toward the outside; |n| = 2 area
+    outside += n.cast<double>();
+    const double area = 0.5 * n.norm();
+    m.area_mm2 += area;
+    for (int k = 0; k < 3; ++k) vertex_area[slot(mesh.triangles[t][k])] += area / 3.0;
+  }
+  m.bbox_min = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
+  m.bbox_max = -m.bbox_min;
+  for (std::uint32_t v : segment.vertices) {
+    m.bbox_min = m.bbox_min.cwiseMin(mesh.vertices[v].cast<double>());
+    m.bbox_max = m.bbox_max.cwiseMax(mesh.vertices[v].cast<double>());
+  }
+  if (segment.vertices.empty()) {
+    m.bbox_min.setZero();
+    m.bbox_max.setZero();
+    m.problem = "no mesh inside the segment";
+    return m;
+  }
+  m.centroid = 0.5 * (m.bbox_min + m.bbox_max);
+
+  std::vector<Eigen::Vector3d> around;
+  around.reserve(segment.boundary_vertices.size());
+  for (std::uint32_t v : segment.boundary_vertices) around.push_back(mesh.vertices[v].cast<double>());
+  if (around.size() < min_boundary_points_) {
+    m.problem = "too few points around the segment to fit a reference plane";
+    return m;
+  }
+  m.plane = fitPlane(around);
+  if (!m.plane.valid) {
+    m.problem = "the points around the segment do not span a plane";
+    return m;
+  }
+  if (m.plane.normal.dot(outside) < 0.0) m.plane.normal = -m.plane.normal;
+  m.noise_mm = std::max(m.plane.robust_sigma, 1e-6);
+  const double band = noise_band_ * m.noise_mm;
+
+  std::vector<double> h(segment.vertices.size());
+  double volume_above = 0.0, volume_below = 0.0, max_above = 0.0, max_below = 0.0;
+  for (std::size_t i = 0; i < segment.vertices.size(); ++i) {
+    h[i] = m.plane.signedDistance(mesh.vertices[segment.vertices[i]].cast<double>());
+    if (h[i] > 0.0) ++m.points_above;
+    else if (h[i] < 0.0) ++m.points_below;
+    max_above = std::max(max_above, h[i]);
+    max_below = std::max(max_below, -h[i]);
+    if (std::abs(h[i]) > band) (h[i] > 0 ? volume_above : volume_below) += vertex_area[i] * std::abs(h[i]);
+  }
+  const std::size_t counted = m.points_above + m.points_below;
+  m.point_count_type = m.points_above > m.points_below ? report::DeformationType::Ding : report::DeformationType::Dent;
+  m.point_count_certainty = counted ? static_cast<double>(std::max(m.points_above, m.points_below)) / counted : 0.5;
+
+  const double volume = volume_above + volume_below;
+  const double dominance = volume > 0.0 ? (volume_above - volume_below) / volume : 0.0;
+  m.weighted_type = volume > 0.0 ? (dominance > 0.0 ? report::DeformationType::Ding : report::DeformationType::Dent)
+                                 : m.point_count_type;
+  const report::DeformationType decided = method_ == CertaintyMethod::PointCount ? m.point_count_type : m.weighted_type;
+  const double side = decided == report::DeformationType::Ding ? 1.0 : -1.0;
+  m.depth_mm = side > 0 ? max_above : max_below;
+  const double z = m.depth_mm / m.noise_mm;
+  m.weighted_certainty = 0.5 + 0.5 * std::abs(dominance) * (1.0 - std::exp(-0.5 * z * z));
+
+  // The footprint: the points that deviate beyond the noise band on the deciding side and
+  // are connected, through the segment's triangles, to the deepest point (isolated noise
+  // spikes elsewhere in the segment do not widen it).
+  std::vector<std::size_t> footprint;
+  {
+    std::size_t deepest = 0;
+    for (std::size_t i = 0; i < h.size(); ++i)
+      if (h[i] * side > h[deepest] * side) deepest = i;
+    std::vector<std::uint32_t> parent(h.size());
+    for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<std::uint32_t>(i);
+    auto find = [&](std::uint32_t i) {
+      while (parent[i] != i) i = parent[i] = parent[parent[i]];
+      return i;
+    };
+    auto deviates = [&](std::size_t i) { return h[i] * side > band; };
+    for (std::uint32_t t : segment.triangles)
+      for (int k = 0; k < 3; ++k) {
+        const std::size_t a = slot(mesh.triangles[t][k]), b = slot(mesh.triangles[t][(k + 1) % 3]);
+        if (deviates(a) && deviates(b)) parent[find(static_cast<std::uint32_t>(a))] = find(static_cast<std::uint32_t>(b));
+      }
+    if (deviates(deepest)) {
+      const std::uint32_t root = find(static_cast<std::uint32_t>(deepest));
+      for (std::size_t i = 0; i < h.size(); ++i)
+        if (deviates(i) && find(static_cast<std::uint32_t>(i)) == root) footprint.push_back(i);
+    }
+  }
+  if (footprint.size() < 3) {
+    // Nothing stands out of the noise: no footprint, so zero width (rejected as too small),
+    // the deepest point as the centroid.
+    std::size_t deepest = 0;
+    for (std::size_t i = 0; i < h.size(); ++i)
+      if (h[i] * side > h[deepest] * side) deepest = i;
+    m.centroid = mesh.vertices[segment.vertices[deepest]].cast<double>();
+    return m;
+  }
+  // In-plane principal extents of the footprint.
+  const Eigen::Vector3d n = m.plane.normal;
+  const Eigen::Vector3d u = n.unitOrthogonal(), w = n.cross(u);
+  Eigen::Vector2d mean2 = Eigen::Vector2d::Zero();
+  std::vector<Eigen::Vector2d> flat(footprint.size());
+  Eigen::Vector3d weighted_sum = Eigen::Vector3d::Zero();
+  double weight_sum = 0.0;
+  for (std::size_t k = 0; k < footprint.size(); ++k) {
+    const Eigen::Vector3d p = mesh.vertices[segment.vertices[footprint[k]]].cast<double>();
+    flat[k] = Eigen::Vector2d((p - m.plane.point).dot(u), (p - m.plane.point).dot(w));
+    mean2 += flat[k];
+    const double wgt = h[footprint[k]] * h[footprint[k]] + 1e-12;
+    weighted_sum += wgt * p;
+    weight_sum += wgt;
+  }
+  mean2 /= static_cast<double>(flat.size());
+  m.centroid = weighted_sum / weight_sum;
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (const auto& q : flat) cov += (q - mean2) * (q - mean2).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> pca(cov);
+  const Eigen::Vector2d major = pca.eigenvectors().col(1), minor = pca.eigenvectors().col(0);
+  double lo1 = 1e300, hi1 = -1e300, lo2 = 1e300, hi2 = -1e300;
+  for (const auto& q : flat) {
+    lo1 = std::min(lo1, q.dot(major)); hi1 = std::max(hi1, q.dot(major));
+    lo2 = std::min(lo2, q.dot(minor)); hi2 = std::max(hi2, q.dot(minor));
+  }
+  m.width_mm = hi1 - lo1;
+  m.height_mm = hi2 - lo2;
+  if (m.height_mm > m.width_mm) std::swap(m.width_mm, m.height_mm);
+  return m;
+}
+
+}  // namespace dingdent::classification

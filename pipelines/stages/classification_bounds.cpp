@@ -1,0 +1,75 @@
+#include "dingdent/classification/deformation_bounds.h"
+
+#include <algorithm>
+
+#include "dingdent/common/error.h"
+#include "stage_support.h"
+
+namespace dingdent::pipeline::stages {
+namespace {
+struct Bounds {
+  Parameters p;
+  explicit Bounds(const Parameters& params) : p(params) {}
+  void run(RunContext& context) {
+    if (!context.data.measurements || !context.data.deformations)
+      throw InputError("classification.bounds", "needs classified segments");
+    auto b = classification::DeformationBounds::fromSizeRange(context.min_size_mm, context.max_size_mm);
+    b.min_diameter_mm = p.getDoubleOr("min_width", b.min_diameter_mm);
+    b.max_diameter_mm = p.getDoubleOr("max_width", b.max_diameter_mm);
+    b.min_depth_mm = p.getDoubleOr("min_depth", b.min_depth_mm);
+    b.max_depth_mm = p.getDoubleOr("max_depth", b.max_depth_mm);
+    b.min_area_mm2 = p.getDoubleOr("min_area", b.min_area_mm2);
+    b.max_area_mm2 = p.getDoubleOr("max_area", b.max_area_mm2);
+    b.min_depth_to_noise = p.getDouble("min_depth_to_noise");
+    b.min_compactness = p.getDouble("min_compactness");
+    b.reject_border = p.getBool("reject_border");
+
+    // Deformations and measurements share segment ids.
+    auto kept = std::make_shared<report::DeformationList>();
+    auto rejected = std::make_shared<report::DeformationList>(*context.data.rejected);
+    for (const auto& d : *context.data.deformations) {
+      const classification::SegmentMeasurement* m = nullptr;
+      for (const auto& candidate : *context.data.measurements)
+        if (candidate.segment_id == d.id) m = &candidate;
+      const std::string reason = m ? b.rejectionReason(*m) : std::string("not measured");
+      if (reason.empty()) {
+        kept->push_back(d);
+      } else {
+        rejected->push_back(d);
+        rejected->back().reason = reason;
+      }
+    }
+    // Renumber: the robot's list counts 1..n in order of certainty.
+    std::stable_sort(kept->begin(), kept->end(), [](const auto& x, const auto& y) { return x.certainty > y.certainty; });
+    for (std::size_t i = 0; i < kept->size(); ++i) (*kept)[i].id = static_cast<int>(i) + 1;
+    auto& report = context.stageReport();
+    report["min_width_mm"] = b.min_diameter_mm;
+    report["max_width_mm"] = b.max_diameter_mm;
+    report["max_depth_mm"] = b.max_depth_mm;
+    report["max_area_mm2"] = b.max_area_mm2;
+    report["kept"] = kept->size();
+    report["rejected"] = rejected->size();
+    context.data.deformations = kept;
+    context.data.rejected = rejected;
+  }
+};
+}  // namespace
+
+void registerClassificationBounds(StageRegistry& registry) {
+  registry.add(makeStageInfo<Bounds>(
+      "classification.bounds",
+      "Keeps the deformations of the size asked for; moves the rest to report.json's \"rejected\" with the reason. "
+      "Bounds default from the operator's size range.",
+      {ParamSpec::realAuto("min_width", "smallest footprint width (mm); auto: 0.5 x --min-size", 0, 1e6),
+       ParamSpec::realAuto("max_width", "largest footprint width (mm); auto: 1.5 x --max-size", 0, 1e6),
+       ParamSpec::realAuto("min_depth", "smallest depth (mm); auto: 0", 0, 1e6),
+       ParamSpec::realAuto("max_depth", "largest depth (mm); auto: --max-size", 0, 1e6),
+       ParamSpec::realAuto("min_area", "smallest segment area (mm2); auto: 0", 0, 1e12),
+       ParamSpec::realAuto("max_area", "largest segment area (mm2); auto: 4 x --max-size^2", 0, 1e12),
+       ParamSpec::real("min_depth_to_noise", 3.0, "depth must exceed this many noise sigmas of the surrounding surface", 0, 1000),
+       ParamSpec::real("min_compactness", 0.3, "smallest ratio of footprint height to width (lines are thin)", 0, 1),
+       ParamSpec::boolean("reject_border", true, "reject segments that touch the scan's border")},
+      bits(DataKind::Deformations), bits(DataKind::Deformations), false));
+}
+
+}  // namespace dingdent::pipeline::stages

@@ -1,0 +1,54 @@
+// classification.point_count (the chapter's certainty) and classification.weighted (ours):
+// one measurement, two ways to decide the type and its certainty.
+#include "dingdent/classification/deformation_classifier.h"
+
+#include "dingdent/common/error.h"
+#include "stage_support.h"
+
+namespace dingdent::pipeline::stages {
+namespace {
+template <classification::CertaintyMethod Method>
+struct Classify {
+  Parameters p;
+  explicit Classify(const Parameters& params) : p(params) {}
+  void run(RunContext& context) {
+    if (!context.data.mesh || !context.data.segments) throw InputError("classification", "needs a mesh and its segments");
+    classification::DeformationClassifier classifier;
+    classifier.setInputMesh(context.data.mesh);
+    classifier.setSegments(context.data.segments);
+    classifier.setNoiseBand(p.getDouble("noise_band"));
+    classifier.setMinBoundaryPoints(static_cast<std::size_t>(p.getInt("min_boundary_points")));
+    classifier.setCertaintyMethod(Method);
+    auto measurements = std::make_shared<std::vector<classification::SegmentMeasurement>>();
+    classifier.compute(*measurements);
+    auto kept = std::make_shared<report::DeformationList>();
+    auto rejected = std::make_shared<report::DeformationList>();
+    for (const auto& m : *measurements) (m.problem.empty() ? kept : rejected)->push_back(m.toDeformation(Method));
+    context.stageReport()["certainty"] = Method == classification::CertaintyMethod::PointCount ? "point_count" : "weighted";
+    context.stageReport()["classified"] = kept->size();
+    context.data.measurements = measurements;
+    context.data.deformations = kept;
+    context.data.rejected = rejected;
+  }
+};
+
+std::vector<ParamSpec> classifyParams() {
+  return {ParamSpec::real("noise_band", 3.0, "points closer to the plane than this many noise sigmas count as undamaged surface", 0, 100),
+          ParamSpec::integer("min_boundary_points", 8, "fewest points around a segment to fit its reference plane", 3, 100000)};
+}
+}  // namespace
+
+void registerClassificationPlane(StageRegistry& registry) {
+  registry.add(makeStageInfo<Classify<classification::CertaintyMethod::PointCount>>(
+      "classification.point_count",
+      "The chapter's classifier: a least-squares plane through the points around each segment, normal toward the outside; "
+      "majority of points above: ding, below: dent; certainty = the majority fraction.",
+      classifyParams(), DataKind::Mesh | DataKind::Segments, bits(DataKind::Deformations), false));
+  registry.add(makeStageInfo<Classify<classification::CertaintyMethod::Weighted>>(
+      "classification.weighted",
+      "Like classification.point_count, but points inside the noise band are ignored and the rest weighted by area and "
+      "height: certainty = 0.5 + 0.5 x (one side's share of the volume) x (significance of the depth over the noise).",
+      classifyParams(), DataKind::Mesh | DataKind::Segments, bits(DataKind::Deformations), false));
+}
+
+}  // namespace dingdent::pipeline::stages

@@ -1,0 +1,1 @@
+dingdent_test(NAME classification SOURCES classifier_test.cpp LIBS dingdent::classification)

@@ -1,0 +1,165 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "dented_grid.h"
+#include "dingdent/analysis/octree_analysis.h"
+#include "dingdent/classification/deformation_bounds.h"
+#include "dingdent/classification/deformation_classifier.h"
+#include "dingdent/segmentation/blob_segmentation.h"
+
+using namespace dingdent;
+using namespace dingdent::classification;
+
+namespace {
+// The whole detection on a grid: analysis with the auto threshold, blobs, measurements.
+std::vector<SegmentMeasurement> measureAll(std::shared_ptr<geometry::TriangleMesh> mesh, double min_size, double max_size,
+                                           int level_offset = 0) {
+  auto result = std::make_shared<analysis::OctreeAnalysisResult>();
+  analysis::OctreeAnalysis oa;
+  oa.setInputMesh(mesh);
+  oa.setSizeRange(min_size, max_size);
+  oa.compute(*result);
+  auto segments = std::make_shared<segmentation::SegmentSet>();
+  segmentation::BlobSegmentation blobs;
+  blobs.setInputMesh(mesh);
+  blobs.setAnalysis(result);
+  blobs.setLevelOffset(level_offset);
+  blobs.compute(*segments);
+  DeformationClassifier classifier;
+  classifier.setInputMesh(mesh);
+  classifier.setSegments(segments);
+  std::vector<SegmentMeasurement> out;
+  classifier.compute(out);
+  return out;
+}
+
+// The measurement whose centroid is nearest (x, y).
+const SegmentMeasurement* nearest(const std::vector<SegmentMeasurement>& ms, double x, double y) {
+  const SegmentMeasurement* best = nullptr;
+  double best_d = 1e9;
+  for (const auto& m : ms) {
+    const double d = std::hypot(m.centroid.x() - x, m.centroid.y() - y);
+    if (d < best_d) best_d = d, best = &m;
+  }
+  return best;
+}
+}  // namespace
+
+TEST(PlaneFit, RecoversATiltedPlaneAndItsNoise) {
+  std::mt19937 rng(2);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  std::uniform_real_distribution<double> pos(-20, 20);
+  const Eigen::Vector3d n = Eigen::Vector3d(0.2, -0.1, 1.0).normalized();
+  const Eigen::Vector3d u = n.unitOrthogonal(), w = n.cross(u);
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < 4000; ++i) pts.push_back(Eigen::Vector3d(1, 2, 3) + pos(rng) * u + pos(rng) * w + noise(rng) * n);
+  const PlaneFit fit = fitPlane(pts);
+  ASSERT_TRUE(fit.valid);
+  EXPECT_GT(std::abs(fit.normal.dot(n)), 0.9999);
+  EXPECT_NEAR(fit.robust_sigma, 0.05, 0.005);
+  EXPECT_NEAR(fit.rms, 0.05, 0.005);
+  EXPECT_FALSE(fitPlane({{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {3, 3, 3}}).valid) << "collinear";
+  EXPECT_FALSE(fitPlane({{0, 0, 0}, {1, 0, 0}}).valid);
+}
+
+TEST(DeformationClassifier, DentAndDingOnANoisyPanelAreTypedMeasuredAndCertain) {
+  auto mesh = std::make_shared<geometry::TriangleMesh>(
+      test::makeDeformedGrid(161, 0.5f, {{25, 40, 20, -1.0f}, {55, 40, 16, 0.8f}}, 0.02f));
+  const auto ms = measureAll(mesh, 10, 30);
+  const SegmentMeasurement* dent = nearest(ms, 25, 40);
+  const SegmentMeasurement* ding = nearest(ms, 55, 40);
+  ASSERT_TRUE(dent && ding && dent != ding);
+  EXPECT_EQ(dent->weighted_type, report::DeformationType::Dent);
+  EXPECT_EQ(ding->weighted_type, report::DeformationType::Ding);
+  EXPECT_NEAR(dent->depth_mm, 1.0, 0.1);
+  EXPECT_NEAR(ding->depth_mm, 0.8, 0.1);
+  EXPECT_NEAR(std::hypot(dent->centroid.x() - 25, dent->centroid.y() - 40), 0.0, 1.5) << "marks the deepest part";
+  EXPECT_GT(dent->width_mm, 8.0);
+  EXPECT_LT(dent->width_mm, 24.0);
+  EXPECT_GT(dent->height_mm / dent->width_mm, 0.6) << "round";
+  EXPECT_GT(dent->weighted_certainty, 0.9);
+  EXPECT_GT(ding->weighted_certainty, 0.9);
+  EXPECT_GT(dent->plane.normal.z(), 0.99) << "toward the outside";
+  EXPECT_NEAR(dent->noise_mm, 0.02, 0.01);
+  EXPECT_GT(dent->area_mm2, 50.0);
+}
+
+TEST(DeformationClassifier, UndamagedSurfaceInsideASegmentPullsOnlyThePointCountTowardAHalf) {
+  // A hand-made segment: a small dent and much flat, noisy surface around it (as coarse
+  // segmentation voxels give); the ring beyond it is the reference.
+  auto mesh = std::make_shared<geometry::TriangleMesh>(test::makeDeformedGrid(161, 0.5f, {{40, 40, 10, -0.6f}}, 0.05f));
+  auto set = std::make_shared<segmentation::SegmentSet>();
+  segmentation::Segment seg;
+  seg.id = 1;
+  for (std::size_t t = 0; t < mesh->triangles.size(); ++t) {
+    const Eigen::Vector3f c = mesh->centroid(t);
+    const float r = std::hypot(c.x() - 40, c.y() - 40);
+    if (r < 15) seg.triangles.push_back(static_cast<std::uint32_t>(t));
+    for (int k = 0; k < 3 && r < 15; ++k) seg.vertices.push_back(static_cast<std::uint32_t>(mesh->triangles[t][k]));
+    for (int k = 0; k < 3 && r >= 15 && r < 20; ++k) seg.boundary_vertices.push_back(static_cast<std::uint32_t>(mesh->triangles[t][k]));
+  }
+  for (auto* v : {&seg.vertices, &seg.boundary_vertices}) {
+    std::sort(v->begin(), v->end());
+    v->erase(std::unique(v->begin(), v->end()), v->end());
+  }
+  set->segments.push_back(seg);
+  DeformationClassifier classifier;
+  classifier.setInputMesh(mesh);
+  classifier.setSegments(set);
+  std::vector<SegmentMeasurement> ms;
+  classifier.compute(ms);
+  ASSERT_EQ(ms.size(), 1u);
+  EXPECT_EQ(ms[0].weighted_type, report::DeformationType::Dent);
+  EXPECT_LT(ms[0].point_count_certainty, 0.75) << ms[0].points_above << " above, " << ms[0].points_below << " below";
+  EXPECT_GT(ms[0].weighted_certainty, 0.9);
+  EXPECT_NEAR(ms[0].depth_mm, 0.6, 0.12);
+  EXPECT_NEAR(ms[0].width_mm, 8.0, 2.5) << "the footprint beyond the noise band, not the segment";
+}
+
+TEST(DeformationClassifier, TheOutsideDecidesDingVersusDent) {
+  auto mesh = std::make_shared<geometry::TriangleMesh>(test::makeDeformedGrid(121, 0.5f, {{30, 30, 20, -1.0f}}, 0.01f));
+  const auto up = measureAll(mesh, 10, 30);
+  for (auto& f : mesh->triangles) std::swap(f[1], f[2]);  // now the outside is -z
+  const auto down = measureAll(mesh, 10, 30);
+  ASSERT_NE(nearest(up, 30, 30), nullptr);
+  ASSERT_NE(nearest(down, 30, 30), nullptr);
+  EXPECT_EQ(nearest(up, 30, 30)->weighted_type, report::DeformationType::Dent);
+  EXPECT_EQ(nearest(down, 30, 30)->weighted_type, report::DeformationType::Ding);
+  EXPECT_EQ(nearest(down, 30, 30)->point_count_type, report::DeformationType::Ding);
+}
+
+TEST(DeformationClassifier, ShallowerThanTheNoiseIsUncertain) {
+  auto mesh = std::make_shared<geometry::TriangleMesh>(test::makeDeformedGrid(121, 0.5f, {{30, 30, 20, -1.0f}}, 0.0f));
+  SegmentMeasurement m;
+  m.depth_mm = 0.05;
+  m.noise_mm = 0.05;
+  m.width_mm = 20;
+  m.height_mm = 20;
+  const auto b = DeformationBounds::fromSizeRange(10, 30);
+  EXPECT_NE(b.rejectionReason(m).find("within the noise"), std::string::npos);
+  m.depth_mm = 1.0;
+  EXPECT_EQ(b.rejectionReason(m), "");
+  m.height_mm = 2;
+  EXPECT_NE(b.rejectionReason(m).find("elongated"), std::string::npos);
+  m.height_mm = 20;
+  m.width_mm = 3;
+  m.height_mm = 3;
+  EXPECT_NE(b.rejectionReason(m).find("below the smallest diameter"), std::string::npos);
+  m.width_mm = m.height_mm = 60;
+  EXPECT_NE(b.rejectionReason(m).find("above the largest diameter"), std::string::npos);
+  m.width_mm = m.height_mm = 20;
+  m.touches_mesh_border = true;
+  EXPECT_EQ(b.rejectionReason(m), "touches the scan's border");
+  m.touches_mesh_border = false;
+  m.problem = "too few points around the segment to fit a reference plane";
+  EXPECT_EQ(b.rejectionReason(m), m.problem);
+}
+
+TEST(DeformationClassifier, AFlatPanelHasNoConfidentDeformation) {
+  auto mesh = std::make_shared<geometry::TriangleMesh>(test::makeDeformedGrid(121, 0.5f, {}, 0.02f));
+  const auto ms = measureAll(mesh, 10, 30);
+  const auto b = DeformationBounds::fromSizeRange(10, 30);
+  for (const auto& m : ms) EXPECT_NE(b.rejectionReason(m), "") << "noise segment at " << m.centroid.transpose();
+}
