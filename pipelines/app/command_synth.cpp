@@ -16,7 +16,7 @@ namespace {
 
 struct SynthArgs {
   std::vector<std::string> specs;
-  std::string output = "scans/generated";
+  std::string output = "out/synth";
   std::vector<std::string> only;
   bool list = false;
 };

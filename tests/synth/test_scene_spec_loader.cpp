@@ -98,3 +98,27 @@ scans:
   EXPECT_DOUBLE_EQ(specs[1].scanner.viewpoint.z(), 700.0);
   EXPECT_DOUBLE_EQ(specs[0].scanner.spacing_mm, 1.5);
 }
+
+TEST(SceneSpecLoader, VaryOverListsNeedsOneNamePerValue) {
+  const std::string good = R"(
+name: s
+vary:
+  - key: deformations
+    names: [small, large]
+    values:
+      - [{type: dent, position: [0, 0], diameter_mm: 10, depth_mm: 0.5}]
+      - [{type: ding, position: [0, 0], diameter_mm: 40, depth_mm: 2}]
+)";
+  const auto specs = parseSceneSpecs(good, "inline");
+  ASSERT_EQ(specs.size(), 2u);
+  EXPECT_EQ(specs[0].name, "s_small");
+  EXPECT_EQ(specs[1].name, "s_large");
+  EXPECT_EQ(specs[1].deformations.at(0).type, DeformationType::Ding);
+  EXPECT_DOUBLE_EQ(specs[1].deformations.at(0).diameter_mm, 40.0);
+  const std::string bad = R"(
+name: s
+vary:
+  - {key: seed, names: [a], values: [1, 2]}
+)";
+  EXPECT_THROW(parseSceneSpecs(bad, "inline"), dingdent::InputError);
+}
