@@ -3,7 +3,9 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "dingdent/common/error.h"
 #include "dingdent/synth/scene_generator.h"
@@ -195,4 +197,36 @@ TEST(SceneGenerator, EveryOutputFormatReadsBack) {
       EXPECT_NEAR((read.viewpoint->cast<double>() - scene.viewpoint).norm(), 0.0, 1e-3);
     }
   }
+}
+
+TEST(SceneGenerator, CommittedChapterScansAreWhatTheirSpecsMake) {
+  // scans/chapter holds generated files; they must match scans/chapter.yaml (regenerate with
+  // scans/generate.sh after changing the generator).
+  const auto dir = dingdent::test::sourceDir() / "scans";
+  const auto specs = loadSceneSpecs((dir / "chapter.yaml").string());
+  std::size_t checked = 0;
+  for (const SceneSpec& spec : specs) {
+    const auto scan_path = dir / "chapter" / (spec.name + "." + spec.output.format);
+    if (!std::filesystem::exists(scan_path)) continue;  // generated, not committed
+    SCOPED_TRACE(spec.name);
+    SceneGenerator g;
+    g.setSpec(spec);
+    const GeneratedScene scene = g.generate();
+    const auto read = dingdent::io::readScan(scan_path.string());
+    ASSERT_EQ(read.cloud->size(), scene.cloud->size());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < scene.cloud->size(); ++i) {
+      const auto& a = (*scene.cloud)[i];
+      const auto& b = (*read.cloud)[i];
+      worst = std::max({worst, static_cast<double>(std::abs(a.x - b.x)), static_cast<double>(std::abs(a.y - b.y)),
+                        static_cast<double>(std::abs(a.z - b.z))});
+    }
+    EXPECT_LT(worst, 1e-4);
+    const auto truth = dingdent::evaluation::readGroundTruth((dir / "chapter" / (spec.name + ".truth.json")).string());
+    ASSERT_EQ(truth.deformations.size(), scene.truth.deformations.size());
+    for (std::size_t k = 0; k < truth.deformations.size(); ++k)
+      EXPECT_LT((truth.deformations[k].center - scene.truth.deformations[k].center).norm(), 1e-3);
+    ++checked;
+  }
+  EXPECT_GE(checked, 7u);
 }
