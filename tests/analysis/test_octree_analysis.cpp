@@ -270,19 +270,19 @@ TEST(OctreeAnalysis, PerTriangleAndPerVertexSFollowTheLevelLNodes) {
     } else {
       for (std::size_t t = 0; t < mesh->triangleCount(); t += 37)
         EXPECT_EQ(r.triangle_s[t], level->nodes[level->find(r.cellKey(mesh->centroid(t), 4))].s);
-      // Vertex 0 belongs to triangle 0 only... and the first row's vertices to up to 3.
       const std::size_t nx = 61;
       const std::size_t v1 = nx + 1;  // interior vertex: 6 incident triangles
-      double sum = 0;
+      // Every vertex shows the highest s of its triangles.
+      std::vector<float> highest(mesh->vertexCount(), 0.0f);
       int count = 0;
       for (std::size_t t = 0; t < mesh->triangleCount(); ++t)
-        for (int a = 0; a < 3; ++a)
-          if (static_cast<std::size_t>(mesh->triangles[t][a]) == v1) {
-            sum += r.triangle_s[t];
-            ++count;
-          }
+        for (int a = 0; a < 3; ++a) {
+          const std::size_t v = static_cast<std::size_t>(mesh->triangles[t][a]);
+          highest[v] = std::max(highest[v], r.triangle_s[t]);
+          count += v == v1;
+        }
       EXPECT_EQ(count, 6);
-      EXPECT_NEAR(r.vertex_s[v1], sum / count, 1e-6);
+      EXPECT_EQ(r.vertex_s, highest);
     }
   }
 }

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <ctime>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -418,19 +419,55 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
     for (int k : computed) work[w++].level = k;
   }
   {
+    // One pass over the sorted elements: fixed chunks, each moved forward to a run start so
+    // that no run straddles two chunks; each chunk collects its runs (one buffer per chunk,
+    // not per node), then the chunks are concatenated in order.
     LevelWork& lw = work.back();
-    runStarts(ne, keyAt, par, lw.elem_begin);
-    const std::size_t n = lw.elem_begin.size() - 1;
-    lw.keys.resize(n);
-    lw.sums.assign(n, Sums{});
-    par.forEach(n, 2048, [&](std::size_t r_index) {
-      const std::ptrdiff_t r = static_cast<std::ptrdiff_t>(r_index);
-      const std::size_t b = lw.elem_begin[static_cast<std::size_t>(r)], e = lw.elem_begin[static_cast<std::size_t>(r) + 1];
-      Sums a;
-      for (std::size_t i = b; i < e; ++i) a.add(contribution(idAt(i)));
-      lw.sums[static_cast<std::size_t>(r)] = a;
-      lw.keys[static_cast<std::size_t>(r)] = keyAt(b);
+    const std::size_t chunks = std::clamp<std::size_t>(ne / 65536, 1, 64);
+    std::vector<std::size_t> bound(chunks + 1);
+    for (std::size_t c = 0; c <= chunks; ++c) {
+      std::size_t b = ne * c / chunks;
+      while (b > 0 && b < ne && keyAt(b) == keyAt(b - 1)) ++b;
+      bound[c] = b;
+    }
+    struct ChunkRuns {
+      std::vector<std::uint64_t> keys;
+      std::vector<Sums> sums;
+      std::vector<std::uint32_t> starts;
+    };
+    std::vector<ChunkRuns> parts(chunks);
+    par.forEach(chunks, 1, [&](std::size_t c) {
+      ChunkRuns& out = parts[c];
+      const std::size_t b = std::max(bound[c], c > 0 ? bound[c - 1] : std::size_t{0}), e = std::max(bound[c + 1], b);
+      std::uint64_t current = 0;
+      for (std::size_t i = b; i < e; ++i) {
+        const std::uint64_t k = keyAt(i);
+        if (i == b || k != current) {
+          current = k;
+          out.keys.push_back(k);
+          out.sums.emplace_back();
+          out.starts.push_back(static_cast<std::uint32_t>(i));
+        }
+        out.sums.back().add(contribution(idAt(i)));
+      }
     });
+    std::size_t n = 0;
+    for (const auto& part : parts) n += part.keys.size();
+    lw.keys.resize(n);
+    lw.sums.resize(n);
+    lw.elem_begin.resize(n + 1);
+    lw.elem_begin[n] = static_cast<std::uint32_t>(ne);
+    std::size_t at = 0;
+    std::size_t part_bytes = 0;
+    for (auto& part : parts) {
+      std::copy(part.keys.begin(), part.keys.end(), lw.keys.begin() + static_cast<std::ptrdiff_t>(at));
+      std::copy(part.sums.begin(), part.sums.end(), lw.sums.begin() + static_cast<std::ptrdiff_t>(at));
+      std::copy(part.starts.begin(), part.starts.end(), lw.elem_begin.begin() + static_cast<std::ptrdiff_t>(at));
+      at += part.keys.size();
+      part_bytes += part.keys.capacity() * sizeof(std::uint64_t) + part.sums.capacity() * sizeof(Sums) +
+                    part.starts.capacity() * sizeof(std::uint32_t);
+    }
+    peak = std::max(peak, buffersBytes() + work.back().bytes() + part_bytes);
   }
   peak = std::max(peak, buffersBytes() + work.back().bytes());
   vertex_normals.clear();
@@ -576,31 +613,28 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
            result.vertex_s[static_cast<std::size_t>(f[2])]) / 3.0f;
     });
   } else {
-    // Mean s of the incident triangles, summed in parallel as integers (so in any order
-    // with the same result): s in fixed point (2^-24) in the high bits, the count in the
-    // low 16 bits of one 64-bit word per vertex.
-    std::vector<std::uint64_t> acc(nv, 0);
-    derived_bytes = acc.capacity() * sizeof(std::uint64_t);
-    const bool serial = par.threads() == 1;  // plain adds: same sums, no locked instructions
-    par.forEach(nt, 8192, [&](std::size_t tt_index) {
-      const std::ptrdiff_t tt = static_cast<std::ptrdiff_t>(tt_index);
-      const std::size_t t = static_cast<std::size_t>(tt);
-      const Eigen::Vector3i& f = mesh.triangles[t];
-      const std::uint64_t q = static_cast<std::uint64_t>(double(result.triangle_s[t]) * 16777216.0 + 0.5);
-      const std::uint64_t packed_s = (q << 16) | 1u;
-      if (serial) {
-        for (int a = 0; a < 3; ++a) acc[static_cast<std::size_t>(f[a])] += packed_s;
-      } else {
-        for (int a = 0; a < 3; ++a) __atomic_fetch_add(&acc[static_cast<std::size_t>(f[a])], packed_s, __ATOMIC_RELAXED);
+    // The highest s of the incident triangles. s >= 0, so comparing the floats' bit patterns
+    // as unsigned integers orders them like the floats: an atomic max on those bits gives the
+    // same result in any order, with no extra buffer.
+    static_assert(sizeof(float) == sizeof(std::uint32_t), "float is 32 bits");
+    auto* bits = reinterpret_cast<std::uint32_t*>(result.vertex_s.data());
+    const bool serial = par.threads() == 1;  // plain stores: no locked instructions
+    par.forRange(nt, 8192, [&](std::size_t tb, std::size_t te) {
+      for (std::size_t t = tb; t < te; ++t) {
+        const Eigen::Vector3i& f = mesh.triangles[t];
+        std::uint32_t sb;
+        std::memcpy(&sb, &result.triangle_s[t], sizeof sb);
+        for (int k = 0; k < 3; ++k) {
+          std::uint32_t* slot = bits + f[k];
+          if (serial) {
+            if (sb > *slot) *slot = sb;
+          } else {
+            std::uint32_t cur = __atomic_load_n(slot, __ATOMIC_RELAXED);
+            while (sb > cur && !__atomic_compare_exchange_n(slot, &cur, sb, true, __ATOMIC_RELAXED, __ATOMIC_RELAXED)) {
+            }
+          }
+        }
       }
-    });
-    par.forEach(nv, 8192, [&](std::size_t vv_index) {
-      const std::ptrdiff_t vv = static_cast<std::ptrdiff_t>(vv_index);
-      const std::uint64_t a = acc[static_cast<std::size_t>(vv)];
-      const std::uint64_t count = a & 0xffffu;
-      if (count)
-        result.vertex_s[static_cast<std::size_t>(vv)] =
-            static_cast<float>(static_cast<double>(a >> 16) / 16777216.0 / static_cast<double>(count));
     });
   }
 

@@ -94,9 +94,8 @@ struct OctreeAnalysisResult {
 
   std::vector<float> triangle_s;  // s of the level-L node of each triangle (point_uniform:
                                   // mean of its vertices' s)
-  std::vector<float> vertex_s;    // mean s of the incident triangles, to 2^-24 (point_uniform:
-                                  // s of the vertex's node); 0 for vertices of no triangle.
-                                  // (Vertices with more than 65535 triangles are not supported.)
+  std::vector<float> vertex_s;    // the highest s of the incident triangles (point_uniform:
+                                  // s of the vertex's node); 0 for vertices of no triangle
 
   std::size_t peak_bytes = 0;     // the analysis's own buffers at their largest (results included)
   std::vector<std::pair<std::string, double>> phase_seconds;      // wall time per phase, for benchmarks
