@@ -41,8 +41,9 @@ scans:
 }
 
 TEST(SceneSpecLoader, ASingleScanAtTopLevel) {
-  const auto specs = parseSceneSpecs("name: lone\nsampling: exact\nexact: {spacing_mm: 0.5}\n", "inline");
+  const auto specs = parseSceneSpecs("name: lone\nseed: 18446744073709551615\nsampling: exact\nexact: {spacing_mm: 0.5}\n", "inline");
   ASSERT_EQ(specs.size(), 1u);
+  EXPECT_EQ(specs[0].seed, 18446744073709551615ull);
   EXPECT_EQ(specs[0].sampling, Sampling::Exact);
   EXPECT_DOUBLE_EQ(specs[0].exact_spacing_mm, 0.5);
 }
@@ -64,6 +65,7 @@ TEST(SceneSpecLoader, MistakesAreInputErrorsThatSayWhere) {
   EXPECT_EQ(where("name: a\noutput: {format: pcd, mesh: true}\n"), "f.yaml.output.format");
   EXPECT_EQ(where("scans:\n  - name: a\n  - name: a\n"), "f.yaml: scans[1]");
   EXPECT_EQ(where("seed: 3\n"), "f.yaml");  // no name
+  EXPECT_EQ(where("name: a\nseed: -1\n"), "f.yaml.seed");
   EXPECT_EQ(where("name: [unclosed\n"), "f.yaml");
   EXPECT_THROW(loadSceneSpecs("/nonexistent/spec.yaml"), dingdent::InputError);
 }

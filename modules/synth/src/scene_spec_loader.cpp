@@ -272,8 +272,13 @@ SceneSpec readScene(const Reader& r) {
   s.name = r.text("name", "");
   if (s.name.empty()) throw InputError(r.where(), "missing name");
   if (s.name.find_first_of("/\\ ") != std::string::npos) throw InputError(r.where() + ".name", "must be a plain file name");
-  const int seed = r.integer("seed", 1);
-  s.seed = static_cast<std::uint64_t>(static_cast<std::int64_t>(seed));
+  if (r.has("seed")) {
+    try {
+      s.seed = r.node()["seed"].as<std::uint64_t>();
+    } catch (const YAML::Exception&) {
+      throw InputError(r.where() + ".seed", "expected a non-negative integer");
+    }
+  }
   s.description = r.text("description", "");
   if (r.has("panel")) s.shape = readShape(r.child("panel"), s.outline);
   if (r.has("features")) {
