@@ -23,23 +23,27 @@ namespace {
 
 constexpr const char* kWhere = "analysis.octree";
 
-// One element's contribution: weight w and w * n (n its unit normal); w = 0: no normal.
-struct Contribution {
-  float w, x, y, z;
+// One element's w * n, n its unit normal (zero: no normal). For area weights w = |w n| (half
+// the cross product's length), for uniform weights w = 1.
+struct WeightedNormal {
+  float x, y, z;
 };
 
-// A node's running sums: W, sum w n, sum w |n|^2 (which makes sigma^2 = C/W - |B/W|^2 an
-// identity for whatever the stored normals' lengths are), and its element count.
+// A node's running sums: W, sum w n, C = sum w |n|^2, and its element count. Keeping C (instead
+// of assuming |n| = 1) makes sigma^2 = C/W - |B/W|^2 an identity for the stored normals: with
+// area weights w = |w n| in double, C = W exactly; with uniform weights C = sum |n|^2.
 struct Sums {
   double w = 0, bx = 0, by = 0, bz = 0, c = 0;
   std::uint32_t count = 0;
-  void add(const Contribution& e) {
-    if (!(e.w > 0.0f)) return;
-    w += e.w;
+  void add(const WeightedNormal& e, bool area) {
+    const double d2 = double(e.x) * e.x + double(e.y) * e.y + double(e.z) * e.z;
+    if (!(d2 > 0.0)) return;
+    const double we = area ? std::sqrt(d2) : 1.0;
+    w += we;
     bx += e.x;
     by += e.y;
     bz += e.z;
-    c += (double(e.x) * e.x + double(e.y) * e.y + double(e.z) * e.z) / e.w;
+    c += area ? we : d2;
     ++count;
   }
   void add(const Sums& o) {
@@ -305,7 +309,7 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
   const int F = *computed.rbegin();
   result.analysis_level = L;
 
-  // --- Elements: contribution and Morton key at level F.
+  // --- Elements: w n and the Morton key at level F.
   const bool points = variant_ == Variant::PointUniform;
   const std::size_t ne = points ? nv : nt;
   std::size_t peak = 0;
@@ -330,24 +334,42 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
   if (!packed) ids.resize(ne);
   const double ox = result.origin.x(), oy = result.origin.y(), oz = result.origin.z();
   const double max_index = static_cast<double>((1ull << F) - 1), scale = (max_index + 1.0) / root;
-  const Variant variant = variant_;
+  const bool area = variant_ == Variant::TriangleArea;
+  detail::Buffer<WeightedNormal> wn(ne);
   std::atomic<bool> bad_index{false};
   par.forEach(ne, 2048, [&](std::size_t ii_index) {
     const std::ptrdiff_t ii = static_cast<std::ptrdiff_t>(ii_index);
     const std::size_t i = static_cast<std::size_t>(ii);
-    Eigen::Vector3f p;
+    Eigen::Vector3f p, n;
     if (points) {
       p = mesh.vertices[i];
+      n = vertex_normals[i];
     } else {
       const Eigen::Vector3i& f = mesh.triangles[i];
       if (f.minCoeff() < 0 || static_cast<std::size_t>(f.maxCoeff()) >= nv) {
         bad_index.store(true, std::memory_order_relaxed);
         keys[i] = 0;
+        wn[i] = {0.0f, 0.0f, 0.0f};
         return;
       }
-      p = (mesh.vertices[static_cast<std::size_t>(f[0])] + mesh.vertices[static_cast<std::size_t>(f[1])] +
-           mesh.vertices[static_cast<std::size_t>(f[2])]) / 3.0f;  // as TriangleMesh::centroid
+      // Copies, so that the stores below cannot force reloads of the vertices.
+      const Eigen::Vector3f v0 = mesh.vertices[static_cast<std::size_t>(f[0])];
+      const Eigen::Vector3f v1 = mesh.vertices[static_cast<std::size_t>(f[1])];
+      const Eigen::Vector3f v2 = mesh.vertices[static_cast<std::size_t>(f[2])];
+      p = (v0 + v1 + v2) / 3.0f;     // as TriangleMesh::centroid
+      n = (v1 - v0).cross(v2 - v0);  // as TriangleMesh::faceNormalScaled
     }
+    const float sq = n.squaredNorm();
+    WeightedNormal e{0.0f, 0.0f, 0.0f};
+    if (sq > 0.0f && sq <= std::numeric_limits<float>::max()) {
+      if (area) {
+        e = {0.5f * n.x(), 0.5f * n.y(), 0.5f * n.z()};
+      } else {
+        const Eigen::Vector3f u = n / std::sqrt(sq);
+        e = {u.x(), u.y(), u.z()};
+      }
+    }
+    wn[i] = e;
     const std::uint64_t key = mortonEncode(cellIndex(p.x(), ox, scale, max_index), cellIndex(p.y(), oy, scale, max_index),
                                            cellIndex(p.z(), oz, scale, max_index));
     if (packed) {
@@ -358,32 +380,8 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
     }
   });
   if (bad_index.load()) throw InputError(kWhere, "a triangle refers to a vertex that does not exist");
-
-  // An element's weight and w * n, computed where the sorted elements are reduced (storing
-  // them would cost 16 bytes per element).
-  auto contribution = [&](std::size_t i) {
-    Eigen::Vector3f n;
-    if (points) {
-      n = vertex_normals[i];
-    } else {
-      const Eigen::Vector3i& f = mesh.triangles[i];
-      const Eigen::Vector3f v0 = mesh.vertices[static_cast<std::size_t>(f[0])];
-      n = (mesh.vertices[static_cast<std::size_t>(f[1])] - v0).cross(mesh.vertices[static_cast<std::size_t>(f[2])] - v0);
-    }
-    // Branch on the squared length: the branch then does not wait for the square root.
-    const float sq = n.squaredNorm();
-    Contribution e{0.0f, 0.0f, 0.0f, 0.0f};
-    if (sq > 0.0f && sq <= std::numeric_limits<float>::max()) {
-      const float len = std::sqrt(sq);
-      if (variant == Variant::TriangleArea) {
-        e = {0.5f * len, 0.5f * n.x(), 0.5f * n.y(), 0.5f * n.z()};
-      } else {
-        const Eigen::Vector3f u = n / len;
-        e = {1.0f, u.x(), u.y(), u.z()};
-      }
-    }
-    return e;
-  };
+  vertex_normals.clear();
+  vertex_normals.shrink_to_fit();
 
   phase("elements");
   // --- Sort by key (stable: equal keys keep element order).
@@ -404,7 +402,8 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
   auto idAt = [&](std::size_t i) -> std::size_t { return packed ? keys[i] & id_mask : ids[i]; };
   auto buffersBytes = [&]() {
     return keys.capacity() * sizeof(std::uint64_t) + scratch.capacity() * sizeof(std::uint64_t) +
-           ids.capacity() * sizeof(std::uint32_t) + vertex_normals.capacity() * sizeof(Eigen::Vector3f);
+           ids.capacity() * sizeof(std::uint32_t) + vertex_normals.capacity() * sizeof(Eigen::Vector3f) +
+           wn.capacity() * sizeof(WeightedNormal);
   };
   peak = std::max(peak, buffersBytes());
   scratch.clear();
@@ -448,7 +447,7 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
           out.sums.emplace_back();
           out.starts.push_back(static_cast<std::uint32_t>(i));
         }
-        out.sums.back().add(contribution(idAt(i)));
+        out.sums.back().add(wn[idAt(i)], area);
       }
     });
     std::size_t n = 0;
