@@ -6,6 +6,7 @@
 #include <pcl/search/kdtree.h>
 #include <pcl/surface/gp3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -64,6 +65,11 @@ void GreedyProjection::reconstruct(geometry::TriangleMesh& mesh) {
     Eigen::Vector3i f(source[poly.vertices[0]], source[poly.vertices[1]], source[poly.vertices[2]]);
     const Eigen::Vector3f n = (mesh.vertices[f[1]] - mesh.vertices[f[0]]).cross(mesh.vertices[f[2]] - mesh.vertices[f[0]]);
     const Eigen::Vector3f vn = mesh.vertex_normals[f[0]] + mesh.vertex_normals[f[1]] + mesh.vertex_normals[f[2]];
+    // GP3 can connect three collinear border points: drop such slivers (no area, no normal).
+    const float longest2 = std::max({(mesh.vertices[f[1]] - mesh.vertices[f[0]]).squaredNorm(),
+                                     (mesh.vertices[f[2]] - mesh.vertices[f[1]]).squaredNorm(),
+                                     (mesh.vertices[f[0]] - mesh.vertices[f[2]]).squaredNorm()});
+    if (!(n.norm() > 1e-6f * longest2) || n.dot(vn) == 0.0f) continue;
     if (n.dot(vn) < 0.0f) std::swap(f[1], f[2]);
     mesh.triangles.push_back(f);
   }
