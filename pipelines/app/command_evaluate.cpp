@@ -1,19 +1,21 @@
 // dingdent evaluate --truth T.json --report R.json: scores one report against its truth.
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <string>
 
 #include "commands.h"
 #include "dingdent/common/error.h"
 #include "dingdent/evaluation/detection_matcher.h"
+#include "dingdent/evaluation/evaluation_json.h"
 #include "dingdent/evaluation/suite_table.h"
 
 namespace dingdent::app {
 namespace {
 
 struct EvaluateArgs {
-  std::string truth, report;
+  std::string truth, report, json_path;
   double tolerance_mm = 2.0;
 };
 
@@ -50,6 +52,11 @@ int runEvaluate(const EvaluateArgs& args) {
     std::printf("false alarm: detection %lld (%s) at %.1f, %.1f, %.1f\n", report.detections[d].id,
                 report.detections[d].type.c_str(), report.detections[d].centroid.x(), report.detections[d].centroid.y(),
                 report.detections[d].centroid.z());
+  if (!args.json_path.empty()) {
+    std::ofstream out(args.json_path, std::ios::binary);
+    out << evaluation::evaluationToJson(r, truth, report.detections).dump(2) << "\n";
+    if (!out) throw InputError(args.json_path, "cannot write");
+  }
   return 0;
 }
 
@@ -62,6 +69,7 @@ void addEvaluateCommand(CLI::App& app, Action& action) {
   cmd->add_option("--report", args->report, "report.json from dingdent run")->required();
   cmd->add_option("--tolerance", args->tolerance_mm,
                   "a detection matches a truth within radius_mm + this many mm of its centre")->capture_default_str();
+  cmd->add_option("--json", args->json_path, "also write the metrics, matches, misses and false alarms to this JSON file");
   cmd->callback([args, &action] { action = [args] { return runEvaluate(*args); }; });
 }
 

@@ -1,6 +1,7 @@
 // dingdent evaluate-suite DIR [--config FILE.yaml]: runs the chain on every scan in DIR that
 // has a NAME.truth.json (with the truth's operator size range and viewpoint), scores each,
-// and writes OUT/suite.md and OUT/suite.csv (one row per scan and a total row).
+// and writes OUT/suite.md and OUT/suite.csv (one row per scan and a total row), and each
+// scan's matches, misses and false alarms to OUT/runs/NAME/evaluation.json.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,6 +18,7 @@
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
 #include "dingdent/evaluation/detection_matcher.h"
+#include "dingdent/evaluation/evaluation_json.h"
 #include "dingdent/evaluation/suite_table.h"
 #include "dingdent/pipeline/scan_run.h"
 
@@ -144,8 +146,11 @@ int runSuite(const SuiteArgs& args) {
       log::info("evaluate-suite: " + s.name);
       runOne(args, scan, truth, run_dir);
       const evaluation::DetectionReport report = evaluation::readDetectionReport((run_dir / "report.json").string());
-      row.metrics = matcher.match(truth, report.detections).metrics;
+      const evaluation::EvaluationResult result = matcher.match(truth, report.detections);
+      row.metrics = result.metrics;
       row.ran = true;
+      std::ofstream(run_dir / "evaluation.json", std::ios::binary)
+          << evaluation::evaluationToJson(result, truth, report.detections).dump(2) << "\n";
     } catch (const std::exception& e) {
       row.error = e.what();
       log::warn("evaluate-suite: " + s.name + ": " + row.error);

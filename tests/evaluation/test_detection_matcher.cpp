@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "dingdent/evaluation/detection_matcher.h"
+#include "dingdent/evaluation/evaluation_json.h"
 
 using namespace dingdent::evaluation;
 
@@ -138,4 +139,22 @@ TEST(EvaluationMetrics, SumsAreMicroAverages) {
   EXPECT_DOUBLE_EQ(a.precision(), 0.5);
   EXPECT_NEAR(a.typeAccuracy(), 2.0 / 3, 1e-12);
   EXPECT_DOUBLE_EQ(a.meanLocalizationError(), 2.0);
+}
+
+TEST(EvaluationJson, ListsMatchesMissesAndFalseAlarms) {
+  const GroundTruth t = truths({{0, "dent"}, {50, "ding"}});
+  const auto d = detections({{1, "ding"}, {200, "dent"}});
+  const auto j = evaluationToJson(DetectionMatcher().match(t, d), t, d);
+  EXPECT_EQ(j["metrics"]["true_positives"], 1);
+  EXPECT_TRUE(j["metrics"]["type_accuracy"] == 0.0);
+  ASSERT_EQ(j["matches"].size(), 1u);
+  EXPECT_EQ(j["matches"][0]["truth"], 1);
+  EXPECT_EQ(j["matches"][0]["detection_id"], 1);
+  EXPECT_EQ(j["matches"][0]["type_correct"], false);
+  ASSERT_EQ(j["missed"].size(), 1u);
+  EXPECT_EQ(j["missed"][0]["truth"], 2);
+  ASSERT_EQ(j["false_alarms"].size(), 1u);
+  EXPECT_EQ(j["false_alarms"][0]["detection_id"], 2);
+  const auto none = evaluationToJson(DetectionMatcher().match(GroundTruth{}, {}), GroundTruth{}, {});
+  EXPECT_TRUE(none["metrics"]["mean_localization_mm"].is_null());
 }

@@ -23,8 +23,12 @@ TEST(EvaluateCommand, PrintsTheMetrics) {
   writeTextFile(dir / "r.json", R"({"schema": "dingdent.report/1", "deformations": [
       {"id": 1, "type": "dent", "certainty": 0.7, "centroid": [3, 4, 0]},
       {"id": 2, "type": "dent", "certainty": 0.6, "centroid": [300, 0, 0]}]})");
-  const auto r = runCommand(bin() + " evaluate --truth " + (dir / "t.json").string() + " --report " + (dir / "r.json").string());
+  const auto r = runCommand(bin() + " evaluate --truth " + (dir / "t.json").string() + " --report " + (dir / "r.json").string() +
+                            " --json " + (dir / "e.json").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string json = dingdent::test::readTextFile(dir / "e.json");
+  EXPECT_NE(json.find("\"true_positives\": 1"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"false_alarms\""), std::string::npos) << json;
   for (const char* s : {"truths: 2", "detections: 2", "true positives: 1", "recall: 0.500", "precision: 0.500",
                         "F1: 0.500", "type accuracy: 1.000", "mean localization error: 5.000 mm"})
     EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
@@ -80,6 +84,7 @@ scans:
     EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << csv;
     EXPECT_TRUE(fs::exists(out / "suite.md"));
     EXPECT_TRUE(fs::exists(out / "runs" / "one_dent" / "report.json"));
+    EXPECT_TRUE(fs::exists(out / "runs" / "one_dent" / "evaluation.json"));
     EXPECT_NE(r.out.find("| one_dent | 1 |"), std::string::npos) << r.out;
   }
 }
