@@ -112,6 +112,13 @@ scans:
       - {type: dent, profile: cosine, position: [-40, 10], diameter_mm: 26, depth_mm: 0.8}
       - {type: dent, profile: cosine, position: [70, -30], diameter_mm: 18, depth_mm: 0.5}
 
+  - name: posed_panel
+    description: a ding and a dent on a panel placed tilted and shifted in the scanner's world (nothing is z-up)
+    pose: {rotate_deg: [25, -15, 40], translate_mm: [120, -60, 350]}
+    deformations:
+      - {type: dent, profile: cosine, position: [-45, -20], diameter_mm: 22, depth_mm: 0.8}
+      - {type: ding, profile: cosine, position: [55, 35], diameter_mm: 18, depth_mm: 0.6}
+
   # Clean panels: no defect. Every detection is a false alarm.
   - name: clean_features
     description: no defect; a character line, handle, emblem and frame step
