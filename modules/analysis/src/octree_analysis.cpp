@@ -337,47 +337,54 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
   const bool area = variant_ == Variant::TriangleArea;
   detail::Buffer<WeightedNormal> wn(ne);
   std::atomic<bool> bad_index{false};
-  par.forEach(ne, 2048, [&](std::size_t ii_index) {
-    const std::ptrdiff_t ii = static_cast<std::ptrdiff_t>(ii_index);
-    const std::size_t i = static_cast<std::size_t>(ii);
-    Eigen::Vector3f p, n;
-    if (points) {
-      p = mesh.vertices[i];
-      n = vertex_normals[i];
-    } else {
-      const Eigen::Vector3i& f = mesh.triangles[i];
-      if (f.minCoeff() < 0 || static_cast<std::size_t>(f.maxCoeff()) >= nv) {
-        bad_index.store(true, std::memory_order_relaxed);
-        keys[i] = 0;
-        wn[i] = {0.0f, 0.0f, 0.0f};
-        return;
-      }
-      // Copies, so that the stores below cannot force reloads of the vertices.
-      const Eigen::Vector3f v0 = mesh.vertices[static_cast<std::size_t>(f[0])];
-      const Eigen::Vector3f v1 = mesh.vertices[static_cast<std::size_t>(f[1])];
-      const Eigen::Vector3f v2 = mesh.vertices[static_cast<std::size_t>(f[2])];
-      p = (v0 + v1 + v2) / 3.0f;     // as TriangleMesh::centroid
-      n = (v1 - v0).cross(v2 - v0);  // as TriangleMesh::faceNormalScaled
-    }
-    const float sq = n.squaredNorm();
-    WeightedNormal e{0.0f, 0.0f, 0.0f};
-    if (sq > 0.0f && sq <= std::numeric_limits<float>::max()) {
-      if (area) {
-        e = {0.5f * n.x(), 0.5f * n.y(), 0.5f * n.z()};
+  // The hot loop, on raw pointers and one element kind at a time.
+  const Eigen::Vector3f* const V = mesh.vertices.data();
+  const Eigen::Vector3i* const T = mesh.triangles.data();
+  const Eigen::Vector3f* const VN = vertex_normals.data();
+  std::uint64_t* const K = keys.data();
+  std::uint32_t* const I = ids.data();
+  WeightedNormal* const WN = wn.data();
+  const int nv_int = static_cast<int>(nv);
+  par.forRange(ne, 4096, [&](std::size_t b, std::size_t e) {
+    bool bad = false;
+    for (std::size_t i = b; i < e; ++i) {
+      Eigen::Vector3f p, n;
+      if (points) {
+        p = V[i];
+        n = VN[i];
       } else {
-        const Eigen::Vector3f u = n / std::sqrt(sq);
-        e = {u.x(), u.y(), u.z()};
+        const Eigen::Vector3i f = T[i];
+        if ((f[0] | f[1] | f[2]) < 0 || f[0] >= nv_int || f[1] >= nv_int || f[2] >= nv_int) {
+          bad = true;
+          K[i] = 0;
+          WN[i] = {0.0f, 0.0f, 0.0f};
+          continue;
+        }
+        const Eigen::Vector3f v0 = V[f[0]], v1 = V[f[1]], v2 = V[f[2]];
+        p = (v0 + v1 + v2) / 3.0f;     // as TriangleMesh::centroid
+        n = (v1 - v0).cross(v2 - v0);  // as TriangleMesh::faceNormalScaled
+      }
+      const float sq = n.squaredNorm();
+      WeightedNormal w{0.0f, 0.0f, 0.0f};
+      if (sq > 0.0f && sq <= std::numeric_limits<float>::max()) {
+        if (area) {
+          w = {0.5f * n.x(), 0.5f * n.y(), 0.5f * n.z()};
+        } else {
+          const Eigen::Vector3f u = n / std::sqrt(sq);
+          w = {u.x(), u.y(), u.z()};
+        }
+      }
+      WN[i] = w;
+      const std::uint64_t key = mortonEncode(cellIndex(p.x(), ox, scale, max_index), cellIndex(p.y(), oy, scale, max_index),
+                                             cellIndex(p.z(), oz, scale, max_index));
+      if (packed) {
+        K[i] = (key << idx_bits) | i;
+      } else {
+        K[i] = key;
+        I[i] = static_cast<std::uint32_t>(i);
       }
     }
-    wn[i] = e;
-    const std::uint64_t key = mortonEncode(cellIndex(p.x(), ox, scale, max_index), cellIndex(p.y(), oy, scale, max_index),
-                                           cellIndex(p.z(), oz, scale, max_index));
-    if (packed) {
-      keys[i] = (key << idx_bits) | i;
-    } else {
-      keys[i] = key;
-      ids[i] = static_cast<std::uint32_t>(i);
-    }
+    if (bad) bad_index.store(true, std::memory_order_relaxed);
   });
   if (bad_index.load()) throw InputError(kWhere, "a triangle refers to a vertex that does not exist");
   vertex_normals.clear();
