@@ -77,10 +77,17 @@ double threadCpu() {
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
+// CPU time of the whole process (every thread).
+double processCpu() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
 
 struct Row {
   std::size_t triangles = 0;
   double ours = 1e30, pcl = 1e30, ours_1t = 1e30, ours_cpu = 1e30, pcl_cpu = 1e30;
+  double ours_parallel_cpu = 0;  // process CPU seconds of the fastest all-threads run
   double bytes_own = 0, bytes_rss = 0;
   int level = 0;
   double cell = 0;
@@ -122,13 +129,14 @@ int main(int argc, char** argv) {
         const long rss0 = statusKb("VmRSS:");
         const bool reset = resetPeakRss();
         analysis::OctreeAnalysisResult result;
-        const double c0 = threadCpu();
+        const double c0 = threadCpu(), p0 = processCpu();
         const auto t0 = std::chrono::steady_clock::now();
         a.compute(result);
         const auto t1 = std::chrono::steady_clock::now();
-        const double c1 = threadCpu();
+        const double c1 = threadCpu(), p1 = processCpu();
         const long hwm = statusKb("VmHWM:");
         if (threads == 0) {
+          if (seconds(t0, t1) < row.ours) row.ours_parallel_cpu = p1 - p0;
           row.ours = std::min(row.ours, seconds(t0, t1));
           row.bytes_own = static_cast<double>(result.peak_bytes) / row.triangles;
           if (reset && r == 0) row.bytes_rss = (hwm - rss0) * 1024.0 / row.triangles;
@@ -167,7 +175,12 @@ int main(int argc, char** argv) {
                 r.cell, r.nodes, r.ours, r.ours_1t, r.pcl, r.pcl / r.ours, r.pcl / r.ours_1t, r.ours_cpu, r.pcl_cpu,
                 r.bytes_own, r.bytes_rss);
   if (rows.size() >= 2)
-    std::printf("\ntime ratio %zu / %zu triangles: ours %.2f (1 thread %.2f, CPU %.2f), PCL %.2f (CPU %.2f)\n",
+    std::printf("\n");
+  for (const Row& r : rows)
+    std::printf("%zu triangles, all-threads run: %.3f s wall, %.3f s CPU of all threads (%.2f cores busy on average)\n",
+                r.triangles, r.ours, r.ours_parallel_cpu, r.ours_parallel_cpu / r.ours);
+  if (rows.size() >= 2)
+    std::printf("time ratio %zu / %zu triangles: ours %.2f (1 thread %.2f, CPU %.2f), PCL %.2f (CPU %.2f)\n",
                 rows.back().triangles, rows.front().triangles, rows.back().ours / rows.front().ours,
                 rows.back().ours_1t / rows.front().ours_1t, rows.back().ours_cpu / rows.front().ours_cpu,
                 rows.back().pcl / rows.front().pcl, rows.back().pcl_cpu / rows.front().pcl_cpu);
