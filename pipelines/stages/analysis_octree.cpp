@@ -29,9 +29,6 @@ struct OctreeAnalysisStage {
     a.setVariant(analysis::parseVariant(p.getString("variant")));
     a.setMetric(analysis::parseMetric(p.getString("metric")));
     a.setAnalysisLevel(p.isAuto("level") ? -1 : static_cast<int>(p.getInt("level")));
-    std::vector<int> extra;
-    for (double k : p.getDoubleList("report_levels")) extra.push_back(static_cast<int>(k));
-    a.setLevels(extra);
     a.setSizeRange(context.min_size_mm, context.max_size_mm);
     a.setCellFraction(p.getDouble("cell_fraction"));
     a.setThresholdMode(analysis::parseThresholdMode(p.getString("threshold")));
@@ -90,7 +87,6 @@ void registerAnalysisOctree(StageRegistry& registry) {
                             "cell_fraction * --min-size, lowered until a cell spans >= 4 mean triangle edges", 0, 20),
        ParamSpec::real("cell_fraction", analysis::OctreeAnalysis::kDefaultCellFraction,
                        "cell edge at the derived level, as a fraction of --min-size", 0.01, 100),
-       ParamSpec::realList("report_levels", {}, "more levels to compute s at (for comparisons); L is always one", 0, 20),
        ParamSpec::choice("threshold", "auto", {"value", "bin", "percentile", "auto"},
                          "how feature nodes are chosen on the level-L histogram of the metric"),
        ParamSpec::real("threshold_value", 0.0, "threshold = value: nodes with metric >= this are features", 0, 2),
