@@ -233,3 +233,44 @@ TEST(ScannerModel, BordersAreNoisierThanTheInterior) {
   // Within 1.5 mm of the edge the extra sigma is 0.5 x (0.75..1): well above 0.3 mm.
   EXPECT_GT(std::sqrt(edge2 / edge_n), 0.3);
 }
+
+TEST(ScannerModel, SparsePatchesKeepTheirFractionAndHolesAreEmpty) {
+  const PanelSurface s = flatPanel(300, 300);
+  ScannerParams p;
+  p.viewpoint = {0, 0, 500};
+  p.spacing_mm = 0.7;
+  p.density_patches = 3;
+  p.patch_radius_min_mm = p.patch_radius_max_mm = 30;
+  p.patch_keep_fraction = 0.4;
+  p.holes = 3;
+  p.hole_radius_min_mm = p.hole_radius_max_mm = 8;
+  ScannerModel m;
+  m.setParams(p);
+  const RangeGrid g = m.scan(s, 12);
+  ASSERT_EQ(g.sparse_patches.size(), 3u);
+  ASSERT_EQ(g.holes.size(), 3u);
+  auto inside = [](const std::vector<RangeGrid::Region>& regions, const Eigen::Vector2d& xy) {
+    for (const auto& r : regions)
+      if ((xy - r.center).norm() < r.radius) return true;
+    return false;
+  };
+  // Count the rays that hit the sheet inside patches (clear of holes) and the points kept there.
+  std::size_t rays_in = 0, kept_in = 0;
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    if (g.ideal[k].isZero()) continue;
+    const Eigen::Vector2d xy(g.ideal[k].x(), g.ideal[k].y());
+    if (inside(g.holes, xy)) {
+      ASSERT_FALSE(g.valid[k]);
+      continue;
+    }
+    if (!inside(g.sparse_patches, xy) || s.edgeDistance(xy) < 2) continue;
+    // Overlapping patches multiply their fractions; count only single-patch rays.
+    int n = 0;
+    for (const auto& r : g.sparse_patches) n += (xy - r.center).norm() < r.radius;
+    if (n != 1) continue;
+    ++rays_in;
+    kept_in += g.valid[k];
+  }
+  ASSERT_GT(rays_in, 3000u);
+  EXPECT_NEAR(static_cast<double>(kept_in) / rays_in, 0.4, 0.03);
+}

@@ -141,6 +141,9 @@ RangeGrid ScannerModel::scanWithSpacing(const PanelSurface& surface, std::uint64
                                    (2.0 * M_PI / std::max(p.ripple_wavelength_mm, 1e-6));
   const double ripple_phase = layout.uniform(0.0, 2.0 * M_PI);
 
+  for (const Circle& h : holes) grid.holes.push_back({h.center, h.radius});
+  for (const Circle& c : patches) grid.sparse_patches.push_back({c.center, c.radius});
+
   const double cos_full = std::cos(p.dropout_full_deg * M_PI / 180.0);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {

@@ -22,6 +22,12 @@ struct RangeGrid {
   std::vector<Eigen::Vector3d> rays;    // unit ray directions
   std::vector<std::uint8_t> outlier;    // 1 for the points the scanner model made outliers
   double footprint_per_mm = 0.0;        // ray spacing (mm) per mm of range; 0 for exact grids
+  // Where the scanner model put its random holes and sparse patches (panel x-y, mm).
+  struct Region {
+    Eigen::Vector2d center;
+    double radius;
+  };
+  std::vector<Region> holes, sparse_patches;
 
   void resize(int w, int h);
   std::size_t size() const { return valid.size(); }
