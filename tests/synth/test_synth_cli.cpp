@@ -52,3 +52,22 @@ TEST(SynthCommand, BadSpecExitsTwoWithTheErrorLine) {
   EXPECT_NE(r.err.find("dingdent: error:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("scaner"), std::string::npos) << r.err;
 }
+
+TEST(SynthCommand, ListAndOnly) {
+  if (!haveBinary()) GTEST_SKIP() << "skipped: the dingdent binary is not built";
+  const std::string spec = (dingdent::test::sourceDir() / "scans" / "chapter.yaml").string();
+  auto r = runCommand(dingdent::test::dingdentBinary().string() + " synth " + spec + " --list");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("casing_panel_14626"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("car_door_32202"), std::string::npos) << r.out;
+  dingdent::test::TempDir dir;
+  r = runCommand(dingdent::test::dingdentBinary().string() + " synth " + spec + " --only casing_panel_3647 --output " +
+                 dir.path().string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("casing_panel_3647: 3647 points"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(dir / "casing_panel_3647.ply"));
+  EXPECT_FALSE(fs::exists(dir / "casing_panel_14626.ply"));
+  r = runCommand(dingdent::test::dingdentBinary().string() + " synth " + spec + " --only nosuch --output " + dir.path().string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("nosuch"), std::string::npos) << r.err;
+}
