@@ -178,6 +178,21 @@ inline std::uint32_t cellIndex(double coord, double origin, double scale, double
   if (!(u > 0.0)) return 0;
   return static_cast<std::uint32_t>(u >= max_index ? max_index : u);
 }
+// Morton encoding by table: the spread bits of every byte value, three lookups per axis.
+struct SpreadTable {
+  std::uint32_t t[256];
+  constexpr SpreadTable() : t() {
+    for (std::uint32_t v = 0; v < 256; ++v) t[v] = static_cast<std::uint32_t>(mortonSpread(v));
+  }
+};
+constexpr SpreadTable kSpread{};
+inline std::uint64_t spreadByTable(std::uint32_t v) {
+  return std::uint64_t{kSpread.t[v & 255u]} | (std::uint64_t{kSpread.t[(v >> 8) & 255u]} << 24) |
+         (std::uint64_t{kSpread.t[(v >> 16) & 31u]} << 48);
+}
+inline std::uint64_t mortonByTable(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+  return spreadByTable(x) | (spreadByTable(y) << 1) | (spreadByTable(z) << 2);
+}
 }  // namespace
 
 std::uint64_t OctreeAnalysisResult::cellKey(const Eigen::Vector3f& p, int k) const {
@@ -375,8 +390,8 @@ void OctreeAnalysis::compute(OctreeAnalysisResult& result) {
         }
       }
       WN[i] = w;
-      const std::uint64_t key = mortonEncode(cellIndex(p.x(), ox, scale, max_index), cellIndex(p.y(), oy, scale, max_index),
-                                             cellIndex(p.z(), oz, scale, max_index));
+      const std::uint64_t key = mortonByTable(cellIndex(p.x(), ox, scale, max_index), cellIndex(p.y(), oy, scale, max_index),
+                                              cellIndex(p.z(), oz, scale, max_index));
       if (packed) {
         K[i] = (key << idx_bits) | i;
       } else {
