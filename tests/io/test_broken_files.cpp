@@ -180,6 +180,14 @@ TEST(BrokenFiles, ObjReferencesVtkCannotHandle) {
   expectInputError(writeFile(dir, "f.obj", v + "vn 0 0 1\nf 1//1 2//1 3//1\nf 1 2 3\n"), "mix");
   expectInputError(writeFile(dir, "g.obj", v + "vn 0 0 1\nf 1//1 2//2//2 3//1\n"), "not a vertex reference");
   expectInputError(writeFile(dir, "h.obj", v + "f 1 2\n"), "at least 3");
+  // Fewer normals than vertices, not paired by the faces: PCL's conversion of VTK's result
+  // would read past the end of the normals (found by AddressSanitizer).
+  expectInputError(writeFile(dir, "i.obj", v + "vn 0 0 1\nvn 0 0 1\n"), "2 normals ('vn') for 3 vertices");
+  expectInputError(writeFile(dir, "j.obj", v + "v 1 1 0\nvn 0 0 1\nvn 0 0 1\nf 1//1 2//2 -3//-1\n"), "normals ('vn')");
+  // Paired by the faces it is fine: VTK splits vertices per (vertex, normal) pair.
+  const io::Scan paired = io::readScan(writeFile(dir, "k.obj", v + "vn 0 0 1\nvn 0 0 -1\nf 1//1 2//1 3//2\n"));
+  ASSERT_TRUE(paired.mesh);
+  EXPECT_EQ(paired.mesh->triangles.size(), 1u);
   // Well-formed references of every kind are read.
   const io::Scan ok = io::readScan(writeFile(dir, "ok.obj", v + "vt 0 0\nvn 0 0 1\nf 1/1/1 2/1/1 -1/-1/-1\n"));
   ASSERT_TRUE(ok.mesh);

@@ -25,7 +25,7 @@ namespace {
 // line) and silently drops faces when some corners carry normal or texture references and
 // others do not. So: every corner is "v", "v/vt", "v//vn" or "v/vt/vn", every reference is
 // in range (negative ones count back from the end of the list so far), and all faces use the
-// same form.
+// same form. And there must not be fewer normals than vertices unless the faces pair them.
 void checkObjText(const std::string& path) {
   const std::string all = readFileBytes(path);
   if (!looksLikeText(all)) throw InputError(path, "not an OBJ file (it contains binary bytes)");
@@ -33,6 +33,7 @@ void checkObjText(const std::string& path) {
   struct Ref { std::int64_t index; int kind; std::size_t line; };
   std::vector<Ref> refs;
   int form = -1;  // bit 1: texture references, bit 2: normal references
+  bool normals_follow_vertices = true;  // no face pairs vertex i with a normal other than i
   std::size_t form_line = 0;
   std::size_t pos = 0, line_no = 0;
   static const char* const kKindName[3] = {"vertex", "texture coordinate", "normal"};
@@ -76,14 +77,17 @@ void checkObjText(const std::string& path) {
           if (parts == 3) throw InputError(where, "'" + std::string(w) + "' is not a vertex reference");
         }
         int this_form = 0;
+        std::int64_t resolved[3] = {0, 0, 0};
         for (int p = 0; p < parts; ++p) {
           if (p > 0 && part[p].empty()) continue;  // "v//vn" or a trailing "/"
           std::int64_t idx = 0;
           if (!parseSigned(part[p], idx) || idx == 0)
             throw InputError(where, "'" + std::string(w) + "' is not a vertex reference");
           this_form |= (p == 0 ? 0 : (1 << (p - 1)));
-          refs.push_back({idx < 0 ? counts[p] + 1 + idx : idx, p, line_no});
+          resolved[p] = idx < 0 ? counts[p] + 1 + idx : idx;
+          refs.push_back({resolved[p], p, line_no});
         }
+        if ((this_form & 2) && resolved[2] != resolved[0]) normals_follow_vertices = false;
         if (form < 0) {
           form = this_form;
           form_line = line_no;
@@ -94,6 +98,12 @@ void checkObjText(const std::string& path) {
       }
     }
   }
+  // When the normals are not paired with vertices by the faces (no normal references, or
+  // each vertex i with normal i), VTK takes the normal list as one normal per vertex, and
+  // PCL's conversion then reads past its end if the list is shorter (a heap overflow).
+  if (counts[2] > 0 && counts[2] < counts[0] && normals_follow_vertices)
+    throw InputError(path, "has " + std::to_string(counts[2]) + " normals ('vn') for " + std::to_string(counts[0]) +
+                               " vertices, and its faces do not say which normal belongs to which vertex");
   for (const auto& r : refs)
     if (r.index < 1 || r.index > counts[r.kind])
       throw InputError(path + ":" + std::to_string(r.line), std::string("face refers to ") + kKindName[r.kind] + " " +
