@@ -17,9 +17,9 @@ work="${WORK:-$(mktemp -d /tmp/dingdent-bpa-bench.XXXXXX)}"
 mkdir -p "$work"
 
 if [ ! -f "$build/CMakeCache.txt" ]; then
-  cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=Release -DDINGDENT_BUILD_TESTS=OFF >/dev/null 2>&1
 fi
-cmake --build "$build" --target bench_ball_pivoting -j2 >/dev/null
+cmake --build "$build" --target bench_ball_pivoting -j2 >/dev/null 2>&1 || { echo "build of bench_ball_pivoting failed in $build" >&2; exit 1; }
 bin="$build/bin/bench_ball_pivoting"
 
 stereo_pcd="$repo/../shared/data/table_scene_mug_stereo_textured.pcd"

@@ -93,7 +93,9 @@ struct Pass {
   // Per-vertex state, written only by the front owning the vertex.
   std::uint32_t* vfirst = nullptr;  // first incident edge, kNone when unused
   std::int32_t* vopen = nullptr;    // incident edges that are not inner
-  std::uint8_t* tried = nullptr;    // seed search already failed at this radius
+  // Seed search already failed at this radius: 1, or 2 when a neighbour of another slab was
+  // left out (only those are worth a retry over the whole cloud).
+  std::uint8_t* tried = nullptr;
 };
 
 // One growing mesh restricted to the vertex range [lo, hi). Triangles may only use vertices of
@@ -108,21 +110,55 @@ public:
 
   void setPass(const Pass* pass) { p_ = pass; }
   void setRange(std::uint32_t lo, std::uint32_t hi) { lo_ = lo; hi_ = hi; }
+  // Threads for the candidate search of grow(); 1 inside the parallel slabs.
+  void setThreads(int threads) { threads_ = threads; }
   void push(std::uint32_t e) { queue_.push_back(e); }
 
   // Seeds at every untried unused vertex of the range, growing the front after each.
   void seedAndGrow() {
     for (std::uint32_t v = lo_; v < hi_; ++v) {
       if (p_->vfirst[v] != kNone || p_->tried[v]) continue;
-      p_->tried[v] = 1;
-      if (trySeed(v)) {
+      bool left_out = false;
+      const bool seeded = trySeed(v, left_out);
+      p_->tried[v] = left_out ? 2 : 1;
+      if (seeded) {
         ++seeds;
         grow();
       }
     }
   }
 
+  // The same FIFO growth with the candidate search of every queued edge run in parallel
+  // (rounds: the edges queued when the round starts). Candidates only get fewer as vertices
+  // turn inner, so a precomputed first touch is still the first touch unless that vertex
+  // itself turned inner meanwhile; then it is searched again. The result equals grow()'s.
+  void growParallel(int threads) {
+    std::vector<std::uint32_t> round, best;
+    while (true) {
+      round.clear();
+      for (std::size_t i = head_; i < queue_.size(); ++i)
+        if (edges[queue_[i]].state == kActive) round.push_back(queue_[i]);
+      queue_.clear();
+      head_ = 0;
+      if (round.empty()) break;
+      best.resize(round.size());
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 16) if (round.size() >= 256)
+      for (std::int64_t i = 0; i < static_cast<std::int64_t>(round.size()); ++i) best[i] = findCandidate(round[i]);
+      for (std::size_t i = 0; i < round.size(); ++i) {
+        const std::uint32_t e = round[i];
+        if (edges[e].state != kActive) continue;
+        std::uint32_t k = best[i];
+        if (k != kNone && inRange(k) && isInner(k)) k = findCandidate(e);
+        apply(e, k);
+      }
+    }
+  }
+
   void grow() {
+    if (threads_ > 1) {
+      growParallel(threads_);
+      return;
+    }
     while (head_ < queue_.size()) {
       const std::uint32_t e = queue_[head_++];
       if (edges[e].state == kActive) pivot(e);
@@ -165,16 +201,21 @@ private:
   }
   bool isInner(std::uint32_t v) const { return p_->vfirst[v] != kNone && p_->vopen[v] == 0; }
 
-  bool trySeed(std::uint32_t v) {
+  bool trySeed(std::uint32_t v, bool& left_out) {
     const Vec3 pv = P(v);
     const double r = p_->r, r2 = p_->r2;
     const double dup2 = 1e-12 * r2;
     nb_.clear();
     p_->grid->forEachInBox(pv - Vec3::Constant(2 * r), pv + Vec3::Constant(2 * r),
                            [&](std::uint32_t id, const float* q) {
-                             if (id == v || !inRange(id) || p_->vfirst[id] != kNone) return;
+                             if (id == v) return;
                              const double d2 = (load(q) - pv).squaredNorm();
                              if (d2 > 4 * r2 || d2 <= dup2) return;
+                             if (!inRange(id)) {
+                               left_out = true;
+                               return;
+                             }
+                             if (p_->vfirst[id] != kNone) return;
                              nb_.emplace_back(d2, id);
                            });
     if (nb_.size() < 2) return false;
@@ -211,17 +252,18 @@ private:
     return false;
   }
 
-  // Pivots the ball around edge e (a -> b of triangle (a, b, opp)) away from opp.
-  void pivot(std::uint32_t eid) {
+  void pivot(std::uint32_t eid) { apply(eid, findCandidate(eid)); }
+
+  // The first point the ball touches when it pivots around edge e (a -> b of triangle
+  // (a, b, opp)) away from opp, among points that are not inner vertices and whose triangle
+  // (b, a, k) agrees with the normals; kNone when there is none. Reads the state only.
+  std::uint32_t findCandidate(std::uint32_t eid) const {
     const Edge e = edges[eid];
     const std::uint32_t a = e.a, b = e.b, o = e.opp;
     const double r = p_->r, r2 = p_->r2;
     const Vec3 pa = P(a), pb = P(b), po = P(o);
     Vec3 c0;
-    if (!ballCenter(pa, pb, po, r2, c0)) {
-      edges[eid].state = kBoundary;
-      return;
-    }
+    if (!ballCenter(pa, pb, po, r2, c0)) return kNone;
     const Vec3 m = 0.5 * (pa + pb);
     const Vec3 ev = pb - pa;
     const double el = ev.norm();
@@ -229,10 +271,7 @@ private:
     Vec3 v0 = c0 - m;
     v0 -= u * u.dot(v0);
     const double rho2 = r2 - 0.25 * el * el;
-    if (!(rho2 > 0.0)) {
-      edges[eid].state = kBoundary;
-      return;
-    }
+    if (!(rho2 > 0.0)) return kNone;
     // The ball's centre stays on the circle of radius rho around m in the plane normal to the
     // edge; a point it can touch lies within r of that circle (a torus): |(k-m).u| <= r and
     // |k-m| <= r + rho. The box is the torus's bounding box.
@@ -291,11 +330,18 @@ private:
         best_k = k;
       }
     });
-    if (best_k == kNone) {
+    return best_k;
+  }
+
+  // Bernardini's decision for the pivot of edge eid that touched k: freeze (k is another
+  // slab's), boundary (nothing touched, k is inner, or the triangle would break the edge
+  // manifold or its orientation), else add triangle (b, a, k), joining or gluing.
+  void apply(std::uint32_t eid, std::uint32_t k) {
+    const std::uint32_t a = edges[eid].a, b = edges[eid].b;
+    if (k == kNone) {
       edges[eid].state = kBoundary;
       return;
     }
-    const std::uint32_t k = best_k;
     if (!inRange(k)) {
       edges[eid].state = kFrozen;
       return;
@@ -330,6 +376,7 @@ private:
   std::vector<std::uint32_t> queue_;
   std::size_t head_ = 0;
   std::vector<std::pair<double, std::uint32_t>> nb_;
+  int threads_ = 1;
 };
 
 // Valid (finite) points of the cloud, copied as floats; throws for a finite point whose
@@ -525,6 +572,7 @@ void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
   stats_.seconds_slabs = since(t_phase);
   t_phase = Clock::now();
   Front global(&pass, 0, static_cast<std::uint32_t>(n));
+  global.setThreads(threads);
   {
     std::vector<std::size_t> eoff(slabs + 1, 0), toff(slabs + 1, 0);
     for (std::size_t s = 0; s < slabs; ++s) {
@@ -557,7 +605,9 @@ void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
         global.push(static_cast<std::uint32_t>(e));
       }
     global.grow();
-    std::fill(tried.begin(), tried.end(), 0);
+    // A seed that failed inside its slab fails again over the whole cloud unless it had to
+    // leave out a neighbour of another slab (the orphans only get fewer).
+    for (auto& t : tried) t = t == 2 ? 0 : t;
     global.seedAndGrow();
   }
   stats_.triangles_per_radius.push_back(global.triangles.size());
