@@ -230,27 +230,37 @@ TEST(OctreeAnalysis, LargeMeshMatchesBruteForceCountsAndWeights) {
   spec.bells = {{100, 100, 40, 2.0f}};
   auto mesh = share(test::makePanel(spec));
   ASSERT_GT(mesh->triangleCount(), 290000u);
-  for (int threads : {1, 2}) {
-    const auto r = run(mesh, Variant::TriangleArea, 6, {}, threads);
-    for (int k : {5, 6, 7}) {
-      std::map<std::uint64_t, std::pair<std::uint32_t, double>> brute;
-      for (std::size_t t = 0; t < mesh->triangleCount(); ++t) {
-        auto& b = brute[r.cellKey(mesh->centroid(t), k)];
-        ++b.first;
-        b.second += mesh->triangleArea(t);
-      }
-      const auto* level = r.level(k);
-      ASSERT_NE(level, nullptr);
-      ASSERT_EQ(level->nodes.size(), brute.size()) << "level " << k << ", " << threads << " threads";
-      std::size_t j = 0;
-      for (const auto& [key, b] : brute) {
-        const auto& n = level->nodes[j++];
-        ASSERT_EQ(n.key, key);
-        ASSERT_EQ(n.count, b.first);
-        ASSERT_NEAR(n.weight, b.second, 1e-4 * b.second);
+  for (int threads : {1, 2})
+    for (Variant v : kAllVariants) {
+      const auto r = run(mesh, v, 6, {}, threads);
+      for (int k : {5, 6, 7}) {
+        std::map<std::uint64_t, std::pair<std::uint32_t, double>> brute;
+        if (v == Variant::PointUniform) {
+          for (const auto& p : mesh->vertices) {
+            auto& b = brute[r.cellKey(p, k)];
+            ++b.first;
+            b.second += 1.0;
+          }
+        } else {
+          for (std::size_t t = 0; t < mesh->triangleCount(); ++t) {
+            auto& b = brute[r.cellKey(mesh->centroid(t), k)];
+            ++b.first;
+            b.second += v == Variant::TriangleArea ? mesh->triangleArea(t) : 1.0;
+          }
+        }
+        const auto* level = r.level(k);
+        ASSERT_NE(level, nullptr);
+        ASSERT_EQ(level->nodes.size(), brute.size())
+            << analysis::variantName(v) << " level " << k << ", " << threads << " threads";
+        std::size_t j = 0;
+        for (const auto& [key, b] : brute) {
+          const auto& n = level->nodes[j++];
+          ASSERT_EQ(n.key, key);
+          ASSERT_EQ(n.count, b.first);
+          ASSERT_NEAR(n.weight, b.second, 1e-4 * b.second);
+        }
       }
     }
-  }
 }
 
 TEST(OctreeAnalysis, PerTriangleAndPerVertexSFollowTheLevelLNodes) {
