@@ -219,6 +219,24 @@ TEST(OctreeAnalysis, EqualsBruteForceOnRandomMeshesForEveryVariant) {
   }
 }
 
+TEST(OctreeAnalysis, DeepLevelsWhoseKeysDoNotFitBesideTheIndex) {
+  // Level 19: keys of 3 * 20 bits plus a 12-bit element index exceed 64 bits (the fallback sort).
+  auto mesh = share(randomMesh(9, 400, 3000));
+  const auto r = run(mesh, Variant::TriangleArea, 19);
+  for (int k : {18, 19, 20}) {
+    const auto b = bruteLevel(*mesh, Variant::TriangleArea, k);
+    const auto* level = r.level(k);
+    ASSERT_NE(level, nullptr);
+    ASSERT_EQ(level->nodes.size(), b.size()) << "level " << k;
+    for (const auto& n : level->nodes) {
+      auto it = b.find(n.key);
+      ASSERT_NE(it, b.end());
+      EXPECT_EQ(n.count, it->second.count);
+      EXPECT_NEAR(n.sigma, it->second.sigma, 1e-4);
+    }
+  }
+}
+
 TEST(OctreeAnalysis, LargeMeshMatchesBruteForceCountsAndWeights) {
   // Large enough (300k triangles) for the sort and the reductions to split the work into
   // several chunks, with one and two threads.
