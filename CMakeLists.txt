@@ -22,6 +22,7 @@ endif()
 
 option(DINGDENT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DINGDENT_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(DINGDENT_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; see scripts/fuzz)" OFF)
 
 find_package(PCL 1.12 REQUIRED COMPONENTS common io filters features kdtree search octree surface visualization)
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -53,6 +54,9 @@ add_subdirectory(pipelines)
 if(DINGDENT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(DINGDENT_FUZZ AND NOT DINGDENT_BUILD_TESTS)
+  add_subdirectory(tests/fuzz)  # with the tests on, tests/CMakeLists.txt adds it
 endif()
 if(DINGDENT_BUILD_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
