@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   CLI::App app{"dingdent " + std::string(pipeline::kVersion) +
                ": finds dings and dents on automotive body panels in 3D scans, without a CAD model."};
   app.require_subcommand(1);
+  app.fallthrough();  // --quiet/--verbose work after the subcommand too
   app.set_version_flag("--version", std::string("dingdent ") + pipeline::kVersion);
   bool quiet = false, verbose = false;
   app.add_flag("-q,--quiet", quiet, "only errors on stderr")->group("Output");

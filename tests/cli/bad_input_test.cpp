@@ -64,7 +64,7 @@ TEST_F(BadInput, BadOptions) {
   const std::string in = (dir / "panel.xyz").string();
   expectRejected(in, "--min-size 60 --max-size 10", "--min-size");
   expectRejected(in, "--min-size -1", "--min-size");
-  expectRejected(in, "--set filters.voxel_grid.leaf=1", "no stage 'filters.voxel_grid'");
+  expectRejected(in, "--set filters.mls.radius=1", "no stage 'filters.mls'");
   expectRejected(in, "--set filters.normals.nope=1", "nope");
   expectRejected(in, "--viewpoint 1,2", "--viewpoint");
   expectRejected(in, "--viewpoint a,b,c", "--viewpoint");

@@ -135,7 +135,7 @@ SegmentMeasurement DeformationClassifier::measure(const segmentation::Segment& s
         if (deviates(i) && find(static_cast<std::uint32_t>(i)) == root) footprint.push_back(i);
     }
   }
-  if (footprint.size() < 3) {
+  if (footprint.empty()) {
     // Nothing stands out of the noise: no footprint, so zero width (rejected as too small),
     // the deepest point as the centroid.
     std::size_t deepest = 0;
@@ -170,8 +170,12 @@ SegmentMeasurement DeformationClassifier::measure(const segmentation::Segment& s
     lo1 = std::min(lo1, q.dot(major)); hi1 = std::max(hi1, q.dot(major));
     lo2 = std::min(lo2, q.dot(minor)); hi2 = std::max(hi2, q.dot(minor));
   }
-  m.width_mm = hi1 - lo1;
-  m.height_mm = hi2 - lo2;
+  // Each sample stands for a patch about one mesh edge across, so the footprint reaches
+  // half an edge beyond its outermost samples on either side (a deformation sampled by a
+  // single point is one edge wide, not zero).
+  const double mean_edge = segment.triangles.empty() ? 0.0 : std::sqrt(2.0 * m.area_mm2 / segment.triangles.size());
+  m.width_mm = hi1 - lo1 + mean_edge;
+  m.height_mm = hi2 - lo2 + mean_edge;
   if (m.height_mm > m.width_mm) std::swap(m.width_mm, m.height_mm);
   return m;
 }
