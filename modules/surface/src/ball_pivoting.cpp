@@ -13,13 +13,11 @@
 #include <sstream>
 #include <string>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
 #include "dingdent/geometry/pcl_conversion.h"
+#include "parallel.h"
 #include "spatial_grid.h"
 
 namespace dingdent::surface {
@@ -33,14 +31,6 @@ constexpr double kTwoPi = 6.283185307179586476925286766559;
 // measured within noise of each other on the 1 M panel; 2 keeps seed and pivot boxes at 2-3 cells.
 constexpr double kCellPerRadius = 2.0;
 
-int resolveThreads(unsigned requested) {
-#ifdef _OPENMP
-  return requested == 0 ? omp_get_max_threads() : static_cast<int>(requested);
-#else
-  (void)requested;
-  return 1;
-#endif
-}
 
 struct Bounds {
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
@@ -111,7 +101,7 @@ public:
   void setPass(const Pass* pass) { p_ = pass; }
   void setRange(std::uint32_t lo, std::uint32_t hi) { lo_ = lo; hi_ = hi; }
   // Threads for the candidate search of grow(); 1 inside the parallel slabs.
-  void setThreads(int threads) { threads_ = threads; }
+  void setParallel(const detail::Parallel* par) { par_ = par; }
   void push(std::uint32_t e) { queue_.push_back(e); }
 
   // Seeds at every untried unused vertex of the range, growing the front after each.
@@ -132,7 +122,7 @@ public:
   // (rounds: the edges queued when the round starts). Candidates only get fewer as vertices
   // turn inner, so a precomputed first touch is still the first touch unless that vertex
   // itself turned inner meanwhile; then it is searched again. The result equals grow()'s.
-  void growParallel(int threads) {
+  void growParallel(const detail::Parallel& par) {
     std::vector<std::uint32_t> round, best;
     while (true) {
       round.clear();
@@ -142,8 +132,10 @@ public:
       head_ = 0;
       if (round.empty()) break;
       best.resize(round.size());
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 16) if (round.size() >= 256)
-      for (std::int64_t i = 0; i < static_cast<std::int64_t>(round.size()); ++i) best[i] = findCandidate(round[i]);
+      const auto count = static_cast<std::int64_t>(round.size());
+      par.forEach(count >= 256 ? count : 0, 32, [&](std::int64_t i) { best[i] = findCandidate(round[i]); });
+      if (count < 256)
+        for (std::int64_t i = 0; i < count; ++i) best[i] = findCandidate(round[i]);
       for (std::size_t i = 0; i < round.size(); ++i) {
         const std::uint32_t e = round[i];
         if (edges[e].state != kActive) continue;
@@ -155,8 +147,8 @@ public:
   }
 
   void grow() {
-    if (threads_ > 1) {
-      growParallel(threads_);
+    if (par_ && par_->threads() > 1) {
+      growParallel(*par_);
       return;
     }
     while (head_ < queue_.size()) {
@@ -376,7 +368,7 @@ private:
   std::vector<std::uint32_t> queue_;
   std::size_t head_ = 0;
   std::vector<std::pair<double, std::uint32_t>> nb_;
-  int threads_ = 1;
+  const detail::Parallel* par_ = nullptr;
 };
 
 // Valid (finite) points of the cloud, copied as floats; throws for a finite point whose
@@ -415,7 +407,8 @@ Points collectPoints(const Cloud& cloud, bool need_normals) {
   return pts;
 }
 
-double spacingOf(const std::vector<float>& pos, const Bounds& bounds, std::size_t max_samples, int threads) {
+double spacingOf(const std::vector<float>& pos, const Bounds& bounds, std::size_t max_samples,
+                 const detail::Parallel& par) {
   const std::size_t n = pos.size() / 3;
   if (n < 2) return 0.0;
   Vec3 ext = bounds.hi - bounds.lo;
@@ -425,12 +418,11 @@ double spacingOf(const std::vector<float>& pos, const Bounds& bounds, std::size_
   const double area = e[0] * std::max(e[1], e[0] * 1e-3);
   const double cell = 2.0 * std::sqrt(area / double(n));
   SpatialGrid grid;
-  grid.build(pos, cell, bounds.lo, bounds.hi, threads);
+  grid.build(pos, cell, bounds.lo, bounds.hi, par);
   const std::size_t stride = std::max<std::size_t>(1, n / std::max<std::size_t>(1, max_samples));
   const std::size_t samples = (n + stride - 1) / stride;
   std::vector<double> nearest(samples, -1.0);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 256) if (samples > 2000)
-  for (std::int64_t s = 0; s < static_cast<std::int64_t>(samples); ++s) {
+  par.forEach(static_cast<std::int64_t>(samples), 512, [&](std::int64_t s) {
     const std::size_t i = static_cast<std::size_t>(s) * stride;
     const Vec3 p = load(&pos[3 * i]);
     for (int ring = 1; ring <= 4; ++ring) {
@@ -445,7 +437,7 @@ double spacingOf(const std::vector<float>& pos, const Bounds& bounds, std::size_
         break;
       }
     }
-  }
+  });
   double sum = 0.0;
   std::size_t count = 0;
   for (double d : nearest)
@@ -460,7 +452,7 @@ double spacingOf(const std::vector<float>& pos, const Bounds& bounds, std::size_
 
 double meanPointSpacing(const Cloud& cloud, std::size_t max_samples) {
   const Points pts = collectPoints(cloud, false);
-  return spacingOf(pts.pos, pts.bounds, max_samples, resolveThreads(0));
+  return spacingOf(pts.pos, pts.bounds, max_samples, detail::Parallel(0));
 }
 
 void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
@@ -470,7 +462,7 @@ void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
   for (double f : factors_)
     if (!(f > 0.0) || !std::isfinite(f)) throw InputError("ball pivoting", "radius factor " + std::to_string(f) + " is not positive");
   if (radii_.empty() && factors_.empty()) throw InputError("ball pivoting", "neither radii nor radius factors were given");
-  const int threads = resolveThreads(threads_);
+  const detail::Parallel par(threads_);
   stats_ = BallPivotingStats{};
   const Cloud& cloud = *cloud_;
   using Clock = std::chrono::steady_clock;
@@ -490,7 +482,7 @@ void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
 
   std::vector<double> radii = radii_;
   if (radii.empty()) {
-    stats_.mean_spacing = spacingOf(pts.pos, pts.bounds, 50000, threads);
+    stats_.mean_spacing = spacingOf(pts.pos, pts.bounds, 50000, par);
     for (double f : factors_) radii.push_back(f * stats_.mean_spacing);
   }
   std::sort(radii.begin(), radii.end());
@@ -505,20 +497,19 @@ void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
   // Internal order: sorted along the first radius's grid, so neighbours sit close in memory
   // and every slab is a contiguous index range.
   std::vector<SpatialGrid> grids(1);
-  grids[0].build(pts.pos, kCellPerRadius * radii[0], pts.bounds.lo, pts.bounds.hi, threads);
+  grids[0].build(pts.pos, kCellPerRadius * radii[0], pts.bounds.lo, pts.bounds.hi, par);
   {
     const auto& order = grids[0].order();
     std::vector<float> pos(3 * n), nrm(3 * n);
     std::vector<std::uint32_t> source(n);
-#pragma omp parallel for num_threads(threads) schedule(static) if (n > 20000)
-    for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
+    par.forEach(static_cast<std::int64_t>(n), 8192, [&](std::int64_t i) {
       const std::uint32_t j = order[i];
       for (int k = 0; k < 3; ++k) {
         pos[3 * i + k] = pts.pos[3 * j + k];
         nrm[3 * i + k] = pts.nrm[3 * j + k];
       }
       source[i] = pts.source[j];
-    }
+    });
     pts.pos.swap(pos);
     pts.nrm.swap(nrm);
     pts.source.swap(source);
@@ -564,15 +555,14 @@ void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
   std::vector<Front> fronts;
   fronts.reserve(slabs);
   for (std::size_t s = 0; s < slabs; ++s) fronts.emplace_back(&pass, slab_start[s], slab_start[s + 1]);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (slabs > 1)
-  for (std::int64_t s = 0; s < static_cast<std::int64_t>(slabs); ++s) fronts[s].seedAndGrow();
+  par.forEach(static_cast<std::int64_t>(slabs), 1, [&](std::int64_t s) { fronts[s].seedAndGrow(); });
 
   // Stitch: concatenate the slabs' edges and triangles (offsetting their ids) into one front
   // over the whole cloud, and re-pivot the frozen edges.
   stats_.seconds_slabs = since(t_phase);
   t_phase = Clock::now();
   Front global(&pass, 0, static_cast<std::uint32_t>(n));
-  global.setThreads(threads);
+  global.setParallel(&par);
   {
     std::vector<std::size_t> eoff(slabs + 1, 0), toff(slabs + 1, 0);
     for (std::size_t s = 0; s < slabs; ++s) {
@@ -582,8 +572,7 @@ void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
     }
     global.edges.resize(eoff[slabs]);
     global.triangles.resize(toff[slabs]);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (slabs > 1)
-    for (std::int64_t s = 0; s < static_cast<std::int64_t>(slabs); ++s) {
+    par.forEach(static_cast<std::int64_t>(slabs), 1, [&](std::int64_t s) {
       const auto off = static_cast<std::uint32_t>(eoff[s]);
       auto shift = [off](std::uint32_t e) { return e == kNone ? kNone : e + off; };
       Front& f = fronts[s];
@@ -597,7 +586,7 @@ void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
       for (std::uint32_t v = slab_start[s]; v < slab_start[s + 1]; ++v) vfirst[v] = shift(vfirst[v]);
       f.edges = {};
       f.triangles = {};
-    }
+    });
     fronts.clear();
     for (std::size_t e = 0; e < global.edges.size(); ++e)
       if (global.edges[e].state == kFrozen) {
@@ -618,7 +607,7 @@ void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
   for (std::size_t ri = 1; ri < radii.size(); ++ri) {
     const std::size_t before = global.triangles.size();
     SpatialGrid grid;
-    grid.build(pts.pos, kCellPerRadius * radii[ri], pts.bounds.lo, pts.bounds.hi, threads);
+    grid.build(pts.pos, kCellPerRadius * radii[ri], pts.bounds.lo, pts.bounds.hi, par);
     pass.grid = &grid;
     pass.r = radii[ri];
     pass.r2 = radii[ri] * radii[ri];
@@ -640,12 +629,11 @@ void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
   stats_.unused_points = unused;
 
   mesh.triangles.resize(global.triangles.size());
-#pragma omp parallel for num_threads(threads) schedule(static) if (n > 20000)
-  for (std::int64_t t = 0; t < static_cast<std::int64_t>(global.triangles.size()); ++t) {
+  par.forEach(static_cast<std::int64_t>(global.triangles.size()), 16384, [&](std::int64_t t) {
     const auto& tri = global.triangles[t];
     mesh.triangles[t] = Eigen::Vector3i(static_cast<int>(pts.source[tri[0]]), static_cast<int>(pts.source[tri[1]]),
                                         static_cast<int>(pts.source[tri[2]]));
-  }
+  });
 
   std::ostringstream msg;
   msg << "ball pivoting: " << n << " points, radii";

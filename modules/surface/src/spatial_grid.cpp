@@ -11,7 +11,7 @@
 namespace dingdent::surface::detail {
 
 void SpatialGrid::build(const std::vector<float>& pos, double cell, const Eigen::Vector3d& bb_min,
-                        const Eigen::Vector3d& bb_max, int threads) {
+                        const Eigen::Vector3d& bb_max, const Parallel& par) {
   const std::size_t n = pos.size() / 3;
   cell_ = cell;
   inv_ = 1.0 / cell;
@@ -33,14 +33,13 @@ void SpatialGrid::build(const std::vector<float>& pos, double cell, const Eigen:
   // Counting sort by the major coordinate, then each column sorted by full key.
   std::vector<std::uint64_t> keys(n);
   std::vector<std::uint32_t> col(n);
-#pragma omp parallel for num_threads(threads) schedule(static) if (n > 20000)
-  for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
+  par.forEach(static_cast<std::int64_t>(n), 8192, [&](std::int64_t i) {
     std::int64_t c[3];
     for (int k = 0; k < 3; ++k)
       c[k] = clampCoord(static_cast<std::int64_t>((double(pos[3 * i + axis_[k]]) - origin_[axis_[k]]) * inv_));
     keys[i] = makeKey(c[0], c[1], c[2]);
     col[i] = static_cast<std::uint32_t>(c[0]);
-  }
+  });
   const std::size_t ncol = static_cast<std::size_t>(dims[0]) + 1;
   col_start_.assign(ncol + 1, 0);
   for (std::size_t i = 0; i < n; ++i) ++col_start_[col[i] + 1];
@@ -50,18 +49,19 @@ void SpatialGrid::build(const std::vector<float>& pos, double cell, const Eigen:
     std::vector<std::uint32_t> fill(col_start_.begin(), col_start_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) sorted[fill[col[i]]++] = {keys[i], static_cast<std::uint32_t>(i)};
   }
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 8) if (n > 20000)
-  for (std::int64_t c = 0; c < static_cast<std::int64_t>(ncol); ++c)
+  par.forEach(n > 20000 ? static_cast<std::int64_t>(ncol) : 0, 4, [&](std::int64_t c) {
     std::sort(sorted.begin() + col_start_[c], sorted.begin() + col_start_[c + 1]);
+  });
+  if (n <= 20000)  // small: not worth waking threads
+    for (std::size_t c = 0; c < ncol; ++c) std::sort(sorted.begin() + col_start_[c], sorted.begin() + col_start_[c + 1]);
 
   ids_.resize(n);
   cpos_.resize(3 * n);
-#pragma omp parallel for num_threads(threads) schedule(static) if (n > 20000)
-  for (std::int64_t s = 0; s < static_cast<std::int64_t>(n); ++s) {
+  par.forEach(static_cast<std::int64_t>(n), 8192, [&](std::int64_t s) {
     const std::uint32_t id = sorted[s].second;
     ids_[s] = id;
     cpos_[3 * s] = pos[3 * id]; cpos_[3 * s + 1] = pos[3 * id + 1]; cpos_[3 * s + 2] = pos[3 * id + 2];
-  }
+  });
   // Cells are the runs of equal keys; rows the runs of equal (i0, i1).
   cell_start_.clear();
   cell_i2_.clear();

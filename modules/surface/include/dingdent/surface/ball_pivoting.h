@@ -18,7 +18,11 @@
 // Parallelism: for the first radius the cloud is cut into slabs along its longest axis (their
 // count depends only on the data); slabs are meshed concurrently, each freezing the edges whose
 // pivot reaches another slab's point; the frozen edges are then pivoted once more over the
-// whole cloud, which stitches the slabs. The result is identical for any thread count.
+// whole cloud, which stitches the slabs. The stitching and the larger radii grow one front over
+// the whole cloud in rounds: the first-touch search of every edge queued at the start of a round
+// runs in parallel, the decisions are then taken in queue order (a precomputed first touch stays
+// valid unless that very point turned inner meanwhile, in which case it is searched again), so
+// the mesh equals the sequential one. The result is identical for any thread count.
 //
 // Output: a mesh whose vertices are all input points (input order, with their normals) and
 // whose triangles are wound counter-clockwise seen from the side the normals point to.
