@@ -103,6 +103,12 @@ TEST(BallPivoting, ResultDoesNotDependOnThreadCount) {
   EXPECT_GT(one.stats().slabs, 1u) << "the cloud should be big enough to be cut into slabs";
   ASSERT_EQ(m1.triangles.size(), m2.triangles.size());
   EXPECT_TRUE(m1.triangles == m2.triangles);
+  BallPivoting three;  // more threads than cores: slabs finish in another order
+  three.setInputCloud(cloud);
+  three.setNumberOfThreads(3);
+  TriangleMesh m3;
+  three.reconstruct(m3);
+  EXPECT_TRUE(m1.triangles == m3.triangles);
   const MeshTopology t = analyzeTopology(m1);
   EXPECT_EQ(t.non_manifold_edges, 0u);
   EXPECT_EQ(t.inconsistent_edges, 0u);

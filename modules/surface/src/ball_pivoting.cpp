@@ -554,7 +554,13 @@ void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
   t_phase = Clock::now();
   std::vector<Front> fronts;
   fronts.reserve(slabs);
-  for (std::size_t s = 0; s < slabs; ++s) fronts.emplace_back(&pass, slab_start[s], slab_start[s + 1]);
+  for (std::size_t s = 0; s < slabs; ++s) {
+    fronts.emplace_back(&pass, slab_start[s], slab_start[s + 1]);
+    // A surface mesh has about 2 triangles and 3 edges per vertex.
+    const std::size_t pts_in_slab = slab_start[s + 1] - slab_start[s];
+    fronts.back().edges.reserve(3 * pts_in_slab + pts_in_slab / 8 + 16);
+    fronts.back().triangles.reserve(2 * pts_in_slab + pts_in_slab / 8 + 16);
+  }
   par.forEach(static_cast<std::int64_t>(slabs), 1, [&](std::int64_t s) { fronts[s].seedAndGrow(); });
 
   // Stitch: concatenate the slabs' edges and triangles (offsetting their ids) into one front
