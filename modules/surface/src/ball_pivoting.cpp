@@ -284,17 +284,25 @@ private:
 
     double best = std::numeric_limits<double>::infinity();
     std::uint32_t best_k = kNone;
+    // Most points of the box fail the reach tests: test them in float first (with a margin),
+    // then exactly in double.
+    const float mf[3] = {float(m.x()), float(m.y()), float(m.z())};
+    const float uf[3] = {float(u.x()), float(u.y()), float(u.z())};
+    const float reach2f = float(reach2 * (1.0 + 1e-4)) + 1e-6f, r2f = float(r2 * (1.0 + 1e-4)) + 1e-6f;
     p_->grid->forEachInBox(m - half, m + half, [&](std::uint32_t k, const float* q) {
-      const Vec3 pk(q[0], q[1], q[2]);
-      const Vec3 dm = pk - m;
-      const double dm2 = dm.squaredNorm();
-      if (dm2 > reach2) return;
-      const double along = dm.dot(u);
-      if (along * along > r2) return;
-      if ((pk - pa).squaredNorm() > four_r2 || (pk - pb).squaredNorm() > four_r2) return;
+      const float dx = q[0] - mf[0], dy = q[1] - mf[1], dz = q[2] - mf[2];
+      if (dx * dx + dy * dy + dz * dz > reach2f) return;
+      const float al = dx * uf[0] + dy * uf[1] + dz * uf[2];
+      if (al * al > r2f) return;
       if (k == a || k == b || k == o) return;
       const bool local = inRange(k);
       if (local && isInner(k)) return;
+      const Vec3 pk(q[0], q[1], q[2]);
+      const Vec3 dm = pk - m;
+      if (dm.squaredNorm() > reach2) return;
+      const double along = dm.dot(u);
+      if (along * along > r2) return;
+      if ((pk - pa).squaredNorm() > four_r2 || (pk - pb).squaredNorm() > four_r2) return;
       // Triangle (b, a, k): the one that shares edge b -> a with the front edge's twin.
       const Vec3 kb = pk - pb;
       const Vec3 w = ba.cross(kb);
