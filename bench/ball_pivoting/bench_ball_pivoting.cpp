@@ -174,7 +174,7 @@ int run(int argc, char** argv) {
     std::cout << "seconds=" << sec << " points=" << cloud->size() << " radii=";
     for (std::size_t i = 0; i < bpa.stats().radii.size(); ++i) std::cout << (i ? "," : "") << bpa.stats().radii[i];
     const auto& st = bpa.stats();
-    std::cout << " slabs=" << st.slabs << " t_setup=" << st.seconds_setup << " t_slabs=" << st.seconds_slabs
+    std::cout << " slabs=" << st.slabs << " seeds=" << st.seeds << " unused=" << st.unused_points << " t_setup=" << st.seconds_setup << " t_slabs=" << st.seconds_slabs
               << " t_stitch=" << st.seconds_stitch << " t_larger=" << st.seconds_larger_radii;
     printTopology(mesh);
     std::cout << "\n";
