@@ -36,6 +36,7 @@ set(DINGDENT_APP_SOURCES
   app/main.cpp app/command_run.cpp app/command_validate.cpp app/command_stages.cpp
   app/command_synth.cpp app/command_evaluate.cpp app/command_evaluate_suite.cpp
   app/command_reconstruct.cpp
+  app/command_view.cpp app/command_snapshot.cpp
 )
 add_executable(dingdent_app ${DINGDENT_APP_SOURCES})
 set_target_properties(dingdent_app PROPERTIES OUTPUT_NAME dingdent)

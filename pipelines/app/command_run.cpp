@@ -7,6 +7,7 @@
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
 #include "dingdent/pipeline/scan_run.h"
+#include "dingdent/viz/run_report.h"  // report.html after the run (modules/viz)
 
 namespace dingdent::app {
 namespace {
@@ -69,8 +70,13 @@ void addRunCommand(CLI::App& app, Action& action) {
   run->add_option("--max-size", args->max_size, "largest deformation diameter of interest, mm")->capture_default_str();
   run->add_option("--set", args->overrides, "override a parameter: stage.key=value (stage: tag or type); repeatable");
   run->add_option("--units", args->units, "units of the input coordinates")->check(CLI::IsMember({"mm", "m"}))->capture_default_str();
-  run->callback([args, &action] {
-    action = [args] {
+  // The inspection page (modules/viz): first --no-html, second --html-images.
+  auto page = std::make_shared<std::pair<bool, bool>>(false, false);
+  run->add_flag("--no-html", page->first, "do not write DIR/report.html (the inspection page)");
+  run->add_flag("--html-images", page->second,
+                "no display: start a virtual one (Xvfb, if installed) for report.html's images");
+  run->callback([args, page, &action] {
+    action = [args, page] {
       pipeline::ScanRunOptions options;
       options.input = args->input;
       if (!args->config.empty()) options.config_path = args->config;
@@ -82,6 +88,7 @@ void addRunCommand(CLI::App& app, Action& action) {
       options.overrides = args->overrides;
       const auto result = pipeline::runScan(options);
       printTable(result.report, result.output_dir.string());
+      if (!page->first) viz::writeRunReportAfterRun(result.output_dir, page->second);
       return 0;
     };
   });

@@ -1,0 +1,667 @@
+#include "dingdent/viz/inspection_scene.h"
+
+#include <pcl/point_types.h>
+#include <pcl/visualization/pcl_visualizer.h>
+#include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkBillboardTextActor3D.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkProperty2D.h>
+#include <vtkRenderWindow.h>
+#include <vtkLookupTable.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSphereSource.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <unordered_map>
+
+#include "dingdent/io/scan_reader.h"
+#include "dingdent/viz/colors.h"
+#include "dingdent/viz/height_profile.h"
+
+namespace dingdent::viz {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+vtkSmartPointer<vtkLookupTable> sLookupTable(double top) {
+  auto lut = vtkSmartPointer<vtkLookupTable>::New();
+  lut->SetNumberOfTableValues(256);
+  lut->SetTableRange(0.0, top);
+  for (int i = 0; i < 256; ++i) {
+    const Rgb c = rampColor(i / 255.0);
+    lut->SetTableValue(i, c[0], c[1], c[2], 1.0);
+  }
+  lut->SetBelowRangeColor(rampColor(0)[0], rampColor(0)[1], rampColor(0)[2], 1.0);
+  lut->SetAboveRangeColor(rampColor(1)[0], rampColor(1)[1], rampColor(1)[2], 1.0);
+  lut->UseAboveRangeColorOn();
+  lut->Build();
+  return lut;
+}
+
+// Lines between pairs of points, as one polydata.
+struct LineSet {
+  vtkSmartPointer<vtkPoints> points = vtkSmartPointer<vtkPoints>::New();
+  vtkSmartPointer<vtkCellArray> lines = vtkSmartPointer<vtkCellArray>::New();
+  void add(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    const vtkIdType ia = points->InsertNextPoint(a.x(), a.y(), a.z());
+    const vtkIdType ib = points->InsertNextPoint(b.x(), b.y(), b.z());
+    const vtkIdType ids[2] = {ia, ib};
+    lines->InsertNextCell(2, ids);
+  }
+  void addBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    auto corner = [&](int k) {
+      return Eigen::Vector3d(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z());
+    };
+    for (int k = 0; k < 8; ++k)
+      for (int bit : {1, 2, 4})
+        if (!(k & bit)) add(corner(k), corner(k | bit));
+  }
+  void addPolyline(const std::vector<Eigen::Vector3d>& pts) {
+    if (pts.size() < 2) return;
+    std::vector<vtkIdType> ids;
+    for (const auto& p : pts) ids.push_back(points->InsertNextPoint(p.x(), p.y(), p.z()));
+    lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  }
+  vtkSmartPointer<vtkActor> actor(const Rgb& color, double width, double opacity = 1.0) const {
+    auto poly = vtkSmartPointer<vtkPolyData>::New();
+    poly->SetPoints(points);
+    poly->SetLines(lines);
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputData(poly);
+    auto a = vtkSmartPointer<vtkActor>::New();
+    a->SetMapper(mapper);
+    a->GetProperty()->SetColor(color[0], color[1], color[2]);
+    a->GetProperty()->SetLineWidth(static_cast<float>(width));
+    a->GetProperty()->SetOpacity(opacity);
+    a->GetProperty()->LightingOff();
+    return a;
+  }
+};
+
+vtkSmartPointer<vtkBillboardTextActor3D> label(const std::string& text, const Eigen::Vector3d& at, const Rgb& fg,
+                                                const Rgb& bg, double bg_opacity, int size, bool bold) {
+  auto a = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+  a->SetInput(text.c_str());
+  a->SetPosition(at.x(), at.y(), at.z());
+  auto* p = a->GetTextProperty();
+  p->SetFontSize(size);
+  p->SetBold(bold);
+  p->SetColor(fg[0], fg[1], fg[2]);
+  p->SetBackgroundColor(bg[0], bg[1], bg[2]);
+  p->SetBackgroundOpacity(bg_opacity);
+  p->SetFrame(true);
+  p->SetFrameColor(fg[0], fg[1], fg[2]);
+  p->SetJustificationToCentered();
+  p->SetVerticalJustificationToBottom();
+  a->SetDisplayOffset(0, std::max(4, size / 3));
+  return a;
+}
+
+// A filled rectangle in pixels from the viewport's bottom-left corner.
+vtkSmartPointer<vtkActor2D> rectangle2D(int x, int y, int w, int h, const Rgb& color, double opacity) {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->InsertNextPoint(x, y, 0);
+  points->InsertNextPoint(x + w, y, 0);
+  points->InsertNextPoint(x + w, y + h, 0);
+  points->InsertNextPoint(x, y + h, 0);
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  const vtkIdType ids[4] = {0, 1, 2, 3};
+  polys->InsertNextCell(4, ids);
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetPolys(polys);
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper2D>::New();
+  mapper->SetInputData(poly);
+  auto actor = vtkSmartPointer<vtkActor2D>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(color[0], color[1], color[2]);
+  actor->GetProperty()->SetOpacity(opacity);
+  return actor;
+}
+
+std::string fixed(double v, int digits) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", digits, v);
+  return text;
+}
+
+}  // namespace
+
+const char* layerName(Layer layer) {
+  switch (layer) {
+    case Layer::Surface: return "surface coloured by s";
+    case Layer::FeatureVoxels: return "feature voxels";
+    case Layer::Deformations: return "deformations";
+    case Layer::Rejected: return "rejected segments";
+    case Layer::RawCloud: return "raw input cloud";
+    case Layer::Legend: return "colour bar and legend";
+    case Layer::Title: return "title";
+    case Layer::ProfileLine: return "profile lines";
+  }
+  return "?";
+}
+
+struct InspectionScene::Impl {
+  std::map<Layer, std::vector<vtkSmartPointer<vtkProp>>> props;
+  std::map<Layer, bool> shown;
+  std::vector<vtkSmartPointer<vtkProp>> profile_lines;  // one per deformation index (null when none)
+  int focus = -1;
+  // The panel's frame.
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d major = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d up = Eigen::Vector3d::UnitY();
+  std::vector<Eigen::Vector3d> extent_points;  // a subsample of the surface, for framing
+};
+
+InspectionScene::InspectionScene() : impl_(std::make_unique<Impl>()) {}
+InspectionScene::~InspectionScene() = default;
+
+bool InspectionScene::hasLayer(Layer layer) const {
+  auto it = impl_->props.find(layer);
+  return it != impl_->props.end() && !it->second.empty();
+}
+
+bool InspectionScene::visible(Layer layer) const {
+  auto it = impl_->shown.find(layer);
+  return it != impl_->shown.end() && it->second;
+}
+
+void InspectionScene::setVisible(Layer layer, bool on) {
+  impl_->shown[layer] = on;
+  if (layer == Layer::ProfileLine) {
+    for (std::size_t i = 0; i < impl_->profile_lines.size(); ++i)
+      if (impl_->profile_lines[i])
+        impl_->profile_lines[i]->SetVisibility(on && (impl_->focus < 0 || impl_->focus == static_cast<int>(i)));
+    return;
+  }
+  for (auto& p : impl_->props[layer]) p->SetVisibility(on);
+}
+
+void InspectionScene::setFocus(int index) {
+  impl_->focus = index;
+  setVisible(Layer::ProfileLine, visible(Layer::ProfileLine));
+}
+
+void InspectionScene::addTo(pcl::visualization::PCLVisualizer& viewer) {
+  const RunFolder& run = *run_;
+  vtkRenderer* renderer = viewer.getRendererCollection()->GetFirstRenderer();
+  auto& shapes = *viewer.getShapeActorMap();
+  int serial = 0;
+  // Labels go on a layer above the scene, sharing its camera, so the surface never hides them.
+  auto overlay = vtkSmartPointer<vtkRenderer>::New();
+  overlay->SetLayer(1);
+  overlay->SetActiveCamera(renderer->GetActiveCamera());
+  overlay->InteractiveOff();
+  viewer.getRenderWindow()->SetNumberOfLayers(2);
+  viewer.getRenderWindow()->AddRenderer(overlay);
+  viewer.setShowFPS(false);
+  auto addLabel = [&](Layer layer, vtkSmartPointer<vtkProp> prop) {
+    overlay->AddViewProp(prop);
+    impl_->props[layer].push_back(prop);
+  };
+  auto add = [&](Layer layer, vtkSmartPointer<vtkProp> prop) {
+    renderer->AddViewProp(prop);
+    if (auto* a = vtkActor::SafeDownCast(prop)) shapes["dingdent_" + std::to_string(serial++)] = a;
+    impl_->props[layer].push_back(prop);
+  };
+  renderer->GradientBackgroundOn();
+  renderer->SetBackground(0.80, 0.82, 0.86);
+  renderer->SetBackground2(0.99, 0.99, 1.0);
+
+  // The panel's frame: area-weighted outward normal, in-plane principal axes.
+  std::vector<Eigen::Vector3d> pts;
+  if (run.mesh) {
+    const auto& m = *run.mesh;
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) n += m.faceNormalScaled(t).cast<double>();
+    if (n.norm() > 1e-12) impl_->normal = n.normalized();
+    const std::size_t step = std::max<std::size_t>(1, m.vertices.size() / 20000);
+    for (std::size_t i = 0; i < m.vertices.size(); i += step) pts.push_back(m.vertices[i].cast<double>());
+  } else {
+    for (const auto& d : run.deformations) {
+      pts.push_back(d.d.bbox_min);
+      pts.push_back(d.d.bbox_max);
+    }
+  }
+  if (!pts.empty()) {
+    Eigen::Vector3d lo = pts[0], hi = pts[0];
+    for (const auto& p : pts) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    impl_->center = 0.5 * (lo + hi);
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (const auto& p : pts) cov += (p - impl_->center) * (p - impl_->center).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+    if (!run.mesh) impl_->normal = eig.eigenvectors().col(0);
+    Eigen::Vector3d a1 = eig.eigenvectors().col(2);
+    a1 -= a1.dot(impl_->normal) * impl_->normal;
+    if (a1.norm() < 1e-9) a1 = impl_->normal.unitOrthogonal();
+    a1.normalize();
+    Eigen::Vector3d a2 = impl_->normal.cross(a1);
+    // Screen up: the in-plane axis closer to +y (else +z), so a flat panel in xy looks like a plot.
+    const Eigen::Vector3d pref = std::abs(impl_->normal.y()) > 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
+    if (std::abs(a1.dot(pref)) > std::abs(a2.dot(pref)) + 0.35) std::swap(a1, a2);
+    if (a2.dot(pref) < 0) a2 = -a2;
+    a1 = a2.cross(impl_->normal);
+    impl_->major = a1;
+    impl_->up = a2;
+  }
+  impl_->extent_points = pts;
+
+  const double size_ref = [&] {
+    double r = 1.0;
+    for (const auto& p : pts) r = std::max(r, (p - impl_->center).norm());
+    return r;
+  }();
+  const int base_font = static_cast<int>(std::lround(15 * font_scale_));
+
+  // Surface coloured by s.
+  const double threshold = run.analysis ? run.analysis->threshold : 0.0;
+  double s_top = threshold > 0 ? 2.0 * threshold : 0.0;
+  if (s_top <= 0)
+    for (float s : run.vertex_s) s_top = std::max(s_top, static_cast<double>(s));
+  if (s_top <= 0) s_top = 1.0;
+  auto lut = sLookupTable(s_top);
+  if (run.mesh) {
+    const auto& m = *run.mesh;
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    points->SetNumberOfPoints(static_cast<vtkIdType>(m.vertices.size()));
+    for (std::size_t i = 0; i < m.vertices.size(); ++i)
+      points->SetPoint(static_cast<vtkIdType>(i), m.vertices[i].x(), m.vertices[i].y(), m.vertices[i].z());
+    auto polys = vtkSmartPointer<vtkCellArray>::New();
+    for (const auto& t : m.triangles) {
+      const vtkIdType ids[3] = {t[0], t[1], t[2]};
+      polys->InsertNextCell(3, ids);
+    }
+    auto poly = vtkSmartPointer<vtkPolyData>::New();
+    poly->SetPoints(points);
+    poly->SetPolys(polys);
+    if (m.hasVertexNormals()) {
+      auto normals = vtkSmartPointer<vtkFloatArray>::New();
+      normals->SetNumberOfComponents(3);
+      normals->SetNumberOfTuples(static_cast<vtkIdType>(m.vertices.size()));
+      for (std::size_t i = 0; i < m.vertices.size(); ++i)
+        normals->SetTuple3(static_cast<vtkIdType>(i), m.vertex_normals[i].x(), m.vertex_normals[i].y(), m.vertex_normals[i].z());
+      poly->GetPointData()->SetNormals(normals);
+    }
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputData(poly);
+    if (run.vertex_s.size() == m.vertices.size()) {
+      auto s = vtkSmartPointer<vtkFloatArray>::New();
+      s->SetName("s");
+      s->SetNumberOfTuples(static_cast<vtkIdType>(m.vertices.size()));
+      for (std::size_t i = 0; i < m.vertices.size(); ++i) s->SetValue(static_cast<vtkIdType>(i), run.vertex_s[i]);
+      poly->GetPointData()->SetScalars(s);
+      mapper->SetLookupTable(lut);
+      mapper->SetScalarRange(0.0, s_top);
+      mapper->SetScalarModeToUsePointData();
+      mapper->InterpolateScalarsBeforeMappingOn();
+      mapper->ScalarVisibilityOn();
+    } else {
+      mapper->ScalarVisibilityOff();
+    }
+    mapper->SetResolveCoincidentTopologyToPolygonOffset();
+    mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(1.0, 1.0);
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(0.8, 0.8, 0.8);
+    actor->GetProperty()->SetAmbient(0.25);
+    actor->GetProperty()->SetDiffuse(0.8);
+    actor->GetProperty()->SetSpecular(0.15);
+    actor->GetProperty()->SetSpecularPower(20);
+    add(Layer::Surface, actor);
+
+    // Rejected segments: their triangles muted grey over the surface.
+    if (run.vertex_segment.size() == m.vertices.size()) {
+      std::set<int> rejected;
+      for (const auto& d : run.deformations)
+        if (!d.kept && d.segment > 0) rejected.insert(d.segment);
+      auto muted = vtkSmartPointer<vtkCellArray>::New();
+      for (const auto& t : m.triangles) {
+        const int s0 = static_cast<int>(std::lround(run.vertex_segment[static_cast<std::size_t>(t[0])]));
+        if (!rejected.count(s0)) continue;
+        bool same = true;
+        for (int k = 1; k < 3; ++k) same = same && std::lround(run.vertex_segment[static_cast<std::size_t>(t[k])]) == s0;
+        if (!same) continue;
+        const vtkIdType ids[3] = {t[0], t[1], t[2]};
+        muted->InsertNextCell(3, ids);
+      }
+      if (muted->GetNumberOfCells() > 0) {
+        auto mpoly = vtkSmartPointer<vtkPolyData>::New();
+        mpoly->SetPoints(points);
+        mpoly->SetPolys(muted);
+        if (poly->GetPointData()->GetNormals()) mpoly->GetPointData()->SetNormals(poly->GetPointData()->GetNormals());
+        auto mm = vtkSmartPointer<vtkPolyDataMapper>::New();
+        mm->SetInputData(mpoly);
+        mm->ScalarVisibilityOff();
+        mm->SetResolveCoincidentTopologyToPolygonOffset();
+        mm->SetRelativeCoincidentTopologyPolygonOffsetParameters(-1.0, -1.0);
+        auto ma = vtkSmartPointer<vtkActor>::New();
+        ma->SetMapper(mm);
+        const Rgb g = rejectedColor();
+        ma->GetProperty()->SetColor(g[0], g[1], g[2]);
+        ma->GetProperty()->SetAmbient(0.3);
+        add(Layer::Rejected, ma);
+      }
+    }
+
+    // Feature voxels: level-L cells whose s reaches the threshold. A cell's s is the lowest
+    // vertex s over its triangles (vertex s is the highest s of the incident triangles, so
+    // this is the node's s wherever a vertex lies wholly inside one cell).
+    if (run.analysis && run.vertex_s.size() == m.vertices.size() && run.analysis->root_size_mm > 0 && threshold > 0) {
+      const auto& a = *run.analysis;
+      const double cell = a.root_size_mm / static_cast<double>(1ull << std::clamp(a.level, 0, 20));
+      const long cells = 1l << std::clamp(a.level, 0, 20);
+      std::unordered_map<std::uint64_t, float> cell_s;
+      for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+        const Eigen::Vector3d c = m.centroid(t).cast<double>();
+        std::uint64_t key = 0;
+        for (int k = 0; k < 3; ++k) {
+          const long i = std::clamp(static_cast<long>(std::floor((c[k] - a.root_origin[k]) / cell)), 0l, cells - 1);
+          key = (key << 21) | static_cast<std::uint64_t>(i);
+        }
+        float lo = run.vertex_s[static_cast<std::size_t>(m.triangles[t][0])];
+        for (int k = 1; k < 3; ++k) lo = std::min(lo, run.vertex_s[static_cast<std::size_t>(m.triangles[t][k])]);
+        auto it = cell_s.find(key);
+        if (it == cell_s.end()) cell_s.emplace(key, lo);
+        else it->second = std::min(it->second, lo);
+      }
+      LineSet voxels;
+      for (const auto& [key, s] : cell_s) {
+        if (s < threshold) continue;
+        const Eigen::Vector3d idx(static_cast<double>((key >> 42) & 0x1fffff), static_cast<double>((key >> 21) & 0x1fffff),
+                                  static_cast<double>(key & 0x1fffff));
+        const Eigen::Vector3d lo = a.root_origin + idx * cell;
+        voxels.addBox(lo, lo + Eigen::Vector3d::Constant(cell));
+      }
+      if (voxels.lines->GetNumberOfCells() > 0) add(Layer::FeatureVoxels, voxels.actor(featureVoxelColor(), 1.0, 0.3));
+    }
+  }
+
+  // Deformations and rejected segments: boxes, marks, labels.
+  const Eigen::Vector3d up = impl_->up;
+  impl_->profile_lines.assign(run.deformations.size(), nullptr);
+  LineSet rejected_boxes;
+  const bool few_rejected = run.deformations.size() - run.keptCount() <= 5;
+  for (std::size_t i = 0; i < run.deformations.size(); ++i) {
+    const auto& item = run.deformations[i];
+    const auto& d = item.d;
+    const Eigen::Vector3d box_center = 0.5 * (d.bbox_min + d.bbox_max);
+    const Eigen::Vector3d half = 0.5 * (d.bbox_max - d.bbox_min);
+    const double up_extent = std::abs(half.x() * up.x()) + std::abs(half.y() * up.y()) + std::abs(half.z() * up.z());
+    const Eigen::Vector3d anchor = box_center + up * up_extent;
+    if (item.kept) {
+      const Rgb color = deformationColor(d.type);
+      LineSet box;
+      box.addBox(d.bbox_min, d.bbox_max);
+      add(Layer::Deformations, box.actor(color, 3.0 * std::max(1.0, font_scale_)));
+      auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+      sphere->SetCenter(d.centroid.x(), d.centroid.y(), d.centroid.z());
+      sphere->SetRadius(std::clamp(0.12 * std::max(d.width_mm, 1.0), 0.4, 0.02 * size_ref + 0.4));
+      sphere->SetThetaResolution(24);
+      sphere->SetPhiResolution(16);
+      auto sm = vtkSmartPointer<vtkPolyDataMapper>::New();
+      sm->SetInputConnection(sphere->GetOutputPort());
+      auto mark = vtkSmartPointer<vtkActor>::New();
+      mark->SetMapper(sm);
+      mark->GetProperty()->SetColor(color[0], color[1], color[2]);
+      mark->GetProperty()->LightingOff();  // flat: the mark has exactly the deformation's colour
+      add(Layer::Deformations, mark);
+      const std::string text = "#" + std::to_string(d.id) + " " + report::toString(d.type) + "  certainty " + fixed(d.certainty, 3);
+      addLabel(Layer::Deformations, label(text, anchor, {0.05, 0.05, 0.08}, color, 0.9, base_font, true));
+      if (run.mesh) {
+        HeightProfile profile;
+        profile.setInputMesh(run.mesh);
+        profile.setDeformation(d);
+        HeightProfileResult r;
+        profile.compute(r);
+        std::vector<Eigen::Vector3d> line;
+        const double lift = 0.02 * std::max(d.width_mm, 1.0);
+        for (const auto& s : r.samples) line.push_back(r.origin + s.t * r.direction + (s.height + lift) * r.normal);
+        LineSet ls;
+        ls.addPolyline(line);
+        if (ls.lines->GetNumberOfCells() > 0) {
+          auto actor = ls.actor(profileLineColor(), 3.0 * std::max(1.0, font_scale_));
+          impl_->profile_lines[i] = actor;
+          add(Layer::ProfileLine, actor);
+        }
+      }
+    } else {
+      rejected_boxes.addBox(d.bbox_min, d.bbox_max);
+      // Few rejected segments: the reason on the label; many: a tag, the reasons in the legend.
+      const std::string text = "R" + std::to_string(d.id) + (few_rejected ? ": " + d.reason : "");
+      addLabel(Layer::Rejected, label(text, anchor, {0.25, 0.25, 0.28}, {0.93, 0.93, 0.94}, 0.8,
+                                      static_cast<int>(std::lround(base_font * 0.8)), false));
+    }
+  }
+  if (rejected_boxes.lines->GetNumberOfCells() > 0)
+    add(Layer::Rejected, rejected_boxes.actor(rejectedColor(), 1.5 * std::max(1.0, font_scale_)));
+
+  // Colour bar and legend.
+  if (run.mesh && !run.vertex_s.empty()) {
+    auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
+    auto bar_lut = sLookupTable(s_top);
+    bar->SetLookupTable(bar_lut);
+    const std::string bar_title = std::string("s, level ") + (run.analysis ? std::to_string(run.analysis->level) : "?") +
+                                  (threshold > 0 ? "\nthreshold " + fixed(threshold, 3) + "\n(mid-scale)" : "");
+    bar->SetTitle(bar_title.c_str());
+    bar->SetNumberOfLabels(5);
+    bar->SetLabelFormat("%.3f");
+    bar->SetDrawAnnotations(false);
+    bar->SetAnnotationTextScaling(false);
+    bar->SetMaximumWidthInPixels(static_cast<int>(120 * font_scale_));
+    bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    bar->GetPositionCoordinate()->SetValue(0.875, 0.12);
+    bar->SetWidth(0.11);
+    bar->SetHeight(0.72);
+    bar->SetUnconstrainedFontSize(true);
+    for (vtkTextProperty* p : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty(), bar->GetAnnotationTextProperty()}) {
+      p->SetColor(0.08, 0.08, 0.1);
+      p->SetShadow(false);
+      p->SetItalic(false);
+      p->SetFontSize(base_font);
+    }
+    bar->GetTitleTextProperty()->SetBold(true);
+    add(Layer::Legend, bar);
+  }
+  {
+    struct Entry {
+      std::string text;
+      Rgb color;
+    };
+    std::vector<Entry> entries;
+    bool has_ding = false, has_dent = false, has_rejected = false;
+    for (const auto& d : run.deformations) {
+      if (!d.kept) has_rejected = true;
+      else if (d.d.type == report::DeformationType::Ding) has_ding = true;
+      else has_dent = true;
+    }
+    if (has_ding) entries.push_back({"ding (kept): box, mark, label", deformationColor(report::DeformationType::Ding)});
+    if (has_dent) entries.push_back({"dent (kept): box, mark, label", deformationColor(report::DeformationType::Dent)});
+    if (has_rejected) {
+      if (run.deformations.size() - run.keptCount() <= 5) {
+        entries.push_back({"rejected segment (reason on its label)", rejectedColor()});
+      } else {
+        std::map<std::string, std::vector<int>> by_reason;
+        for (const auto& d : run.deformations)
+          if (!d.kept) by_reason[d.d.reason].push_back(d.d.id);
+        for (const auto& [reason, ids] : by_reason) {
+          std::string tags;
+          for (std::size_t k = 0; k < ids.size() && k < 4; ++k) tags += (k ? ", R" : "R") + std::to_string(ids[k]);
+          if (ids.size() > 4) tags += ", ... (" + std::to_string(ids.size()) + ")";
+          std::string why = reason.size() > 48 ? reason.substr(0, 45) + "..." : reason;
+          entries.push_back({"rejected " + tags + ": " + why, rejectedColor()});
+        }
+      }
+    }
+    if (hasLayer(Layer::FeatureVoxels))
+      entries.push_back({"feature voxel: s >= threshold", featureVoxelColor()});
+    if (!impl_->profile_lines.empty() && hasLayer(Layer::ProfileLine))
+      entries.push_back({"height profile line (close-ups)", profileLineColor()});
+    if (!entries.empty()) {
+      // Drawn in pixels from the bottom-left corner: a white panel, a square and a line per entry.
+      const int font = static_cast<int>(std::lround(base_font * 0.9));
+      const int line = static_cast<int>(std::lround(font * 1.45)), pad = static_cast<int>(std::lround(font * 0.6));
+      const int x0 = pad, y0 = pad;
+      std::size_t longest = 0;
+      for (const auto& e : entries) longest = std::max(longest, e.text.size());
+      const int box_w = static_cast<int>(2.2 * font + 0.56 * font * static_cast<double>(longest)) + 2 * pad;
+      const int box_h = line * static_cast<int>(entries.size()) + 2 * pad - (line - font) ;
+      add(Layer::Legend, rectangle2D(x0, y0, box_w, box_h, {1.0, 1.0, 1.0}, 0.88));
+      for (std::size_t i = 0; i < entries.size(); ++i) {
+        const int y = y0 + pad + line * static_cast<int>(entries.size() - 1 - i);
+        add(Layer::Legend, rectangle2D(x0 + pad, y, font, font, entries[i].color, 1.0));
+        auto text = vtkSmartPointer<vtkTextActor>::New();
+        text->SetInput(entries[i].text.c_str());
+        text->SetDisplayPosition(x0 + pad + static_cast<int>(1.6 * font), y);
+        text->GetTextProperty()->SetFontSize(font);
+        text->GetTextProperty()->SetColor(0.08, 0.08, 0.1);
+        text->GetTextProperty()->SetVerticalJustificationToBottom();
+        add(Layer::Legend, text);
+      }
+    }
+  }
+
+  // Title: what was scanned, what was found, how it was decided.
+  {
+    std::string line1 = run.inputName() + "  -  " + std::to_string(run.keptCount()) + " deformation" +
+                        (run.keptCount() == 1 ? "" : "s") + " kept, " +
+                        std::to_string(run.deformations.size() - run.keptCount()) + " segment" +
+                        (run.deformations.size() - run.keptCount() == 1 ? "" : "s") + " rejected";
+    std::string line2;
+    if (run.analysis) {
+      line2 = "octree level " + std::to_string(run.analysis->level) + " (cell " + fixed(run.analysis->cell_size_mm, 2) +
+              " mm), feature where " + run.analysis->metric + " >= " + fixed(threshold, 4) +
+              (run.analysis->threshold_method.empty() ? "" : " (" + run.analysis->threshold_method + ")");
+    }
+    if (run.report.contains("operator")) {
+      const auto& op = run.report["operator"];
+      if (!line2.empty()) line2 += ",  ";
+      line2 += "size range " + fixed(op.value("min_size_mm", 0.0), 0) + "-" + fixed(op.value("max_size_mm", 0.0), 0) + " mm";
+    }
+    auto title = vtkSmartPointer<vtkTextActor>::New();
+    title->SetInput((line1 + (line2.empty() ? "" : "\n" + line2)).c_str());
+    title->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    title->GetPositionCoordinate()->SetValue(0.012, 0.985);
+    auto* p = title->GetTextProperty();
+    p->SetFontSize(static_cast<int>(std::lround(base_font * 1.1)));
+    p->SetColor(0.05, 0.05, 0.08);
+    p->SetVerticalJustificationToTop();
+    p->SetLineSpacing(1.15);
+    add(Layer::Title, title);
+  }
+
+  // The raw input cloud, hidden until asked for.
+  if (load_raw_) {
+    const auto path = run.inputScan();
+    if (path.empty()) {
+      raw_problem_ = "the input scan " + run.report.value("input", std::string("?")) + " is not found from here";
+    } else {
+      try {
+        io::Scan scan = io::readScan(path.string());
+        pcl::visualization::PointCloudColorHandlerCustom<pcl::PointNormal> grey(scan.cloud, 60, 64, 72);
+        viewer.addPointCloud<pcl::PointNormal>(scan.cloud, grey, "dingdent_raw");
+        viewer.setPointCloudRenderingProperties(pcl::visualization::PCL_VISUALIZER_POINT_SIZE, 2, "dingdent_raw");
+        auto& clouds = *viewer.getCloudActorMap();
+        impl_->props[Layer::RawCloud].push_back(clouds["dingdent_raw"].actor);
+      } catch (const std::exception& e) {
+        raw_problem_ = e.what();
+      }
+    }
+  }
+
+  for (auto& [layer, list] : impl_->props) impl_->shown[layer] = true;
+  setVisible(Layer::RawCloud, false);
+  setVisible(Layer::ProfileLine, false);
+}
+
+CameraPose InspectionScene::overviewCamera(double aspect) const {
+  CameraPose pose;
+  const double tilt = 20.0 * kPi / 180.0;
+  const Eigen::Vector3d dir = std::cos(tilt) * impl_->normal - std::sin(tilt) * impl_->up;  // toward the camera
+  const Eigen::Vector3d up = (std::cos(tilt) * impl_->up + std::sin(tilt) * impl_->normal).normalized();
+  const Eigen::Vector3d right = up.cross(dir).normalized();
+  double r0 = 1e300, r1 = -1e300, u0 = 1e300, u1 = -1e300, z1 = 0.0;
+  for (const auto& p : impl_->extent_points) {
+    const Eigen::Vector3d q = p - impl_->center;
+    r0 = std::min(r0, q.dot(right)), r1 = std::max(r1, q.dot(right));
+    u0 = std::min(u0, q.dot(up)), u1 = std::max(u1, q.dot(up));
+    z1 = std::max(z1, q.dot(dir));
+  }
+  if (impl_->extent_points.empty()) r0 = u0 = -1, r1 = u1 = 1;
+  const double half_w = 0.5 * (r1 - r0), half_h = 0.5 * (u1 - u0);
+  const double t = std::tan(0.5 * pose.view_angle_deg * kPi / 180.0);
+  // Room for the title (top), the legend (bottom) and the colour bar (right).
+  const double use_w = 0.74, use_h = 0.72;
+  const double dist = std::max(half_h / (t * use_h), half_w / (t * aspect * use_w)) + z1;
+  const double vis_h = 2.0 * t * (dist - z1), vis_w = vis_h * aspect;
+  Eigen::Vector3d focal = impl_->center + right * (0.5 * (r0 + r1)) + up * (0.5 * (u0 + u1));
+  focal += right * (0.08 * vis_w) + up * (-0.01 * vis_h);  // panel slightly left of centre, clear of the bar
+  pose.focal = focal;
+  pose.position = focal + dir * dist;
+  pose.up = up;
+  return pose;
+}
+
+CameraPose InspectionScene::closeUpCamera(int index, double aspect) const {
+  const auto& d = run_->deformations.at(static_cast<std::size_t>(index)).d;
+  CameraPose pose;
+  const Eigen::Vector3d n = d.normal.norm() > 1e-9 ? d.normal.normalized() : impl_->normal;
+  Eigen::Vector3d up = impl_->up - impl_->up.dot(n) * n;
+  if (up.norm() < 1e-6) up = n.unitOrthogonal();
+  up.normalize();
+  const double tilt = 35.0 * kPi / 180.0;
+  const Eigen::Vector3d dir = std::cos(tilt) * n - std::sin(tilt) * up;
+  const Eigen::Vector3d cam_up = (std::cos(tilt) * up + std::sin(tilt) * n).normalized();
+  const double r = std::max({d.width_mm, d.height_mm, 0.5 * (d.bbox_max - d.bbox_min).norm(), 2.0});
+  const double t = std::tan(0.5 * pose.view_angle_deg * kPi / 180.0);
+  const double dist = 1.25 * r / (t * std::min(1.0, aspect));
+  pose.focal = d.centroid;
+  pose.position = d.centroid + dir * dist;
+  pose.up = cam_up;
+  return pose;
+}
+
+void InspectionScene::applyCamera(pcl::visualization::PCLVisualizer& viewer, const CameraPose& pose) {
+  vtkRenderer* renderer = viewer.getRendererCollection()->GetFirstRenderer();
+  vtkCamera* cam = renderer->GetActiveCamera();
+  cam->SetFocalPoint(pose.focal.x(), pose.focal.y(), pose.focal.z());
+  cam->SetPosition(pose.position.x(), pose.position.y(), pose.position.z());
+  cam->SetViewUp(pose.up.x(), pose.up.y(), pose.up.z());
+  cam->SetViewAngle(pose.view_angle_deg);
+  renderer->ResetCameraClippingRange();
+}
+
+Eigen::Vector2d InspectionScene::project(const CameraPose& pose, int width, int height, const Eigen::Vector3d& point,
+                                         bool* in_front) {
+  const Eigen::Vector3d v = (pose.focal - pose.position).normalized();
+  const Eigen::Vector3d right = v.cross(pose.up).normalized();
+  const Eigen::Vector3d up = right.cross(v);
+  const Eigen::Vector3d q = point - pose.position;
+  const double z = q.dot(v);
+  if (in_front) *in_front = z > 0;
+  const double t = std::tan(0.5 * pose.view_angle_deg * kPi / 180.0);
+  const double aspect = static_cast<double>(width) / std::max(1, height);
+  const double nx = q.dot(right) / (z * t * aspect), ny = q.dot(up) / (z * t);
+  return {(nx + 1.0) * 0.5 * width, (1.0 - (ny + 1.0) * 0.5) * height};
+}
+
+}  // namespace dingdent::viz
