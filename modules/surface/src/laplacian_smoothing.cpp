@@ -6,12 +6,10 @@
 #include <string>
 #include <vector>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 #include "dingdent/common/error.h"
 #include "dingdent/geometry/pcl_conversion.h"
+#include "parallel.h"
 
 namespace dingdent::surface {
 namespace {
@@ -21,41 +19,52 @@ struct Adjacency {
   std::vector<std::uint8_t> boundary;
 };
 
-Adjacency buildAdjacency(const geometry::TriangleMesh& mesh) {
+// Each triangle gives each of its corners its two other corners; a vertex's list then holds
+// every edge neighbour twice for an interior edge and once for a boundary edge. Sorting each
+// short list (in parallel) gives both the neighbours and the border, without a global sort.
+Adjacency buildAdjacency(const geometry::TriangleMesh& mesh, const detail::Parallel& par) {
   const std::size_t n = mesh.vertices.size();
-  std::vector<std::uint64_t> edges;  // (lo << 32 | hi), one per triangle side
-  edges.reserve(mesh.triangles.size() * 3);
+  std::vector<std::uint32_t> raw_start(n + 1, 0);
   for (const auto& f : mesh.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const auto a = static_cast<std::uint32_t>(f[k]), b = static_cast<std::uint32_t>(f[(k + 1) % 3]);
-      if (a == b) continue;
-      edges.push_back((std::uint64_t(std::min(a, b)) << 32) | std::max(a, b));
-    }
-  std::sort(edges.begin(), edges.end());
+    for (int k = 0; k < 3; ++k) raw_start[static_cast<std::size_t>(f[k]) + 1] += 2;
+  for (std::size_t v = 0; v < n; ++v) raw_start[v + 1] += raw_start[v];
+  std::vector<std::uint32_t> raw(raw_start[n]);
+  {
+    std::vector<std::uint32_t> fill(raw_start.begin(), raw_start.end() - 1);
+    for (const auto& f : mesh.triangles)
+      for (int k = 0; k < 3; ++k) {
+        const auto v = static_cast<std::size_t>(f[k]);
+        raw[fill[v]++] = static_cast<std::uint32_t>(f[(k + 1) % 3]);
+        raw[fill[v]++] = static_cast<std::uint32_t>(f[(k + 2) % 3]);
+      }
+  }
   Adjacency adj;
   adj.boundary.assign(n, 0);
-  std::vector<std::uint32_t> degree(n, 0);
-  std::vector<std::uint64_t> unique;
-  unique.reserve(edges.size() / 2 + 1);
-  for (std::size_t i = 0; i < edges.size();) {
-    std::size_t j = i;
-    while (j < edges.size() && edges[j] == edges[i]) ++j;
-    const auto a = static_cast<std::uint32_t>(edges[i] >> 32), b = static_cast<std::uint32_t>(edges[i] & 0xffffffffu);
-    if (j - i == 1) adj.boundary[a] = adj.boundary[b] = 1;
-    ++degree[a];
-    ++degree[b];
-    unique.push_back(edges[i]);
-    i = j;
-  }
+  std::vector<std::uint32_t> unique_count(n, 0);
+  par.forEach(static_cast<std::int64_t>(n), 4096, [&](std::int64_t iv) {
+    const auto v = static_cast<std::uint32_t>(iv);
+    auto* b = raw.data() + raw_start[v];
+    auto* e = raw.data() + raw_start[v + 1];
+    std::sort(b, e);
+    std::uint32_t count = 0;
+    for (auto* it = b; it != e;) {
+      auto* run = it;
+      while (run != e && *run == *it) ++run;
+      if (*it != v) {  // a degenerate triangle lists the vertex itself
+        b[count++] = *it;
+        if (run - it == 1) adj.boundary[v] = 1;
+      }
+      it = run;
+    }
+    unique_count[v] = count;
+  });
   adj.start.assign(n + 1, 0);
-  for (std::size_t v = 0; v < n; ++v) adj.start[v + 1] = adj.start[v] + degree[v];
+  for (std::size_t v = 0; v < n; ++v) adj.start[v + 1] = adj.start[v] + unique_count[v];
   adj.nbr.resize(adj.start[n]);
-  std::vector<std::uint32_t> fill(adj.start.begin(), adj.start.end() - 1);
-  for (std::uint64_t e : unique) {
-    const auto a = static_cast<std::uint32_t>(e >> 32), b = static_cast<std::uint32_t>(e & 0xffffffffu);
-    adj.nbr[fill[a]++] = b;
-    adj.nbr[fill[b]++] = a;
-  }
+  par.forEach(static_cast<std::int64_t>(n), 8192, [&](std::int64_t iv) {
+    const auto v = static_cast<std::size_t>(iv);
+    std::copy(raw.begin() + raw_start[v], raw.begin() + raw_start[v] + unique_count[v], adj.nbr.begin() + adj.start[v]);
+  });
   return adj;
 }
 }  // namespace
@@ -67,30 +76,25 @@ void LaplacianSmoothing::compute(geometry::TriangleMesh& output) {
   if (method_ == Method::Taubin && !(mu_ < -lambda_))
     throw InputError("laplacian smoothing", "Taubin's mu must be negative with |mu| > lambda (e.g. lambda 0.5, mu -0.53)");
   if (!(max_displacement_ >= 0.0)) throw InputError("laplacian smoothing", "max displacement must not be negative");
-#ifdef _OPENMP
-  const int threads = threads_ == 0 ? omp_get_max_threads() : static_cast<int>(threads_);
-#else
-  const int threads = 1;
-#endif
+  const detail::Parallel par(threads_);
   const geometry::TriangleMesh& in = *mesh_;
   const std::size_t n = in.vertices.size();
   for (const auto& f : in.triangles)
     for (int k = 0; k < 3; ++k)
       if (f[k] < 0 || static_cast<std::size_t>(f[k]) >= n)
         throw InputError("laplacian smoothing", "a triangle uses vertex " + std::to_string(f[k]) + " of " + std::to_string(n));
-  const Adjacency adj = buildAdjacency(in);
+  const Adjacency adj = buildAdjacency(in, par);
 
   std::vector<Eigen::Vector3d> cur(n), next(n);
   for (std::size_t v = 0; v < n; ++v) cur[v] = in.vertices[v].cast<double>();
   const double cap2 = max_displacement_ * max_displacement_;
   auto step = [&](double w) {
-#pragma omp parallel for num_threads(threads) schedule(static) if (n > 20000)
-    for (std::int64_t iv = 0; iv < static_cast<std::int64_t>(n); ++iv) {
+    par.forEach(static_cast<std::int64_t>(n), 8192, [&](std::int64_t iv) {
       const auto v = static_cast<std::size_t>(iv);
       const std::uint32_t s = adj.start[v], e = adj.start[v + 1];
       if (s == e || (keep_boundary_ && adj.boundary[v])) {
         next[v] = cur[v];
-        continue;
+        return;
       }
       Eigen::Vector3d mean = Eigen::Vector3d::Zero();
       for (std::uint32_t k = s; k < e; ++k) mean += cur[adj.nbr[k]];
@@ -103,7 +107,7 @@ void LaplacianSmoothing::compute(geometry::TriangleMesh& output) {
         if (d2 > cap2) p = origin + d * (max_displacement_ / std::sqrt(d2));
       }
       next[v] = p;
-    }
+    });
     cur.swap(next);
   };
   for (int it = 0; it < iterations_; ++it) {
