@@ -5,6 +5,7 @@
 #include <vtkContextScene.h>
 #include <vtkContextView.h>
 #include <vtkRenderWindow.h>
+#include <vtkRect.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkTextProperty.h>
@@ -25,6 +26,10 @@ struct Chart {
     view->GetRenderWindow()->SetSize(width, height);
     view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
     view->GetScene()->AddItem(chart);
+    // A margin round the chart so large tick labels and axis titles are not cut at the edges.
+    const float m = static_cast<float>(std::max(12.0, 0.03 * height));
+    chart->SetAutoSize(false);
+    chart->SetSize(vtkRectf(m, m, static_cast<float>(width) - 2 * m, static_cast<float>(height) - 2 * m));
     chart->GetTitleProperties()->SetFontSize(font(16));
     chart->GetTitleProperties()->SetBold(true);
     chart->GetTitleProperties()->SetColor(0.05, 0.05, 0.08);
@@ -33,12 +38,15 @@ struct Chart {
       axis->GetTitleProperties()->SetFontSize(font(14));
       axis->GetTitleProperties()->SetColor(0.1, 0.1, 0.12);
       axis->GetTitleProperties()->SetBold(false);
-      axis->GetLabelProperties()->SetFontSize(font(13));
+      axis->GetLabelProperties()->SetFontSize(font(12));
+      axis->GetLabelProperties()->SetJustificationToRight();
       axis->GetLabelProperties()->SetColor(0.1, 0.1, 0.12);
       axis->GetGridPen()->SetColorF(0.88, 0.88, 0.9);
     }
   }
   int font(int base) const { return static_cast<int>(base * font_scale + 0.5); }
+  // Room for the tick labels and axis titles (VTK's automatic layout cuts large labels).
+  void borders() { chart->SetBorders(font(70), font(62), font(24), font(40)); }
   void legend() {
     chart->SetShowLegend(true);
     chart->GetLegend()->SetLabelSize(font(13));

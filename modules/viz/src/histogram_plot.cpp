@@ -97,8 +97,11 @@ std::string HistogramPlot::renderPng() const {
                    (a.threshold_method.empty() ? "" : " (" + a.threshold_method + ", bin " + std::to_string(a.threshold_bin) + ")"));
   }
   chart.legend();
+  chart.borders();
   chart.chart->SetTitle("Histogram of " + a.metric + " at octree level " + std::to_string(a.level) + " (cell " +
-                        fixed(a.cell_size_mm, 2) + " mm): " + std::to_string(static_cast<long>(total)) + " nodes, 256 bins");
+                        fixed(a.cell_size_mm, 2) + " mm), " + std::to_string(static_cast<long>(total)) +
+                        " nodes; dashed: threshold " + a.metric + " = " + fixed(a.threshold, 4) +
+                        (a.threshold_method.empty() ? "" : " (" + a.threshold_method + ", bin " + std::to_string(a.threshold_bin) + ")"));
   vtkAxis* bottom = chart.chart->GetAxis(vtkAxis::BOTTOM);
   bottom->SetTitle(a.metric == "s" ? "s  (mean spread of triangle normals over parent, node and children)" : a.metric);
   bottom->SetBehavior(vtkAxis::FIXED);

@@ -165,6 +165,9 @@ struct InspectionScene::Impl {
   std::map<Layer, bool> shown;
   std::vector<vtkSmartPointer<vtkProp>> profile_lines;  // one per deformation index (null when none)
   int focus = -1;
+  vtkSmartPointer<vtkTextActor> title;
+  std::vector<vtkSmartPointer<vtkProp>> legend_box;
+  std::string overview_title;
   // The panel's frame.
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
@@ -197,8 +200,23 @@ void InspectionScene::setVisible(Layer layer, bool on) {
   for (auto& p : impl_->props[layer]) p->SetVisibility(on);
 }
 
+void InspectionScene::setLegendBoxVisible(bool on) {
+  for (auto& p : impl_->legend_box) p->SetVisibility(on && visible(Layer::Legend));
+}
+
 void InspectionScene::setFocus(int index) {
   impl_->focus = index;
+  if (impl_->title) {
+    std::string text = impl_->overview_title;
+    if (index >= 0 && index < static_cast<int>(run_->deformations.size())) {
+      const auto& d = run_->deformations[static_cast<std::size_t>(index)].d;
+      text = "#" + std::to_string(d.id) + " " + report::toString(d.type) + ", certainty " + fixed(d.certainty, 3) + ":  " +
+             fixed(d.width_mm, 1) + " x " + fixed(d.height_mm, 1) + " mm, depth " + fixed(d.depth_mm, 2) + " mm\nat (" +
+             fixed(d.centroid.x(), 1) + ", " + fixed(d.centroid.y(), 1) + ", " + fixed(d.centroid.z(), 1) + ") mm in " +
+             run_->inputName() + ";  black line: the height profile";
+    }
+    impl_->title->SetInput(text.c_str());
+  }
   setVisible(Layer::ProfileLine, visible(Layer::ProfileLine));
 }
 
@@ -460,8 +478,7 @@ void InspectionScene::addTo(pcl::visualization::PCLVisualizer& viewer) {
     auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
     auto bar_lut = sLookupTable(s_top);
     bar->SetLookupTable(bar_lut);
-    const std::string bar_title = std::string("s, level ") + (run.analysis ? std::to_string(run.analysis->level) : "?") +
-                                  (threshold > 0 ? "\nthreshold " + fixed(threshold, 3) + "\n(mid-scale)" : "");
+    const std::string bar_title = std::string("s, level ") + (run.analysis ? std::to_string(run.analysis->level) : "?");
     bar->SetTitle(bar_title.c_str());
     bar->SetNumberOfLabels(5);
     bar->SetLabelFormat("%.3f");
@@ -480,6 +497,9 @@ void InspectionScene::addTo(pcl::visualization::PCLVisualizer& viewer) {
       p->SetFontSize(base_font);
     }
     bar->GetTitleTextProperty()->SetBold(true);
+    bar->DrawBackgroundOn();
+    bar->GetBackgroundProperty()->SetColor(1.0, 1.0, 1.0);
+    bar->GetBackgroundProperty()->SetOpacity(0.75);
     add(Layer::Legend, bar);
   }
   {
@@ -507,7 +527,7 @@ void InspectionScene::addTo(pcl::visualization::PCLVisualizer& viewer) {
           std::string tags;
           for (std::size_t k = 0; k < ids.size() && k < 4; ++k) tags += (k ? ", R" : "R") + std::to_string(ids[k]);
           if (ids.size() > 4) tags += ", ... (" + std::to_string(ids.size()) + ")";
-          std::string why = reason.size() > 48 ? reason.substr(0, 45) + "..." : reason;
+          std::string why = reason.size() > 72 ? reason.substr(0, 69) + "..." : reason;
           entries.push_back({"rejected " + tags + ": " + why, rejectedColor()});
         }
       }
@@ -525,17 +545,21 @@ void InspectionScene::addTo(pcl::visualization::PCLVisualizer& viewer) {
       for (const auto& e : entries) longest = std::max(longest, e.text.size());
       const int box_w = static_cast<int>(2.2 * font + 0.56 * font * static_cast<double>(longest)) + 2 * pad;
       const int box_h = line * static_cast<int>(entries.size()) + 2 * pad - (line - font) ;
-      add(Layer::Legend, rectangle2D(x0, y0, box_w, box_h, {1.0, 1.0, 1.0}, 0.88));
+      auto addBox = [&](vtkSmartPointer<vtkProp> prop) {
+        impl_->legend_box.push_back(prop);
+        add(Layer::Legend, prop);
+      };
+      addBox(rectangle2D(x0, y0, box_w, box_h, {1.0, 1.0, 1.0}, 0.88));
       for (std::size_t i = 0; i < entries.size(); ++i) {
         const int y = y0 + pad + line * static_cast<int>(entries.size() - 1 - i);
-        add(Layer::Legend, rectangle2D(x0 + pad, y, font, font, entries[i].color, 1.0));
+        addBox(rectangle2D(x0 + pad, y, font, font, entries[i].color, 1.0));
         auto text = vtkSmartPointer<vtkTextActor>::New();
         text->SetInput(entries[i].text.c_str());
         text->SetDisplayPosition(x0 + pad + static_cast<int>(1.6 * font), y);
         text->GetTextProperty()->SetFontSize(font);
         text->GetTextProperty()->SetColor(0.08, 0.08, 0.1);
         text->GetTextProperty()->SetVerticalJustificationToBottom();
-        add(Layer::Legend, text);
+        addBox(text);
       }
     }
   }
@@ -550,7 +574,8 @@ void InspectionScene::addTo(pcl::visualization::PCLVisualizer& viewer) {
     if (run.analysis) {
       line2 = "octree level " + std::to_string(run.analysis->level) + " (cell " + fixed(run.analysis->cell_size_mm, 2) +
               " mm), feature where " + run.analysis->metric + " >= " + fixed(threshold, 4) +
-              (run.analysis->threshold_method.empty() ? "" : " (" + run.analysis->threshold_method + ")");
+              (run.analysis->threshold_method.empty() ? "" : " (" + run.analysis->threshold_method + ")") +
+              ", mid-scale on the bar";
     }
     if (run.report.contains("operator")) {
       const auto& op = run.report["operator"];
@@ -566,7 +591,11 @@ void InspectionScene::addTo(pcl::visualization::PCLVisualizer& viewer) {
     p->SetColor(0.05, 0.05, 0.08);
     p->SetVerticalJustificationToTop();
     p->SetLineSpacing(1.15);
-    add(Layer::Title, title);
+    p->SetBackgroundColor(1.0, 1.0, 1.0);
+    p->SetBackgroundOpacity(0.75);
+    impl_->title = title;
+    impl_->overview_title = line1 + (line2.empty() ? "" : "\n" + line2);
+    addLabel(Layer::Title, title);  // above the 3D labels
   }
 
   // The raw input cloud, hidden until asked for.

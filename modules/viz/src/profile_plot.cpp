@@ -64,6 +64,7 @@ std::string ProfilePlot::renderPng() const {
   lo = std::min(lo, side * d.depth_mm), hi = std::max(hi, side * d.depth_mm);
   if (xy.size() >= 2) addLine(chart, xy, "surface height", {0.10, 0.20, 0.55}, 2.5, vtkPen::SOLID_LINE);
   chart.legend();
+  chart.borders();
   chart.chart->GetLegend()->SetHorizontalAlignment(d.type == report::DeformationType::Ding ? vtkChartLegend::RIGHT
                                                                                           : vtkChartLegend::RIGHT);
   chart.chart->GetLegend()->SetVerticalAlignment(d.type == report::DeformationType::Ding ? vtkChartLegend::BOTTOM

@@ -51,10 +51,12 @@ std::string SnapshotRenderer::renderPng() {
     scene.setFocus(-1);
     scene.setVisible(Layer::ProfileLine, false);
     scene.setVisible(Layer::Rejected, true);
+    scene.setLegendBoxVisible(true);
   } else {
     camera_ = scene.closeUpCamera(index, aspect);
     scene.setFocus(index);
     scene.setVisible(Layer::ProfileLine, true);
+    scene.setLegendBoxVisible(false);
   }
   InspectionScene::applyCamera(*impl_->viewer, camera_);
   return detail::windowToPng(impl_->viewer->getRenderWindow());

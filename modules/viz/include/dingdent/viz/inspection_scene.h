@@ -53,6 +53,9 @@ public:
   bool hasLayer(Layer layer) const;
   // In a close-up: only that deformation's profile line is shown; -1: none.
   void setFocus(int deformation_index);
+  // The legend box (not the colour bar) on or off while the Legend layer is on: close-ups
+  // leave it out.
+  void setLegendBoxVisible(bool visible);
 
   // Whole panel seen from the outside, slightly oblique, filling an image of this aspect
   // (width / height).
