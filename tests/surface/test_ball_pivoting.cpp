@@ -113,6 +113,10 @@ TEST(BallPivoting, ResultDoesNotDependOnThreadCount) {
   EXPECT_EQ(t.non_manifold_edges, 0u);
   EXPECT_EQ(t.inconsistent_edges, 0u);
   EXPECT_GE(t.area, 0.99 * 500.0 * 300.0);
+  // The slabs are stitched: the open edges are the panel's border (1600 mm of it at about
+  // 1 mm spacing), not seams across it (each seam would add 2 x 300 mm).
+  std::cout << "[ slabs    ] " << one.stats().slabs << " slabs, " << t.boundary_edges << " boundary edges\n";
+  EXPECT_LT(t.boundary_edges, 2000u);
 }
 
 TEST(BallPivoting, LargerRadiusFillsWhatTheSmallerLeft) {

@@ -539,12 +539,13 @@ void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
   pass.r = radii[0];
   pass.r2 = radii[0] * radii[0];
 
-  // Slabs: whole grid columns along the major axis, about 40k points each but at least 8
+  // Slabs: whole grid columns along the major axis, n/8 points each (16k to 40k: enough slabs
+  // to balance two or more threads, few enough seams), but at least 8
   // columns (16 radii) wide. Their number depends on the data only.
   std::vector<std::uint32_t> slab_start{0};
   {
     const auto& cols = grids[0].columnStarts();
-    const std::size_t target = std::max<std::size_t>(40000, n / 256);
+    const std::size_t target = std::min<std::size_t>(40000, std::max<std::size_t>(16000, n / 8));
     std::size_t width = 0;
     for (std::size_t c = 0; c + 1 < cols.size(); ++c) {
       ++width;
