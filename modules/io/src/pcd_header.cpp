@@ -103,6 +103,23 @@ PcdHeader checkPcdFile(const std::string& path, std::uintmax_t file_size) {
   }
   if (!have_data) throw InputError(path, "not a PCD file (no complete header ending in a DATA line)");
   h.data_offset = pos;
+  // PCL's header parser does not stop at DATA: it reads on, skipping empty, comment and VERSION
+  // lines, and takes any line starting with a header keyword as more header (a FIELDS line in
+  // binary data made it read out of bounds: found by fuzzing, tests/fuzz/regressions/pcd/).
+  for (std::size_t p = pos; p < head.size();) {
+    std::size_t e = head.find('\n', p);
+    if (e == std::string::npos) e = head.size();
+    const std::string_view next(head.data() + p, e - p);
+    p = e + 1;
+    const std::size_t t = next.find_first_not_of(" \t\r\v\f");
+    const std::string_view token = t == std::string_view::npos ? std::string_view() : next.substr(t);
+    if (next.empty() || token.substr(0, 1) == "#" || token.substr(0, 7) == "VERSION") continue;
+    for (const char* key : {"FIELDS", "COLUMNS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA"})
+      if (token.substr(0, std::strlen(key)) == key)
+        throw InputError(path, "malformed PCD: the data begins with a line PCL would read as more header ('" +
+                                   std::string(key) + "')");
+    break;
+  }
   if (!have_fields || !have_size || !have_type || !have_width)
     throw InputError(path, "malformed PCD header: FIELDS, SIZE, TYPE and WIDTH are required");
   if (counts.empty()) counts.assign(h.fields.size(), 1);

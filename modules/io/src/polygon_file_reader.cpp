@@ -4,6 +4,7 @@
 #include <pcl/PolygonMesh.h>
 #include <pcl/io/vtk_lib_io.h>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <string_view>
@@ -146,7 +147,17 @@ void checkStl(const std::string& path, std::uintmax_t file_size) {
   const std::size_t start = head.find_first_not_of(" \t\r\n");
   if (start != std::string::npos && head.compare(start, 5, "solid") == 0) {
     const std::string all = readFileBytes(path);
-    if (looksLikeText(all)) {
+    // VTK decides ASCII or binary by itself (vtksys DetectFileType): 5% or more of the first
+    // 256 bytes outside printable ASCII, tab, CR and LF means binary, and it then allocates the
+    // triangle count found at byte 80 (gigabytes for text). Such a file is not ASCII STL here
+    // either (found by fuzzing: tests/fuzz/regressions/stl/).
+    const std::size_t probe = std::min<std::size_t>(all.size(), 256);
+    std::size_t non_text = 0;
+    for (std::size_t i = 0; i < probe; ++i) {
+      const auto c = static_cast<unsigned char>(all[i]);
+      if ((c < 0x20 || c > 0x7f) && c != '\n' && c != '\r' && c != '\t') ++non_text;
+    }
+    if (looksLikeText(all) && non_text * 20 < probe) {
       checkAsciiStlVertices(path, all);
       return;
     }
