@@ -106,11 +106,52 @@ public:
 
   // Seeds at every untried unused vertex of the range, growing the front after each.
   void seedAndGrow() {
+    if (par_) {
+      seedAndGrowParallel(*par_);
+      return;
+    }
     for (std::uint32_t v = lo_; v < hi_; ++v) {
       if (p_->vfirst[v] != kNone || p_->tried[v]) continue;
       bool left_out = false;
       const bool seeded = trySeed(v, left_out);
       p_->tried[v] = left_out ? 2 : 1;
+      if (seeded) {
+        ++seeds;
+        grow();
+      }
+    }
+  }
+
+  // Seeds over the whole cloud (stitching, larger radii), the search run in parallel: every
+  // untried unused vertex gets its seed triangle against the state at the start; then, in
+  // vertex order, a vertex still unused takes its triangle when the three points are still
+  // unused, searches again when they are not, and the front grows after each seed. Always this
+  // way for the whole-cloud front, whatever the thread count, so the result does not depend on it.
+  void seedAndGrowParallel(const detail::Parallel& par) {
+    std::vector<std::uint32_t> todo;
+    for (std::uint32_t v = lo_; v < hi_; ++v)
+      if (p_->vfirst[v] == kNone && !p_->tried[v]) todo.push_back(v);
+    std::vector<std::array<std::uint32_t, 3>> found(todo.size());
+    std::vector<std::uint8_t> ok(todo.size(), 0);
+    par.forEach(static_cast<std::int64_t>(todo.size()), 16, [&](std::int64_t i) {
+      thread_local std::vector<std::pair<double, std::uint32_t>> scratch;
+      bool left_out = false;
+      ok[i] = findSeed(todo[i], left_out, scratch, found[i]) ? 1 : 0;
+    });
+    for (std::size_t i = 0; i < todo.size(); ++i) {
+      const std::uint32_t v = todo[i];
+      if (p_->vfirst[v] != kNone || p_->tried[v]) continue;
+      p_->tried[v] = 1;
+      if (!ok[i]) continue;
+      const auto& t = found[i];
+      bool seeded = false;
+      if (p_->vfirst[t[1]] == kNone && p_->vfirst[t[2]] == kNone) {
+        addSeed(t);
+        seeded = true;
+      } else {
+        bool left_out = false;
+        seeded = trySeed(v, left_out);
+      }
       if (seeded) {
         ++seeds;
         grow();
@@ -133,8 +174,8 @@ public:
       if (round.empty()) break;
       best.resize(round.size());
       const auto count = static_cast<std::int64_t>(round.size());
-      par.forEach(count >= 256 ? count : 0, 32, [&](std::int64_t i) { best[i] = findCandidate(round[i]); });
-      if (count < 256)
+      par.forEach(count >= 128 ? count : 0, 16, [&](std::int64_t i) { best[i] = findCandidate(round[i]); });
+      if (count < 128)
         for (std::int64_t i = 0; i < count; ++i) best[i] = findCandidate(round[i]);
       for (std::size_t i = 0; i < round.size(); ++i) {
         const std::uint32_t e = round[i];
@@ -194,10 +235,27 @@ private:
   bool isInner(std::uint32_t v) const { return p_->vfirst[v] != kNone && p_->vopen[v] == 0; }
 
   bool trySeed(std::uint32_t v, bool& left_out) {
+    std::array<std::uint32_t, 3> tri;
+    if (!findSeed(v, left_out, nb_, tri)) return false;
+    addSeed(tri);
+    return true;
+  }
+
+  void addSeed(const std::array<std::uint32_t, 3>& t) {
+    triangles.push_back(t);
+    newEdge(t[0], t[1], t[2]);
+    newEdge(t[1], t[2], t[0]);
+    newEdge(t[2], t[0], t[1]);
+  }
+
+  // A seed triangle (v, x, y) of unused points: normal-compatible, its r-ball on the normals'
+  // side empty. Reads the state only (nb is the caller's scratch buffer).
+  bool findSeed(std::uint32_t v, bool& left_out, std::vector<std::pair<double, std::uint32_t>>& nb,
+                std::array<std::uint32_t, 3>& tri) const {
     const Vec3 pv = P(v);
     const double r = p_->r, r2 = p_->r2;
     const double dup2 = 1e-12 * r2;
-    nb_.clear();
+    nb.clear();
     p_->grid->forEachInBox(pv - Vec3::Constant(2 * r), pv + Vec3::Constant(2 * r),
                            [&](std::uint32_t id, const float* q) {
                              if (id == v) return;
@@ -208,15 +266,15 @@ private:
                                return;
                              }
                              if (p_->vfirst[id] != kNone) return;
-                             nb_.emplace_back(d2, id);
+                             nb.emplace_back(d2, id);
                            });
-    if (nb_.size() < 2) return false;
-    const std::size_t k = std::min<std::size_t>(nb_.size(), 16);
-    std::partial_sort(nb_.begin(), nb_.begin() + k, nb_.end());
+    if (nb.size() < 2) return false;
+    const std::size_t k = std::min<std::size_t>(nb.size(), 16);
+    std::partial_sort(nb.begin(), nb.begin() + k, nb.end());
     const Vec3 nv = N(v);
     for (std::size_t i = 0; i < k; ++i)
       for (std::size_t j = i + 1; j < k; ++j) {
-        std::uint32_t x = nb_[i].second, y = nb_[j].second;
+        std::uint32_t x = nb[i].second, y = nb[j].second;
         Vec3 px = P(x), py = P(y);
         Vec3 w = (px - pv).cross(py - pv);
         if (w.dot(nv) < 0.0) {
@@ -235,10 +293,7 @@ private:
           if ((load(q) - c).squaredNorm() < inside2) empty = false;
         });
         if (!empty) continue;
-        triangles.push_back({v, x, y});
-        newEdge(v, x, y);
-        newEdge(x, y, v);
-        newEdge(y, v, x);
+        tri = {v, x, y};
         return true;
       }
     return false;
