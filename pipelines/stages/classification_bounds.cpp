@@ -22,7 +22,7 @@ struct Bounds {
     b.max_area_mm2 = p.getDoubleOr("max_area", b.max_area_mm2);
     b.min_depth_to_noise = p.getDouble("min_depth_to_noise");
     b.min_compactness = p.getDouble("min_compactness");
-    b.reject_border = p.getBool("reject_border");
+    b.min_surround_coverage = p.getDouble("min_surround_coverage");
 
     // Deformations and measurements share segment ids.
     auto kept = std::make_shared<report::DeformationList>();
@@ -68,7 +68,8 @@ void registerClassificationBounds(StageRegistry& registry) {
        ParamSpec::realAuto("max_area", "largest segment area (mm2); auto: 4 x --max-size^2", 0, 1e12),
        ParamSpec::real("min_depth_to_noise", 3.0, "depth must exceed this many noise sigmas of the surrounding surface", 0, 1000),
        ParamSpec::real("min_compactness", 0.3, "smallest ratio of footprint height to width (lines are thin)", 0, 1),
-       ParamSpec::boolean("reject_border", true, "reject segments that touch the scan's border")},
+       ParamSpec::real("min_surround_coverage", 0.9,
+                       "share of the 12 directions around a segment that must hold scanned surface (0 keeps segments on the scan's border)", 0, 1)},
       bits(DataKind::Deformations), bits(DataKind::Deformations), false));
 }
 

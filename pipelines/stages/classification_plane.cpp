@@ -19,6 +19,8 @@ struct Classify {
     classifier.setNoiseBand(p.getDouble("noise_band"));
     classifier.setMinBoundaryPoints(static_cast<std::size_t>(p.getInt("min_boundary_points")));
     classifier.setCertaintyMethod(Method);
+    classifier.setReference(p.getString("reference") == "plane" ? classification::ReferenceKind::Plane
+                                                                : classification::ReferenceKind::Quadric);
     auto measurements = std::make_shared<std::vector<classification::SegmentMeasurement>>();
     classifier.compute(*measurements);
     auto kept = std::make_shared<report::DeformationList>();
@@ -32,8 +34,11 @@ struct Classify {
   }
 };
 
-std::vector<ParamSpec> classifyParams() {
-  return {ParamSpec::real("noise_band", 3.0, "points closer to the plane than this many noise sigmas count as undamaged surface", 0, 100),
+std::vector<ParamSpec> classifyParams(const char* reference) {
+  return {ParamSpec::choice("reference", reference, {"plane", "quadric"},
+                            "surface the heights are measured from, fitted to the points around the segment: plane (the "
+                            "chapter) or quadric (follows the panel's curvature)"),
+          ParamSpec::real("noise_band", 3.0, "points closer to the plane than this many noise sigmas count as undamaged surface", 0, 100),
           ParamSpec::integer("min_boundary_points", 8, "fewest points around a segment to fit its reference plane", 3, 100000)};
 }
 }  // namespace
@@ -43,12 +48,12 @@ void registerClassificationPlane(StageRegistry& registry) {
       "classification.point_count",
       "The chapter's classifier: a least-squares plane through the points around each segment, normal toward the outside; "
       "majority of points above: ding, below: dent; certainty = the majority fraction.",
-      classifyParams(), DataKind::Mesh | DataKind::Segments, bits(DataKind::Deformations), false));
+      classifyParams("plane"), DataKind::Mesh | DataKind::Segments, bits(DataKind::Deformations), false));
   registry.add(makeStageInfo<Classify<classification::CertaintyMethod::Weighted>>(
       "classification.weighted",
       "Like classification.point_count, but points inside the noise band are ignored and the rest weighted by area and "
       "height: certainty = 0.5 + 0.5 x (one side's share of the volume) x (significance of the depth over the noise).",
-      classifyParams(), DataKind::Mesh | DataKind::Segments, bits(DataKind::Deformations), false));
+      classifyParams("quadric"), DataKind::Mesh | DataKind::Segments, bits(DataKind::Deformations), false));
 }
 
 }  // namespace dingdent::pipeline::stages

@@ -35,7 +35,7 @@ void registerSegmentationBlobs(StageRegistry& registry) {
       "segmentation.blobs",
       "Groups the analysis's feature nodes into 26-connected blobs of voxels at the segmentation level; each blob is a "
       "segment with its triangles, vertices and surrounding points.",
-      {level, ParamSpec::integer("level_offset", 0, "how many levels coarser than the analysis level, when level is auto", 0, 6),
+      {level, ParamSpec::integer("level_offset", 1, "how many levels coarser than the analysis level, when level is auto", 0, 6),
        ParamSpec::choice("boundary", "ring", {"ring", "edge"},
                          "points for the reference plane: ring = the mesh in the voxels just around the segment; "
                          "edge = the segment's own border vertices (the chapter)")},

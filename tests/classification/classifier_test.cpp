@@ -76,8 +76,9 @@ TEST(DeformationClassifier, DentAndDingOnANoisyPanelAreTypedMeasuredAndCertain) 
   EXPECT_NEAR(dent->depth_mm, 1.0, 0.1);
   EXPECT_NEAR(ding->depth_mm, 0.8, 0.1);
   EXPECT_NEAR(std::hypot(dent->centroid.x() - 25, dent->centroid.y() - 40), 0.0, 1.5) << "marks the deepest part";
-  EXPECT_GT(dent->width_mm, 8.0);
-  EXPECT_LT(dent->width_mm, 24.0);
+  EXPECT_NEAR(dent->width_mm, 20.0, 3.0) << "twice the width at half depth: a cosine bell's diameter";
+  EXPECT_NEAR(ding->width_mm, 16.0, 3.0);
+  EXPECT_EQ(dent->surround_coverage, 1.0);
   EXPECT_GT(dent->height_mm / dent->width_mm, 0.6) << "round";
   EXPECT_GT(dent->weighted_certainty, 0.9);
   EXPECT_GT(ding->weighted_certainty, 0.9);
@@ -115,7 +116,21 @@ TEST(DeformationClassifier, UndamagedSurfaceInsideASegmentPullsOnlyThePointCount
   EXPECT_LT(ms[0].point_count_certainty, 0.75) << ms[0].points_above << " above, " << ms[0].points_below << " below";
   EXPECT_GT(ms[0].weighted_certainty, 0.9);
   EXPECT_NEAR(ms[0].depth_mm, 0.6, 0.12);
-  EXPECT_NEAR(ms[0].width_mm, 8.0, 2.5) << "the footprint beyond the noise band, not the segment";
+  EXPECT_NEAR(ms[0].width_mm, 10.0, 2.0) << "the dent's diameter, not the segment's";
+}
+
+TEST(DeformationClassifier, ASegmentOnTheScansBorderHasSurfaceOnOneSideOnly) {
+  // A dent cut by the edge of the scan: half of it, and half of its surroundings, are missing.
+  auto mesh = std::make_shared<geometry::TriangleMesh>(test::makeDeformedGrid(121, 0.5f, {{2, 30, 20, -1.0f}, {35, 30, 20, -1.0f}}, 0.01f));
+  const auto ms = measureAll(mesh, 10, 30);
+  const SegmentMeasurement* cut = nearest(ms, 2, 30);
+  const SegmentMeasurement* whole = nearest(ms, 35, 30);
+  ASSERT_TRUE(cut && whole && cut != whole);
+  EXPECT_LT(cut->surround_coverage, 0.9);
+  EXPECT_EQ(whole->surround_coverage, 1.0);
+  const auto b = DeformationBounds::fromSizeRange(10, 30);
+  EXPECT_NE(b.rejectionReason(*cut).find("border"), std::string::npos);
+  EXPECT_EQ(b.rejectionReason(*whole), "");
 }
 
 TEST(DeformationClassifier, TheOutsideDecidesDingVersusDent) {
@@ -137,6 +152,7 @@ TEST(DeformationClassifier, ShallowerThanTheNoiseIsUncertain) {
   m.noise_mm = 0.05;
   m.width_mm = 20;
   m.height_mm = 20;
+  m.surround_coverage = 1.0;
   const auto b = DeformationBounds::fromSizeRange(10, 30);
   EXPECT_NE(b.rejectionReason(m).find("within the noise"), std::string::npos);
   m.depth_mm = 1.0;
@@ -150,9 +166,9 @@ TEST(DeformationClassifier, ShallowerThanTheNoiseIsUncertain) {
   m.width_mm = m.height_mm = 60;
   EXPECT_NE(b.rejectionReason(m).find("above the largest diameter"), std::string::npos);
   m.width_mm = m.height_mm = 20;
-  m.touches_mesh_border = true;
-  EXPECT_EQ(b.rejectionReason(m), "touches the scan's border");
-  m.touches_mesh_border = false;
+  m.surround_coverage = 0.5;
+  EXPECT_NE(b.rejectionReason(m).find("on the scan's border"), std::string::npos);
+  m.surround_coverage = 1.0;
   m.problem = "too few points around the segment to fit a reference plane";
   EXPECT_EQ(b.rejectionReason(m), m.problem);
 }

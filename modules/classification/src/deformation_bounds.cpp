@@ -13,7 +13,7 @@ std::string format(const char* pattern, double a, double b) {
 
 DeformationBounds DeformationBounds::fromSizeRange(double min_size_mm, double max_size_mm) {
   DeformationBounds b;
-  b.min_diameter_mm = 0.5 * min_size_mm;
+  b.min_diameter_mm = 0.7 * min_size_mm;
   b.max_diameter_mm = 1.5 * max_size_mm;
   b.min_depth_mm = 0.0;
   b.max_depth_mm = max_size_mm;
@@ -21,13 +21,15 @@ DeformationBounds DeformationBounds::fromSizeRange(double min_size_mm, double ma
   b.min_area_mm2 = 0.0;
   b.max_area_mm2 = 4.0 * max_size_mm * max_size_mm;
   b.min_compactness = 0.3;
-  b.reject_border = true;
+  b.min_surround_coverage = 0.9;
   return b;
 }
 
 std::string DeformationBounds::rejectionReason(const SegmentMeasurement& m) const {
   if (!m.problem.empty()) return m.problem;
-  if (reject_border && m.touches_mesh_border) return "touches the scan's border";
+  if (m.surround_coverage < min_surround_coverage)
+    return format("on the scan's border: surface around it in only %.0f%% of the directions (needs %.0f%%)",
+                  100.0 * m.surround_coverage, 100.0 * min_surround_coverage);
   if (m.width_mm < min_diameter_mm) return format("%.2f mm wide, below the smallest diameter %.2f mm", m.width_mm, min_diameter_mm);
   if (m.width_mm > max_diameter_mm) return format("%.1f mm wide, above the largest diameter %.1f mm", m.width_mm, max_diameter_mm);
   if (m.depth_mm < min_depth_mm) return format("%.3f mm deep, below the minimum depth %.3f mm", m.depth_mm, min_depth_mm);

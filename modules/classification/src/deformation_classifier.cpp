@@ -76,19 +76,38 @@ SegmentMeasurement DeformationClassifier::measure(const segmentation::Segment& s
     m.problem = "too few points around the segment to fit a reference plane";
     return m;
   }
-  m.plane = fitPlane(around);
+  const ReferenceSurface reference = fitReferenceSurface(around, outside, reference_);
+  m.plane = reference.plane;
+  m.reference = reference.kind;
   if (!m.plane.valid) {
     m.problem = "the points around the segment do not span a plane";
     return m;
   }
-  if (m.plane.normal.dot(outside) < 0.0) m.plane.normal = -m.plane.normal;
-  m.noise_mm = std::max(m.plane.robust_sigma, 1e-6);
+  m.noise_mm = std::max(reference.robust_sigma, 1e-6);
+  {
+    // How much of the surface around the segment was scanned, direction by direction.
+    const Eigen::Vector3d u0 = m.plane.normal.unitOrthogonal(), w0 = m.plane.normal.cross(u0);
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (std::uint32_t v : segment.vertices) centre += mesh.vertices[v].cast<double>();
+    centre /= static_cast<double>(segment.vertices.size());
+    constexpr int kSectors = 12;
+    int hits[kSectors] = {0};
+    for (const auto& p : around) {
+      const Eigen::Vector3d d = p - centre;
+      const double angle = std::atan2(d.dot(w0), d.dot(u0));  // -pi..pi
+      const int sector = std::min(kSectors - 1, static_cast<int>((angle + M_PI) / (2.0 * M_PI) * kSectors));
+      ++hits[sector];
+    }
+    int covered = 0;
+    for (int k = 0; k < kSectors; ++k) covered += hits[k] >= 2 ? 1 : 0;
+    m.surround_coverage = static_cast<double>(covered) / kSectors;
+  }
   const double band = noise_band_ * m.noise_mm;
 
   std::vector<double> h(segment.vertices.size());
   double volume_above = 0.0, volume_below = 0.0, max_above = 0.0, max_below = 0.0;
   for (std::size_t i = 0; i < segment.vertices.size(); ++i) {
-    h[i] = m.plane.signedDistance(mesh.vertices[segment.vertices[i]].cast<double>());
+    h[i] = reference.height(mesh.vertices[segment.vertices[i]].cast<double>());
     if (h[i] > 0.0) ++m.points_above;
     else if (h[i] < 0.0) ++m.points_below;
     max_above = std::max(max_above, h[i]);
@@ -109,9 +128,11 @@ SegmentMeasurement DeformationClassifier::measure(const segmentation::Segment& s
   const double z = m.depth_mm / m.noise_mm;
   m.weighted_certainty = 0.5 + 0.5 * std::abs(dominance) * (1.0 - std::exp(-0.5 * z * z));
 
-  // The footprint: the points that deviate beyond the noise band on the deciding side and
-  // are connected, through the segment's triangles, to the deepest point (isolated noise
-  // spikes elsewhere in the segment do not widen it).
+  // The footprint: the points that deviate on the deciding side by more than the noise band
+  // and more than half the depth, connected through the segment's triangles to the deepest
+  // point (isolated noise spikes elsewhere in the segment do not widen it). Half depth makes
+  // the size independent of the noise: its extent is the full width at half depth, half the
+  // diameter of a cosine bell.
   std::vector<std::size_t> footprint;
   {
     std::size_t deepest = 0;
@@ -123,7 +144,8 @@ SegmentMeasurement DeformationClassifier::measure(const segmentation::Segment& s
       while (parent[i] != i) i = parent[i] = parent[parent[i]];
       return i;
     };
-    auto deviates = [&](std::size_t i) { return h[i] * side > band; };
+    const double level = std::max(band, 0.5 * m.depth_mm);
+    auto deviates = [&](std::size_t i) { return h[i] * side > level && h[i] * side > band; };
     for (std::uint32_t t : segment.triangles)
       for (int k = 0; k < 3; ++k) {
         const std::size_t a = slot(mesh.triangles[t][k]), b = slot(mesh.triangles[t][(k + 1) % 3]);
@@ -174,8 +196,8 @@ SegmentMeasurement DeformationClassifier::measure(const segmentation::Segment& s
   // half an edge beyond its outermost samples on either side (a deformation sampled by a
   // single point is one edge wide, not zero).
   const double mean_edge = segment.triangles.empty() ? 0.0 : std::sqrt(2.0 * m.area_mm2 / segment.triangles.size());
-  m.width_mm = hi1 - lo1 + mean_edge;
-  m.height_mm = hi2 - lo2 + mean_edge;
+  m.width_mm = 2.0 * (hi1 - lo1 + mean_edge);
+  m.height_mm = 2.0 * (hi2 - lo2 + mean_edge);
   if (m.height_mm > m.width_mm) std::swap(m.width_mm, m.height_mm);
   return m;
 }
