@@ -47,7 +47,14 @@ PcdHeader checkPcdFile(const std::string& path, std::uintmax_t file_size) {
     if (std::find(line.begin(), line.end(), '\0') != line.end())
       throw InputError(path, "not a PCD file (binary bytes in the header, line " + std::to_string(line_no) + ")");
     const auto words = splitWords(line);
+    // PCL's parser ends the header at a line of blanks (it continues only past empty lines) and
+    // splits fields at space, tab and CR only: either way it would read another header than
+    // this one (found by fuzzing: tests/fuzz/regressions/pcd/).
+    if (words.empty() && !line.empty())
+      throw InputError(path, "not a PCD file (header line " + std::to_string(line_no) + " is blank but not empty)");
     if (words.empty() || words[0].front() == '#') continue;
+    if (line.find_first_of("\f\v") != std::string_view::npos)
+      throw InputError(path, "not a PCD file (form feed or vertical tab in header line " + std::to_string(line_no) + ")");
     const std::string_view key = words[0];
     if (key == "VERSION") continue;
     if (key == "FIELDS" || key == "COLUMNS") {
