@@ -13,8 +13,12 @@ repo="$(cd "$here/../.." && pwd)"
 build="${1:-$repo/build-bench}"
 sizes="${SIZES:-100k 1m 4m}"
 threads="${THREADS:-2}"
-work="${WORK:-$(mktemp -d /tmp/dingdent-bpa-bench.XXXXXX)}"
+work="${WORK:-$(mktemp -d -t dingdent-bpa-bench.XXXXXX)}"
 mkdir -p "$work"
+if ! /usr/bin/python3 -c 'import open3d' 2>/dev/null; then
+  echo "run.sh: Open3D is missing for /usr/bin/python3 (apt-get install python3-open3d)" >&2
+  exit 1
+fi
 
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=Release -DDINGDENT_BUILD_TESTS=OFF >/dev/null 2>&1
