@@ -269,16 +269,14 @@ void InspectionScene::addTo(pcl::visualization::PCLVisualizer& viewer) {
     for (const auto& p : pts) cov += (p - impl_->center) * (p - impl_->center).transpose();
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
     if (!run.mesh) impl_->normal = eig.eigenvectors().col(0);
-    Eigen::Vector3d a1 = eig.eigenvectors().col(2);
-    a1 -= a1.dot(impl_->normal) * impl_->normal;
-    if (a1.norm() < 1e-9) a1 = impl_->normal.unitOrthogonal();
-    a1.normalize();
-    Eigen::Vector3d a2 = impl_->normal.cross(a1);
-    // Screen up: the in-plane axis closer to +y (else +z), so a flat panel in xy looks like a plot.
+    // Screen up: world +y (+z when the panel faces along y) laid into the panel's plane, so
+    // a panel scanned in xy looks like a plot of it; a square panel is not turned by PCA's
+    // arbitrary axes.
     const Eigen::Vector3d pref = std::abs(impl_->normal.y()) > 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
-    if (std::abs(a1.dot(pref)) > std::abs(a2.dot(pref)) + 0.35) std::swap(a1, a2);
-    if (a2.dot(pref) < 0) a2 = -a2;
-    a1 = a2.cross(impl_->normal);
+    Eigen::Vector3d a2 = pref - pref.dot(impl_->normal) * impl_->normal;
+    if (a2.norm() < 1e-6) a2 = impl_->normal.unitOrthogonal();
+    a2.normalize();
+    const Eigen::Vector3d a1 = a2.cross(impl_->normal);
     impl_->major = a1;
     impl_->up = a2;
   }

@@ -105,7 +105,7 @@ bool readMeshFile(const fs::path& path, RunFolder& run) {
   for (const auto& p : blob.polygons) {
     if (p.vertices.size() < 3) continue;
     bool ok = true;
-    for (auto v : p.vertices) ok = ok && v < n;
+    for (auto v : p.vertices) ok = ok && static_cast<std::size_t>(v) < n;
     if (!ok) continue;
     for (std::size_t k = 1; k + 1 < p.vertices.size(); ++k)
       mesh->triangles.emplace_back(static_cast<int>(p.vertices[0]), static_cast<int>(p.vertices[k]),
