@@ -6,6 +6,7 @@
 #include "commands.h"
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
+#include "dingdent/pipeline/memory_estimate.h"
 #include "dingdent/pipeline/scan_run.h"
 #include "dingdent/viz/run_report.h"  // report.html after the run (modules/viz)
 
@@ -16,6 +17,7 @@ struct RunArgs {
   std::string input, config, output, viewpoint, units = "mm";
   double min_size = 5.0, max_size = 50.0;
   std::vector<std::string> overrides;
+  std::string max_memory;  // empty: 75% of the physical memory
 };
 
 Eigen::Vector3f parseViewpoint(const std::string& text) {
@@ -70,6 +72,8 @@ void addRunCommand(CLI::App& app, Action& action) {
   run->add_option("--max-size", args->max_size, "largest deformation diameter of interest, mm")->capture_default_str();
   run->add_option("--set", args->overrides, "override a parameter: stage.key=value (stage: tag or type); repeatable");
   run->add_option("--units", args->units, "units of the input coordinates")->check(CLI::IsMember({"mm", "m"}))->capture_default_str();
+  run->add_option("--max-memory", args->max_memory,
+                  "refuse up front a scan estimated to need more (e.g. 16G; 0: no limit; default: 75% of RAM)");
   // The inspection page (modules/viz): first --no-html, second --html-images.
   auto page = std::make_shared<std::pair<bool, bool>>(false, false);
   run->add_flag("--no-html", page->first, "do not write DIR/report.html (the inspection page)");
@@ -86,6 +90,8 @@ void addRunCommand(CLI::App& app, Action& action) {
       options.max_size_mm = args->max_size;
       options.unit_scale = args->units == "m" ? 1000.0 : 1.0;
       options.overrides = args->overrides;
+      options.max_memory_bytes = args->max_memory.empty() ? pipeline::defaultMaxMemoryBytes()
+                                                          : pipeline::parseMemorySize(args->max_memory);
       const auto result = pipeline::runScan(options);
       printTable(result.report, result.output_dir.string());
       if (!page->first) viz::writeRunReportAfterRun(result.output_dir, page->second);

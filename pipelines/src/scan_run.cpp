@@ -14,6 +14,7 @@
 #include "dingdent/io/scan_reader.h"
 #include "dingdent/pipeline/chain.h"
 #include "dingdent/pipeline/chain_runner.h"
+#include "dingdent/pipeline/memory_estimate.h"
 #include "dingdent/pipeline/run_context.h"
 #include "dingdent/report/report_json.h"
 
@@ -141,6 +142,16 @@ ScanRunResult runScan(const ScanRunOptions& options) {
   const bool input_is_mesh = static_cast<bool>(context.data.mesh);
   if (input_is_mesh) log::info("input is a mesh: stages that build a mesh are skipped");
   validateChain(chain, context.data.available());
+  if (options.max_memory_bytes) {  // --max-memory: refused up front rather than killed half-way
+    std::vector<std::string> types;
+    for (const auto& stage : chain.stages)
+      if (!(input_is_mesh && stage.info && stage.info->skip_for_mesh_input)) types.push_back(stage.type);
+    const std::uint64_t needed = estimateRunBytes(context.data.cloud->size(), input_is_mesh, types);
+    if (needed > options.max_memory_bytes)
+      throw InputError(options.input, std::to_string(context.data.cloud->size()) + " points need about " +
+                                          formatBytes(needed) + " (estimate), more than --max-memory " +
+                                          formatBytes(options.max_memory_bytes));
+  }
 
   const fs::path final_dir = options.output_dir ? fs::path(*options.output_dir) : defaultOutputDir(options.input);
   std::error_code ec;

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -21,6 +22,9 @@ struct ScanRunOptions {
   double max_size_mm = 50.0;
   double unit_scale = 1.0;                 // 1000 for --units m
   std::vector<std::string> overrides;      // "stage.key=value"
+  // --max-memory: a scan whose estimated peak (memory_estimate.h) exceeds this is refused
+  // before any stage runs. 0: no limit.
+  std::uint64_t max_memory_bytes = 0;
 };
 
 struct ScanRunResult {

@@ -1,0 +1,68 @@
+// Every input a fuzzer found (tests/fuzz/regressions/<format>/) is read again here: each must
+// be rejected with a dingdent::InputError naming the file, never crash. <format> is pcd, ply,
+// obj, stl or xyz (read with readScan under that extension) or chain (loadChainText).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "dingdent/common/error.h"
+#include "dingdent/io/scan_reader.h"
+#include "dingdent/pipeline/chain.h"
+#include "test_support.h"
+
+using namespace dingdent;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path regressionsDir() { return test::sourceDir() / "tests" / "fuzz" / "regressions"; }
+
+std::vector<fs::path> filesOf(const std::string& format) {
+  std::vector<fs::path> files;
+  const fs::path dir = regressionsDir() / format;
+  if (!fs::is_directory(dir)) return files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_regular_file() && e.path().filename().string()[0] != '.') files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::string bytesOf(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST(FuzzRegressions, EveryFoundScanIsAnInputError) {
+  test::TempDir dir;
+  int n = 0;
+  for (const std::string format : {"pcd", "ply", "obj", "stl", "xyz"}) {
+    for (const auto& file : filesOf(format)) {
+      // Under the extension the fuzzer used, whatever the regression file is called.
+      const fs::path copy = dir / (file.filename().string() + "." + format);
+      fs::copy_file(file, copy);
+      try {
+        io::readScan(copy.string());
+        ADD_FAILURE() << file << " was accepted; a regression input must be rejected";
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(copy.filename().string()), std::string::npos) << e.what();
+      }
+      ++n;
+    }
+  }
+  std::cout << n << " scan regression inputs read\n";
+}
+
+TEST(FuzzRegressions, EveryFoundChainIsAnInputError) {
+  int n = 0;
+  for (const auto& file : filesOf("chain")) {
+    EXPECT_THROW(pipeline::loadChainText(bytesOf(file), file.filename().string()), InputError) << file;
+    ++n;
+  }
+  std::cout << n << " chain regression inputs read\n";
+}
