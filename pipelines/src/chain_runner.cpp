@@ -50,6 +50,7 @@ std::vector<StageRecord> runChain(const Chain& chain, RunContext& context, bool 
       log::info(prefix + ": skipped (input is already a mesh)");
     } else {
       context.current_stage_report = nlohmann::json::object();
+      log::progress(prefix + ": running on " + record.in + " ...");
       const auto start = std::chrono::steady_clock::now();
       try {
         auto stage = config.info->create(config.params);

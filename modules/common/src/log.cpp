@@ -52,6 +52,10 @@ void warn(const std::string& message) {
   if (g_level >= Level::Normal) emit("warning: " + message);
 }
 
+void progress(const std::string& message) {
+  if (g_level >= Level::Verbose || (g_level >= Level::Normal && isatty(STDERR_FILENO))) emit(message);
+}
+
 Progress::Progress(std::string label, std::size_t total)
     : label_(std::move(label)), total_(total),
       enabled_(g_level >= Level::Verbose || (g_level >= Level::Normal && isatty(STDERR_FILENO))) {}

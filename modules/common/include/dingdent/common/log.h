@@ -13,6 +13,9 @@ Level level();
 void info(const std::string& message);     // shown unless --quiet
 void detail(const std::string& message);   // shown with --verbose
 void warn(const std::string& message);     // shown unless --quiet, prefixed "warning: "
+// Shown when stderr is a terminal (a person is watching) or with --verbose: progress that
+// would only clutter a batch log.
+void progress(const std::string& message);
 
 // While held, info/detail/warn messages are kept back instead of printed: a command
 // holds its preliminary messages until the input and the chain have been checked, so bad
