@@ -13,32 +13,35 @@ namespace dingdent::pipeline {
 
 namespace {
 
-// Measured: see docs/performance.md, "Memory" (the slope between 1 M and 4 M points, rounded
-// up). Stages absent here are priced at kUnknownStage.
+// Measured: docs/performance.md, "Memory": the growth of the peak (VmHWM) over each stage of
+// the default chain, per input point, between a 1 M and a 4 M point scan, with a margin of
+// about 1.4 (the voxel leaf, and so what the later stages get, depends on --min-size). A stage
+// whose work stayed below an earlier stage's peak is given a small figure, not 0. Stages not
+// in the default chain were not measured: they get conservative guesses.
 const std::map<std::string, double>& measuredStages() {
   static const std::map<std::string, double> table = {
-      {"filters.statistical_outlier", 120.0},
-      {"filters.radius_outlier", 120.0},
-      {"filters.voxel_grid", 60.0},
-      {"filters.crop_box", 50.0},
-      {"filters.passthrough", 50.0},
-      {"filters.mls", 400.0},
-      {"filters.normals", 120.0},
-      {"surface.ball_pivoting", 400.0},
-      {"surface.greedy_projection", 400.0},
-      {"surface.laplacian", 80.0},
-      {"analysis.octree", 200.0},
-      {"segmentation.blobs", 40.0},
-      {"classification.weighted", 20.0},
-      {"classification.point_count", 20.0},
-      {"classification.bounds", 10.0},
-      {"writers.ply", 60.0},
-      {"writers.pcd", 60.0},
+      {"filters.statistical_outlier", 130.0},  // measured 89
+      {"filters.voxel_grid", 40.0},            // 28
+      {"filters.normals", 50.0},               // 36
+      {"surface.ball_pivoting", 50.0},         // 34
+      {"surface.laplacian", 10.0},             // below the peak
+      {"analysis.octree", 10.0},               // below the peak
+      {"segmentation.blobs", 5.0},             // below the peak
+      {"classification.weighted", 5.0},        // below the peak
+      {"classification.point_count", 5.0},     // as weighted
+      {"classification.bounds", 5.0},          // below the peak
+      {"writers.ply", 10.0},                   // below the peak
+      {"writers.pcd", 10.0},                   // as writers.ply
+      {"filters.radius_outlier", 130.0},       // as statistical_outlier (a kd-tree and the neighbours)
+      {"filters.crop_box", 20.0},              // a copy of the kept points
+      {"filters.passthrough", 20.0},
+      {"filters.mls", 300.0},                  // not measured
+      {"surface.greedy_projection", 300.0},    // not measured
   };
   return table;
 }
-constexpr double kUnknownStage = 400.0;
-constexpr double kFixedBytes = 150e6;  // the process before any data: libraries, registry
+constexpr double kUnknownStage = 300.0;
+constexpr double kFixedBytes = 100e6;  // the process before any data: libraries, registry (measured 77 MB)
 
 }  // namespace
 
@@ -48,7 +51,9 @@ double stageBytesPerPoint(const std::string& stage_type) {
   return it == table.end() ? kUnknownStage : it->second;
 }
 
-double inputBytesPerPoint(bool mesh_input) { return mesh_input ? 250.0 : 150.0; }
+// Measured 66 for a cloud (the PLY blob and the cloud while both exist); a mesh adds its
+// triangles (about 2 a vertex, 12 bytes each) and their copies: not measured.
+double inputBytesPerPoint(bool mesh_input) { return mesh_input ? 200.0 : 90.0; }
 
 std::uint64_t estimateRunBytes(std::uint64_t points, bool mesh_input, const std::vector<std::string>& stage_types) {
   double per_point = inputBytesPerPoint(mesh_input);
