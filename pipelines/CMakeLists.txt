@@ -7,7 +7,7 @@ set(DINGDENT_STAGE_SOURCES
   stages/filters_radius_outlier.cpp stages/filters_voxel_grid.cpp stages/filters_mls.cpp stages/filters_normals.cpp
   stages/writers_ply.cpp stages/writers_pcd.cpp
   stages/surface_ball_pivoting.cpp stages/surface_laplacian.cpp stages/surface_greedy_projection.cpp
-  stages/analysis_octree.cpp
+  stages/analysis_octree.cpp stages/analysis_curvature.cpp stages/analysis_residual.cpp
   stages/segmentation_blobs.cpp stages/classification_plane.cpp stages/classification_bounds.cpp
 )
 
@@ -19,14 +19,14 @@ configure_file(src/default_chain.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_chai
 
 add_library(dingdent_pipeline STATIC
   src/parameters.cpp src/data_kind.cpp src/run_context.cpp src/stage_registry.cpp src/chain.cpp
-  src/chain_runner.cpp src/scan_run.cpp src/builtin_stages.cpp src/memory_estimate.cpp
+  src/chain_runner.cpp src/scan_run.cpp src/builtin_stages.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_chain.cpp ${DINGDENT_STAGE_SOURCES})
 add_library(dingdent::pipeline ALIAS dingdent_pipeline)
 target_include_directories(dingdent_pipeline PUBLIC include PRIVATE stages)
 target_link_libraries(dingdent_pipeline
   PUBLIC dingdent::geometry dingdent::common dingdent::report nlohmann_json::nlohmann_json
   PRIVATE dingdent::io dingdent::filters yaml-cpp dingdent_pcl dingdent_warnings)
-foreach(extra surface analysis segmentation classification synth evaluation viz)
+foreach(extra surface analysis segmentation classification synth evaluation viz baselines experiment)
   if(TARGET dingdent_${extra})
     target_link_libraries(dingdent_pipeline PUBLIC dingdent_${extra})
   endif()
@@ -35,8 +35,9 @@ endforeach()
 set(DINGDENT_APP_SOURCES
   app/main.cpp app/command_run.cpp app/command_validate.cpp app/command_stages.cpp
   app/command_synth.cpp app/command_evaluate.cpp app/command_evaluate_suite.cpp
-  app/command_reconstruct.cpp app/command_batch.cpp
+  app/command_reconstruct.cpp
   app/command_view.cpp app/command_snapshot.cpp
+  app/command_experiment.cpp
 )
 add_executable(dingdent_app ${DINGDENT_APP_SOURCES})
 set_target_properties(dingdent_app PROPERTIES OUTPUT_NAME dingdent)

@@ -15,6 +15,8 @@ void registerSurfaceBallPivoting(StageRegistry&);
 void registerSurfaceLaplacian(StageRegistry&);
 void registerSurfaceGreedyProjection(StageRegistry&);
 void registerAnalysisOctree(StageRegistry&);
+void registerAnalysisCurvature(StageRegistry&);
+void registerAnalysisResidual(StageRegistry&);
 void registerSegmentationBlobs(StageRegistry&);
 void registerClassificationPlane(StageRegistry&);
 void registerClassificationBounds(StageRegistry&);
@@ -37,6 +39,8 @@ void registerBuiltinStages(StageRegistry& registry) {
   registerSurfaceLaplacian(registry);
   registerSurfaceGreedyProjection(registry);
   registerAnalysisOctree(registry);
+  registerAnalysisCurvature(registry);
+  registerAnalysisResidual(registry);
   registerSegmentationBlobs(registry);
   registerClassificationPlane(registry);
   registerClassificationBounds(registry);

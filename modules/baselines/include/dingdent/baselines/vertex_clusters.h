@@ -1,0 +1,27 @@
+#pragma once
+// From flagged mesh vertices to segments the classification stages understand: Euclidean
+// clustering of the flagged vertices (PCL's EuclideanClusterExtraction), then per cluster
+// its triangles (those with at least two vertices in it), their vertices, and the ring of
+// vertices around it (a few mesh-edge steps outside) for the reference surface.
+#include <cstdint>
+#include <vector>
+
+#include "dingdent/geometry/triangle_mesh.h"
+#include "dingdent/segmentation/segment_set.h"
+
+namespace dingdent::baselines {
+
+// Clusters of vertex indices (each ascending), largest first; clusters smaller than
+// min_points are dropped.
+std::vector<std::vector<std::uint32_t>> clusterVertices(const geometry::TriangleMesh& mesh, const std::vector<std::uint32_t>& flagged,
+                                                        double tolerance_mm, std::size_t min_points);
+
+// ring_steps: how many mesh-edge steps outside a segment its surrounding points reach.
+// Segment ids are 1-based in cluster order; clusters left without a triangle are dropped.
+segmentation::SegmentSet segmentsFromClusters(const geometry::TriangleMesh& mesh,
+                                              const std::vector<std::vector<std::uint32_t>>& clusters, int ring_steps);
+
+// The mean edge length (sqrt(2 x the mean triangle area)), 1 for an empty mesh.
+double meanEdgeLength(const geometry::TriangleMesh& mesh);
+
+}  // namespace dingdent::baselines

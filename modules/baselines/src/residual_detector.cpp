@@ -1,0 +1,160 @@
+#include "dingdent/baselines/residual_detector.h"
+
+#include <pcl/kdtree/kdtree_flann.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <tuple>
+
+#include "dingdent/baselines/robust_statistics.h"
+#include "dingdent/baselines/vertex_clusters.h"
+#include "dingdent/common/error.h"
+
+namespace dingdent::baselines {
+namespace {
+
+struct LocalQuadric {
+  Eigen::Vector3d origin, e0, e1, n;
+  Eigen::Matrix<double, 6, 1> q = Eigen::Matrix<double, 6, 1>::Zero();  // a u^2 + b uv + c v^2 + d u + e v + f
+  double residual(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d d = p - origin;
+    const double u = d.dot(e0), v = d.dot(e1), h = d.dot(n);
+    return h - (q[0] * u * u + q[1] * u * v + q[2] * v * v + q[3] * u + q[4] * v + q[5]);
+  }
+};
+
+// PCA frame of the points, normal turned to `outward`, then a least-squares quadric; the
+// points beyond 2.5 robust sigmas are dropped and the quadric refitted (twice).
+bool fitQuadric(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& outward, LocalQuadric& fit) {
+  if (points.size() < 10) return false;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& p : points) cov += (p - mean) * (p - mean).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  fit.origin = mean;
+  fit.n = eig.eigenvectors().col(0);
+  if (fit.n.dot(outward) < 0) fit.n = -fit.n;
+  fit.e0 = eig.eigenvectors().col(2);
+  fit.e1 = fit.n.cross(fit.e0);
+  std::vector<char> use(points.size(), 1);
+  for (int pass = 0; pass < 3; ++pass) {
+    Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
+    std::size_t used = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (!use[i]) continue;
+      const Eigen::Vector3d d = points[i] - fit.origin;
+      const double u = d.dot(fit.e0), v = d.dot(fit.e1), h = d.dot(fit.n);
+      Eigen::Matrix<double, 6, 1> row;
+      row << u * u, u * v, v * v, u, v, 1.0;
+      A += row * row.transpose();
+      b += row * h;
+      ++used;
+    }
+    if (used < 10) return pass > 0;
+    fit.q = A.ldlt().solve(b);
+    if (!fit.q.allFinite()) return false;
+    if (pass == 2) break;
+    std::vector<double> r(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) r[i] = fit.residual(points[i]);
+    std::vector<double> kept;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (use[i]) kept.push_back(r[i]);
+    const RobustSpread s = robustSpread(kept);
+    const double limit = 2.5 * std::max(s.sigma, 1e-9);
+    for (std::size_t i = 0; i < points.size(); ++i) use[i] = std::abs(r[i] - s.median) <= limit;
+  }
+  return true;
+}
+
+}  // namespace
+
+void ResidualDetector::compute(segmentation::SegmentSet& out) {
+  if (!mesh_ || mesh_->vertices.empty()) throw InputError("analysis.residual", "needs a non-empty mesh");
+  if (!(fit_radius_mm_ > 0.0)) throw InputError("analysis.residual", "fit radius must be positive");
+  const geometry::TriangleMesh& mesh = *mesh_;
+  const std::size_t nv = mesh.vertices.size();
+  // Outward vertex normals from the winding (the sum of the incident unnormalised face normals).
+  std::vector<Eigen::Vector3d> normal(nv, Eigen::Vector3d::Zero());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Eigen::Vector3d fn = mesh.faceNormalScaled(t).cast<double>();
+    for (int k = 0; k < 3; ++k) normal[static_cast<std::size_t>(mesh.triangles[t][k])] += fn;
+  }
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  cloud->reserve(nv);
+  for (const auto& v : mesh.vertices) cloud->push_back(pcl::PointXYZ(v.x(), v.y(), v.z()));
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setInputCloud(cloud);
+
+  // Cells of a quarter of the fit radius; each vertex is measured against its cell's quadric.
+  const double cell = fit_radius_mm_ / 4.0;
+  std::map<std::tuple<long, long, long>, std::vector<std::uint32_t>> cells;
+  for (std::size_t i = 0; i < nv; ++i) {
+    const auto& p = mesh.vertices[i];
+    cells[{static_cast<long>(std::floor(p.x() / cell)), static_cast<long>(std::floor(p.y() / cell)),
+           static_cast<long>(std::floor(p.z() / cell))}]
+        .push_back(static_cast<std::uint32_t>(i));
+  }
+  std::vector<const std::vector<std::uint32_t>*> members;
+  for (const auto& [key, list] : cells) members.push_back(&list);
+
+  residuals_.assign(nv, std::numeric_limits<double>::quiet_NaN());
+  std::size_t fits = 0;
+#pragma omp parallel for schedule(dynamic) reduction(+ : fits)
+  for (long c = 0; c < static_cast<long>(members.size()); ++c) {
+    const std::vector<std::uint32_t>& in_cell = *members[static_cast<std::size_t>(c)];
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (std::uint32_t v : in_cell) centre += mesh.vertices[v].cast<double>();
+    centre /= static_cast<double>(in_cell.size());
+    std::vector<int> found;
+    std::vector<float> d2;
+    tree.radiusSearch(pcl::PointXYZ(static_cast<float>(centre.x()), static_cast<float>(centre.y()), static_cast<float>(centre.z())),
+                      fit_radius_mm_, found, d2);
+    std::sort(found.begin(), found.end());
+    const std::size_t stride = std::max<std::size_t>(1, (found.size() + max_fit_points_ - 1) / std::max<std::size_t>(1, max_fit_points_));
+    std::vector<Eigen::Vector3d> points;
+    Eigen::Vector3d outward = Eigen::Vector3d::Zero();
+    for (std::size_t k = 0; k < found.size(); k += stride) {
+      points.push_back(mesh.vertices[static_cast<std::size_t>(found[k])].cast<double>());
+      outward += normal[static_cast<std::size_t>(found[k])];
+    }
+    LocalQuadric fit;
+    if (!fitQuadric(points, outward, fit)) continue;
+    ++fits;
+    for (std::uint32_t v : in_cell) residuals_[v] = fit.residual(mesh.vertices[v].cast<double>());
+  }
+
+  const RobustSpread spread = robustSpread(residuals_);
+  stats_ = {};
+  stats_.fit_radius_mm = fit_radius_mm_;
+  stats_.fits = fits;
+  stats_.noise_sigma_mm = spread.sigma;
+  stats_.threshold_mm = std::max(k_ * spread.sigma, min_depth_mm_);
+  std::vector<std::uint32_t> above, below;
+  for (std::size_t i = 0; i < nv; ++i) {
+    const double r = residuals_[i] - spread.median;
+    if (!std::isfinite(r)) continue;
+    if (r > stats_.threshold_mm) above.push_back(static_cast<std::uint32_t>(i));
+    if (r < -stats_.threshold_mm) below.push_back(static_cast<std::uint32_t>(i));
+  }
+  stats_.flagged = above.size() + below.size();
+  const double tolerance = tolerance_mm_ > 0.0 ? tolerance_mm_ : 2.0 * meanEdgeLength(mesh);
+  auto clusters = clusterVertices(mesh, above, tolerance, min_points_);
+  auto lower = clusterVertices(mesh, below, tolerance, min_points_);
+  clusters.insert(clusters.end(), lower.begin(), lower.end());
+  std::stable_sort(clusters.begin(), clusters.end(), [](const auto& a, const auto& b) {
+    return a.size() != b.size() ? a.size() > b.size() : a.front() < b.front();
+  });
+  stats_.clusters = clusters.size();
+  out = segmentsFromClusters(mesh, clusters, ring_steps_);
+}
+
+}  // namespace dingdent::baselines

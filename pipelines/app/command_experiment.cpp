@@ -1,0 +1,90 @@
+// dingdent experiment EXPERIMENT.yaml [--jobs N] [--output DIR]: every chain x scan set x sweep
+// point of the experiment, each scan in its own `dingdent run` worker process (N at a time; a
+// crash is one failed run), resumable, scored against the truths, tabulated into
+// results.csv / results_scans.csv / results.md, and for one-parameter sweeps plotted to
+// recall_precision.png. See modules/experiment.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include "commands.h"
+#include "dingdent/common/error.h"
+#include "dingdent/common/log.h"
+#include "dingdent/experiment/experiment_runner.h"
+#include "dingdent/experiment/experiment_spec.h"
+#include "dingdent/experiment/result_table.h"
+#include "dingdent/experiment/sweep_plot.h"
+#include "dingdent/pipeline/scan_run.h"
+
+namespace dingdent::app {
+namespace {
+namespace fs = std::filesystem;
+
+struct ExperimentArgs {
+  std::string file, output;
+  int jobs = 1;
+  bool no_plot = false;
+};
+
+void writeFile(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw InputError(path.string(), "cannot write");
+}
+
+int runExperiment(const ExperimentArgs& args) {
+  if (args.jobs < 1 || args.jobs > 256) throw InputError("--jobs", "must be 1..256");
+  const experiment::ExperimentSpec spec = experiment::loadExperimentFile(args.file);
+  const fs::path out = args.output.empty() ? fs::path("out") / ("experiment-" + spec.name) : fs::path(args.output);
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw InputError("experiment", "cannot find the dingdent executable (" + ec.message() + ")");
+
+  experiment::ExperimentRunner runner;
+  runner.setExecutable(self);
+  runner.setJobs(args.jobs);
+  runner.setDefaultChain(pipeline::defaultChainYaml());
+  const experiment::ExperimentResult result = runner.run(spec, out);
+
+  std::string plot_md;
+  const std::vector<experiment::PlotSeries> series = experiment::plotSeries(result);
+  if (series.empty()) {
+    plot_md = "_No plot: not a one-parameter sweep._";
+  } else if (args.no_plot) {
+    plot_md = "_No plot: --no-plot was given._";
+  } else {
+    experiment::SweepPlot plot;
+    plot.setTitle(spec.name + ": recall and precision");
+    plot.setXLabel(experiment::plotXLabel(result));
+    plot.setSeries(series);
+    const experiment::PlotOutcome outcome = plot.render(out / "recall_precision.png");
+    if (outcome.written) plot_md = "![recall and precision against " + experiment::plotXLabel(result) + "](recall_precision.png)";
+    else {
+      plot_md = "_No plot: " + outcome.problem + "._";
+      log::warn("experiment: plot skipped: " + outcome.problem);
+    }
+  }
+  const std::string md = experiment::resultsMarkdown(result, plot_md);
+  writeFile(out / "results.md", md);
+  writeFile(out / "results.csv", experiment::summaryCsv(result));
+  writeFile(out / "results_scans.csv", experiment::scanCsv(result));
+  std::printf("%s\n%zu runs: %zu run now, %zu resumed, %zu failed\nresults: %s\n", md.c_str(), result.plan.runs.size(),
+              result.executed, result.resumed, result.failed, (out / "results.md").string().c_str());
+  return result.failed > 0 ? 1 : 0;
+}
+
+}  // namespace
+
+void addExperimentCommand(CLI::App& app, Action& action) {
+  auto args = std::make_shared<ExperimentArgs>();
+  CLI::App* cmd = app.add_subcommand("experiment", "run an experiment: chains x scan sets x parameter sweeps, scored and tabulated (exit 1: some runs failed)");
+  cmd->add_option("file", args->file, "experiment YAML (see config/experiments/)")->required();
+  cmd->add_option("-j,--jobs", args->jobs, "worker processes at a time")->capture_default_str();
+  cmd->add_option("-o,--output", args->output, "output folder (default: out/experiment-<name>); finished runs in it are reused");
+  cmd->add_flag("--no-plot", args->no_plot, "do not render the recall/precision plot");
+  cmd->callback([args, &action] { action = [args] { return runExperiment(*args); }; });
+}
+
+}  // namespace dingdent::app

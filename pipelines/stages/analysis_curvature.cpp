@@ -1,0 +1,63 @@
+// analysis.curvature: the PCL user's baseline (modules/baselines/curvature_detector.h).
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "dingdent/baselines/curvature_detector.h"
+#include "dingdent/baselines/vertex_clusters.h"
+#include "dingdent/common/error.h"
+#include "dingdent/segmentation/segment_set.h"
+#include "stage_support.h"
+
+namespace dingdent::pipeline::stages {
+namespace {
+struct CurvatureStage {
+  Parameters p;
+  explicit CurvatureStage(const Parameters& params) : p(params) {}
+  void run(RunContext& context) {
+    if (!context.data.mesh || context.data.mesh->triangles.empty()) throw InputError("analysis.curvature", "there is no mesh to analyse");
+    const double edge = baselines::meanEdgeLength(*context.data.mesh);
+    const double radius = p.isAuto("radius") ? std::max(0.5 * context.min_size_mm, 2.5 * edge) : p.getDouble("radius");
+    const double min_points = p.isAuto("min_cluster_size")
+                                  ? std::max(5.0, std::round(0.1 * M_PI * 0.25 * context.min_size_mm * context.min_size_mm / (edge * edge)))
+                                  : p.getDouble("min_cluster_size");
+    baselines::CurvatureDetector detector;
+    detector.setInputMesh(context.data.mesh);
+    detector.setRadius(radius);
+    detector.setThresholdSigmas(p.getDouble("k"));
+    detector.setClusterTolerance(p.isAuto("cluster_tolerance") ? 0.0 : p.getDouble("cluster_tolerance"));
+    detector.setMinClusterSize(static_cast<std::size_t>(min_points));
+    detector.setRingSteps(static_cast<int>(p.getInt("ring_steps")));
+    auto segments = std::make_shared<segmentation::SegmentSet>();
+    detector.compute(*segments);
+    const auto& s = detector.stats();
+    auto& report = context.stageReport();
+    report["radius_mm"] = s.radius_mm;
+    report["median"] = s.median;
+    report["sigma"] = s.sigma;
+    report["threshold"] = s.threshold;
+    report["flagged_vertices"] = s.flagged;
+    report["min_cluster_size"] = min_points;
+    report["segments"] = segments->segments.size();
+    context.data.segments = segments;
+    context.data.measurements.reset();
+  }
+};
+}  // namespace
+
+void registerAnalysisCurvature(StageRegistry& registry) {
+  registry.add(makeStageInfo<CurvatureStage>(
+      "analysis.curvature",
+      "Baseline: PCL's surface variation (NormalEstimation curvature) per mesh vertex at the operator's scale, vertices "
+      "above median + k x 1.4826 MAD flagged, Euclidean clusters of them as segments (for classification.*).",
+      {ParamSpec::realAuto("radius", "neighbourhood radius, mm; auto: --min-size / 2, at least 2.5 mean mesh edges", 0.001, 1e6),
+       ParamSpec::real("k", 4.0, "robust sigmas above the median surface variation", 0, 1000),
+       ParamSpec::realAuto("cluster_tolerance", "Euclidean clustering distance, mm; auto: 2 mean mesh edges", 0.001, 1e6),
+       ParamSpec::realAuto("min_cluster_size",
+                           "fewest flagged vertices in a segment; auto: a tenth of the vertices in a --min-size disc, at least 5",
+                           1, 1e9),
+       ParamSpec::integer("ring_steps", 3, "mesh-edge steps outside a segment that give its surrounding points", 1, 100)},
+      bits(DataKind::Mesh), bits(DataKind::Segments), false));
+}
+
+}  // namespace dingdent::pipeline::stages

@@ -1,0 +1,67 @@
+// analysis.residual: the surface-defect-map baseline (modules/baselines/residual_detector.h).
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "dingdent/baselines/residual_detector.h"
+#include "dingdent/baselines/vertex_clusters.h"
+#include "dingdent/common/error.h"
+#include "dingdent/segmentation/segment_set.h"
+#include "stage_support.h"
+
+namespace dingdent::pipeline::stages {
+namespace {
+struct ResidualStage {
+  Parameters p;
+  explicit ResidualStage(const Parameters& params) : p(params) {}
+  void run(RunContext& context) {
+    if (!context.data.mesh || context.data.mesh->triangles.empty()) throw InputError("analysis.residual", "there is no mesh to analyse");
+    const double edge = baselines::meanEdgeLength(*context.data.mesh);
+    const double radius = p.isAuto("fit_radius") ? std::max(context.max_size_mm, 10.0 * edge) : p.getDouble("fit_radius");
+    const double min_points = p.isAuto("min_cluster_size")
+                                  ? std::max(5.0, std::round(0.1 * M_PI * 0.25 * context.min_size_mm * context.min_size_mm / (edge * edge)))
+                                  : p.getDouble("min_cluster_size");
+    baselines::ResidualDetector detector;
+    detector.setInputMesh(context.data.mesh);
+    detector.setFitRadius(radius);
+    detector.setThresholdSigmas(p.getDouble("k"));
+    detector.setMinDepth(p.getDouble("min_depth"));
+    detector.setClusterTolerance(p.isAuto("cluster_tolerance") ? 0.0 : p.getDouble("cluster_tolerance"));
+    detector.setMinClusterSize(static_cast<std::size_t>(min_points));
+    detector.setRingSteps(static_cast<int>(p.getInt("ring_steps")));
+    auto segments = std::make_shared<segmentation::SegmentSet>();
+    detector.compute(*segments);
+    const auto& s = detector.stats();
+    auto& report = context.stageReport();
+    report["fit_radius_mm"] = s.fit_radius_mm;
+    report["fits"] = s.fits;
+    report["noise_sigma_mm"] = s.noise_sigma_mm;
+    report["threshold_mm"] = s.threshold_mm;
+    report["flagged_vertices"] = s.flagged;
+    report["min_cluster_size"] = min_points;
+    report["segments"] = segments->segments.size();
+    context.data.segments = segments;
+    context.data.measurements.reset();
+  }
+};
+}  // namespace
+
+void registerAnalysisResidual(StageRegistry& registry) {
+  registry.add(makeStageInfo<ResidualStage>(
+      "analysis.residual",
+      "Baseline (Doring et al. 2004, surface-defect maps): each vertex's distance from a local quadric fitted robustly over "
+      "a radius larger than the largest deformation; vertices beyond k robust noise sigmas flagged, Euclidean clusters "
+      "per sign as segments (for classification.*).",
+      {ParamSpec::realAuto("fit_radius", "radius of the reference fit, mm; auto: --max-size (twice the largest radius), at "
+                                         "least 10 mean mesh edges", 0.001, 1e6),
+       ParamSpec::real("k", 4.0, "threshold in robust noise sigmas (1.4826 MAD of the residuals)", 0, 1000),
+       ParamSpec::real("min_depth", 0.0, "flag only residuals at least this large as well, mm", 0, 1e6),
+       ParamSpec::realAuto("cluster_tolerance", "Euclidean clustering distance, mm; auto: 2 mean mesh edges", 0.001, 1e6),
+       ParamSpec::realAuto("min_cluster_size",
+                           "fewest flagged vertices in a segment; auto: a tenth of the vertices in a --min-size disc, at least 5",
+                           1, 1e9),
+       ParamSpec::integer("ring_steps", 3, "mesh-edge steps outside a segment that give its surrounding points", 1, 100)},
+      bits(DataKind::Mesh), bits(DataKind::Segments), false));
+}
+
+}  // namespace dingdent::pipeline::stages
