@@ -19,7 +19,7 @@ configure_file(src/default_chain.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_chai
 
 add_library(dingdent_pipeline STATIC
   src/parameters.cpp src/data_kind.cpp src/run_context.cpp src/stage_registry.cpp src/chain.cpp
-  src/chain_runner.cpp src/scan_run.cpp src/builtin_stages.cpp
+  src/chain_runner.cpp src/scan_run.cpp src/builtin_stages.cpp src/memory_estimate.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_chain.cpp ${DINGDENT_STAGE_SOURCES})
 add_library(dingdent::pipeline ALIAS dingdent_pipeline)
 target_include_directories(dingdent_pipeline PUBLIC include PRIVATE stages)
@@ -35,7 +35,7 @@ endforeach()
 set(DINGDENT_APP_SOURCES
   app/main.cpp app/command_run.cpp app/command_validate.cpp app/command_stages.cpp
   app/command_synth.cpp app/command_evaluate.cpp app/command_evaluate_suite.cpp
-  app/command_reconstruct.cpp
+  app/command_reconstruct.cpp app/command_batch.cpp
   app/command_view.cpp app/command_snapshot.cpp
   app/command_experiment.cpp
 )

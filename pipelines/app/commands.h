@@ -19,6 +19,7 @@ void addSynthCommand(CLI::App& app, Action& action);
 void addEvaluateCommand(CLI::App& app, Action& action);
 void addEvaluateSuiteCommand(CLI::App& app, Action& action);
 void addReconstructCommand(CLI::App& app, Action& action);
+void addBatchCommand(CLI::App& app, Action& action);
 void addViewCommand(CLI::App& app, Action& action);
 void addSnapshotCommand(CLI::App& app, Action& action);
 void addExperimentCommand(CLI::App& app, Action& action);

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   app::addEvaluateCommand(app, action);
   app::addEvaluateSuiteCommand(app, action);
   app::addReconstructCommand(app, action);
+  app::addBatchCommand(app, action);
   app::addViewCommand(app, action);
   app::addSnapshotCommand(app, action);
   app::addExperimentCommand(app, action);
