@@ -8,6 +8,7 @@
 #include "dingdent/viz/colors.h"
 #include "dingdent/viz/height_profile.h"
 #include "dingdent/viz/histogram_plot.h"
+#include "dingdent/viz/inspection_viewer.h"
 #include "dingdent/viz/profile_plot.h"
 #include "dingdent/viz/snapshot.h"
 #include "viz_test_support.h"
@@ -178,6 +179,53 @@ TEST(ImageSize, ParsesAndRejects) {
   EXPECT_EQ(viz::parseImageSize("800x600", "--size"), std::make_pair(800, 600));
   for (const char* bad : {"800", "x600", "800x", "10x10", "800x600x3", "axb", "99999x100"})
     EXPECT_THROW(viz::parseImageSize(bad, "--size"), InputError) << bad;
+}
+
+}  // namespace
+}  // namespace dingdent::test
+
+namespace dingdent::test {
+namespace {
+
+TEST(Viewer, KeyNFliesToTheFirstDeformationAndTheKeyHelpIsShown) {
+  DINGDENT_REQUIRE_DISPLAY();
+  auto run = knownRun();
+  TempDir dir;
+  {
+    viz::InspectionViewer viewer;
+    viewer.setInputRun(run);
+    viewer.setWindowSize(800, 500);
+    viewer.setScript({}, dir / "start.png");
+    viewer.spin();
+  }
+  {
+    viz::InspectionViewer viewer;
+    viewer.setInputRun(run);
+    viewer.setWindowSize(800, 500);
+    viewer.setScript({"n"}, dir / "first.png");
+    viewer.spin();
+  }
+  const Png start = readPng(dir / "start.png"), first = readPng(dir / "first.png");
+  ASSERT_EQ(first.width, 800);
+  ASSERT_EQ(first.height, 500);
+  // After n the camera looks at deformation 1's centroid: its mark fills the centre.
+  const auto& d1 = run->deformations[static_cast<std::size_t>(run->findKept(1))].d;
+  EXPECT_GE(matching(first, {400, 250}, viz::deformationColor(d1.type), 3), 30);
+  EXPECT_LT(matching(start, {400, 250}, viz::deformationColor(d1.type), 3), 30) << "the overview is not already there";
+  // The key help sits in the top-right corner; h hides it, which changes that corner.
+  viz::InspectionViewer viewer;
+  viewer.setInputRun(run);
+  viewer.setWindowSize(800, 500);
+  viewer.setScript({"h"}, dir / "nohelp.png");
+  viewer.spin();
+  const Png nohelp = readPng(dir / "nohelp.png");
+  int changed = 0;
+  for (int row = 5; row < 110; ++row)
+    for (int col = 640; col < 795; ++col) {
+      const auto a = start.at(col, row), b = nohelp.at(col, row);
+      changed += std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) > 90 ? 1 : 0;
+    }
+  EXPECT_GT(changed, 150);
 }
 
 }  // namespace

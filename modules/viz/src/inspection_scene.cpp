@@ -486,7 +486,7 @@ void InspectionScene::addTo(pcl::visualization::PCLVisualizer& viewer) {
     bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
     bar->GetPositionCoordinate()->SetValue(0.875, 0.12);
     bar->SetWidth(0.11);
-    bar->SetHeight(0.72);
+    bar->SetHeight(0.62);
     bar->SetUnconstrainedFontSize(true);
     for (vtkTextProperty* p : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty(), bar->GetAnnotationTextProperty()}) {
       p->SetColor(0.08, 0.08, 0.1);

@@ -1,7 +1,9 @@
 #include "dingdent/viz/inspection_viewer.h"
 
 #include <pcl/visualization/pcl_visualizer.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkRenderWindowInteractor.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
@@ -14,12 +16,13 @@
 #include "dingdent/common/log.h"
 #include "dingdent/viz/display.h"
 #include "dingdent/viz/inspection_scene.h"
+#include "vtk_png.h"
 
 namespace dingdent::viz {
 namespace {
 
 const char* kHelp =
-    "keys\n"
+    "keys (h hides this)\n"
     "n / b   next / previous deformation\n"
     "z       whole panel\n"
     "m       surface coloured by s\n"
@@ -29,8 +32,8 @@ const char* kHelp =
     "k       rejected segments\n"
     "l       profile line\n"
     "y       colour bar + legend\n"
-    "h       hide this help\n"
-    "r  reset camera,  q  quit";
+    "r       reset camera\n"
+    "q       quit";
 
 CameraPose currentPose(vtkCamera* cam) {
   CameraPose p;
@@ -63,11 +66,11 @@ void InspectionViewer::spin() {
   auto help = vtkSmartPointer<vtkTextActor>::New();
   help->SetInput(kHelp);
   help->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  help->GetPositionCoordinate()->SetValue(0.988, 0.985);
-  help->GetTextProperty()->SetJustificationToRight();
+  help->GetPositionCoordinate()->SetValue(0.79, 0.985);
+  help->GetTextProperty()->SetJustificationToLeft();
   help->GetTextProperty()->SetVerticalJustificationToTop();
   help->GetTextProperty()->SetFontFamilyToCourier();
-  help->GetTextProperty()->SetFontSize(static_cast<int>(13 * height_ / 800.0));
+  help->GetTextProperty()->SetFontSize(static_cast<int>(12 * height_ / 800.0));
   help->GetTextProperty()->SetColor(0.08, 0.08, 0.1);
   help->GetTextProperty()->SetBackgroundColor(1, 1, 1);
   help->GetTextProperty()->SetBackgroundOpacity(0.8);
@@ -100,6 +103,18 @@ void InspectionViewer::spin() {
     from = currentPose(renderer->GetActiveCamera());
     to = target;
     frame = 1;
+  };
+  // One frame of the flight: eased interpolation from `from` to `to`.
+  auto stepFlight = [&] {
+    const double t = static_cast<double>(frame) / kFrames;
+    const double s = t * t * (3.0 - 2.0 * t);
+    CameraPose p;
+    p.focal = (1 - s) * from.focal + s * to.focal;
+    p.position = (1 - s) * from.position + s * to.position;
+    p.up = ((1 - s) * from.up + s * to.up).normalized();
+    p.view_angle_deg = (1 - s) * from.view_angle_deg + s * to.view_angle_deg;
+    InspectionScene::applyCamera(viewer, p);
+    frame = frame >= kFrames ? 0 : frame + 1;
   };
   auto say = [&](const std::string& text) { status->SetInput(text.c_str()); };
   auto describe = [&](int index) {
@@ -173,21 +188,22 @@ void InspectionViewer::spin() {
 
   InspectionScene::applyCamera(viewer, scene.overviewCamera(static_cast<double>(width_) / height_));
   say("n: next deformation   h: keys");
+  if (!screenshot_.empty()) {
+    vtkRenderWindowInteractor* interactor = viewer.getRenderWindow()->GetInteractor();
+    viewer.spinOnce(1, true);
+    for (const auto& key : script_) {
+      interactor->SetKeyEventInformation(0, 0, key.size() == 1 ? key[0] : 0, 1, key.c_str());
+      interactor->InvokeEvent(vtkCommand::KeyPressEvent);
+      interactor->InvokeEvent(vtkCommand::KeyReleaseEvent);
+      while (frame > 0) stepFlight();
+    }
+    detail::writeBinaryFile(screenshot_, detail::windowToPng(viewer.getRenderWindow()));
+    return;
+  }
   while (!viewer.wasStopped()) {
     viewer.spinOnce(frame > 0 ? 15 : 50, frame > 0);
-    if (frame > 0) {
-      const double t = static_cast<double>(frame) / kFrames;
-      const double s = t * t * (3.0 - 2.0 * t);  // ease in and out
-      CameraPose p;
-      p.focal = (1 - s) * from.focal + s * to.focal;
-      p.position = (1 - s) * from.position + s * to.position;
-      p.up = ((1 - s) * from.up + s * to.up).normalized();
-      p.view_angle_deg = (1 - s) * from.view_angle_deg + s * to.view_angle_deg;
-      InspectionScene::applyCamera(viewer, p);
-      frame = frame >= kFrames ? 0 : frame + 1;
-    }
+    if (frame > 0) stepFlight();
   }
-  viewer.close();
 }
 
 }  // namespace dingdent::viz
