@@ -79,6 +79,10 @@ TEST(DeformationClassifier, DentAndDingOnANoisyPanelAreTypedMeasuredAndCertain) 
   EXPECT_NEAR(dent->width_mm, 20.0, 3.0) << "twice the width at half depth: a cosine bell's diameter";
   EXPECT_NEAR(ding->width_mm, 16.0, 3.0);
   EXPECT_EQ(dent->surround_coverage, 1.0);
+  // The box is the dent's (20 mm across), not its segment's.
+  EXPECT_NEAR(dent->bbox_max.x() - dent->bbox_min.x(), 20.0, 4.0);
+  EXPECT_NEAR(dent->bbox_max.y() - dent->bbox_min.y(), 20.0, 4.0);
+  EXPECT_LT(dent->bbox_min.z(), -0.9);
   EXPECT_GT(dent->height_mm / dent->width_mm, 0.6) << "round";
   EXPECT_GT(dent->weighted_certainty, 0.9);
   EXPECT_GT(ding->weighted_certainty, 0.9);

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "dingdent/common/error.h"
 
@@ -183,6 +184,18 @@ SegmentMeasurement DeformationClassifier::measure(const segmentation::Segment& s
   }
   mean2 /= static_cast<double>(flat.size());
   m.centroid = weighted_sum / weight_sum;
+  // The box of the deformation, not of its segment (which may hold more feature voxels):
+  // the half-depth footprint's box, doubled about the centroid like the width.
+  {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::max()), hi = -lo;
+    for (std::size_t k : footprint) {
+      const Eigen::Vector3d p = mesh.vertices[segment.vertices[k]].cast<double>();
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    m.bbox_min = m.centroid + 2.0 * (lo - m.centroid);
+    m.bbox_max = m.centroid + 2.0 * (hi - m.centroid);
+  }
   Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
   for (const auto& q : flat) cov += (q - mean2) * (q - mean2).transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> pca(cov);

@@ -52,6 +52,8 @@ struct SegmentMeasurement {
   // part (measured: 0.27 mm mean error on the sweep set, against 0.54 mm for the footprint
   // vertex nearest to it).
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  // The deformation's axis-aligned box: the half-depth footprint's box doubled about the
+  // centroid (the segment's own box when nothing stands out of the noise).
   Eigen::Vector3d bbox_min = Eigen::Vector3d::Zero(), bbox_max = Eigen::Vector3d::Zero();
   bool touches_mesh_border = false;
 
