@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/prctl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -60,6 +61,8 @@ bool VirtualDisplay::start() {
       ::dup2(devnull, 2);
     }
     ::setpgid(0, 0);  // not in the terminal's foreground group: Ctrl-C reaches us, we stop it
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);  // a crashed parent does not leave the server behind
+    if (::getppid() == 1) ::_exit(127);
     ::execl(xvfb.c_str(), "Xvfb", "-displayfd", fd_text.c_str(), "-screen", "0", "1920x1200x24", "-nolisten", "tcp",
             "-noreset", static_cast<char*>(nullptr));
     ::_exit(127);
