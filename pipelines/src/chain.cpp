@@ -101,7 +101,15 @@ ParamValue convertNode(const ParamSpec& spec, const YAML::Node& node, const std:
         // "1,2,3" as one scalar, as typed on the command line
         std::stringstream ss(node.Scalar());
         std::string part;
-        while (std::getline(ss, part, ',')) values.push_back(toNumber(YAML::Load(part), where, what + "'s items"));
+        while (std::getline(ss, part, ',')) {
+          YAML::Node item;
+          try {  // a part like "]0" is not YAML: found by fuzzing (tests/fuzz/regressions/chain/)
+            item = YAML::Load(part);
+          } catch (const YAML::Exception&) {
+            throw InputError(where, what + "'s item '" + part + "' is not a number");
+          }
+          values.push_back(toNumber(item, where, what + "'s items"));
+        }
       } else {
         throw InputError(where, what + " must be a list of numbers");
       }

@@ -197,3 +197,11 @@ TEST_F(BadInputMatrix, ATinyMeshIsAnalysedAndHasNoDeformation) {
   EXPECT_NE(r.out.find("0 deformations"), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(dir / "out" / "report.json"));
 }
+
+// Found by fuzzing the chain loader: a --set list item that is not YAML escaped as a yaml-cpp
+// exception ("internal error") instead of a bad-value error naming the parameter.
+TEST_F(BadInputMatrix, ASetListItemThatIsNotYamlIsABadValue) {
+  writeTextFile(dir / "crop.yaml", "- type: filters.crop_box\n  min: [0, 0, -10]\n  max: [100, 100, 10]\n");
+  expectRejected(dir / "panel.xyz", "--config " + quote(dir / "crop.yaml") + " --set 'filters.crop_box.min=0,]0,0'", "min",
+                 "is not a number");
+}

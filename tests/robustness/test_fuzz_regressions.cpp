@@ -1,6 +1,7 @@
 // Every input a fuzzer found (tests/fuzz/regressions/<format>/) is read again here: each must
 // be rejected with a dingdent::InputError naming the file, never crash. <format> is pcd, ply,
-// obj, stl or xyz (read with readScan under that extension) or chain (loadChainText).
+// obj, stl or xyz (read with readScan under that extension) or chain (loadChainText and the
+// "#set" overrides written in it, as tests/fuzz/fuzz_chain.cpp does).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -60,8 +61,26 @@ TEST(FuzzRegressions, EveryFoundScanIsAnInputError) {
 
 TEST(FuzzRegressions, EveryFoundChainIsAnInputError) {
   int n = 0;
+  // As the fuzz target does it: load, then the "#set stage.key=value" comment lines as --set
+  // overrides. Each regression must give an InputError somewhere, and nothing else may escape.
   for (const auto& file : filesOf("chain")) {
-    EXPECT_THROW(pipeline::loadChainText(bytesOf(file), file.filename().string()), InputError) << file;
+    const std::string text = bytesOf(file);
+    bool rejected = false;
+    try {
+      pipeline::Chain chain = pipeline::loadChainText(text, file.filename().string());
+      std::size_t at = 0;
+      while ((at = text.find("#set ", at)) != std::string::npos) {
+        at += 5;
+        try {
+          pipeline::applyOverride(chain, text.substr(at, text.find('\n', at) - at));
+        } catch (const InputError&) {
+          rejected = true;
+        }
+      }
+    } catch (const InputError&) {
+      rejected = true;
+    }
+    EXPECT_TRUE(rejected) << file;
     ++n;
   }
   std::cout << n << " chain regression inputs read\n";
