@@ -26,14 +26,14 @@ target_include_directories(dingdent_pipeline PUBLIC include PRIVATE stages)
 target_link_libraries(dingdent_pipeline
   PUBLIC dingdent::geometry dingdent::common dingdent::report nlohmann_json::nlohmann_json
   PRIVATE dingdent::io dingdent::filters yaml-cpp dingdent_pcl dingdent_warnings)
-foreach(extra surface analysis segmentation classification synth evaluation viz baselines experiment)
+foreach(extra surface analysis segmentation classification synth evaluation baselines)
   if(TARGET dingdent_${extra})
     target_link_libraries(dingdent_pipeline PUBLIC dingdent_${extra})
   endif()
 endforeach()
 
 set(DINGDENT_APP_SOURCES
-  app/main.cpp app/command_run.cpp app/command_validate.cpp app/command_stages.cpp
+  app/main.cpp app/option_values.cpp app/command_run.cpp app/command_validate.cpp app/command_stages.cpp
   app/command_synth.cpp app/command_evaluate.cpp app/command_evaluate_suite.cpp
   app/command_reconstruct.cpp app/command_batch.cpp
   app/command_view.cpp app/command_snapshot.cpp
@@ -41,7 +41,7 @@ set(DINGDENT_APP_SOURCES
 )
 add_executable(dingdent_app ${DINGDENT_APP_SOURCES})
 set_target_properties(dingdent_app PROPERTIES OUTPUT_NAME dingdent)
-target_link_libraries(dingdent_app PRIVATE dingdent::pipeline dingdent::io dingdent::filters dingdent_pcl dingdent_warnings)
+target_link_libraries(dingdent_app PRIVATE dingdent::pipeline dingdent::viz dingdent::experiment dingdent::io dingdent::filters dingdent_pcl dingdent_warnings)
 if(TARGET CLI11::CLI11)
   target_link_libraries(dingdent_app PRIVATE CLI11::CLI11)
 endif()

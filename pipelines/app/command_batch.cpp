@@ -26,6 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "option_values.h"
 #include "dingdent/common/error.h"
 #include "dingdent/io/scan_reader.h"
 #include "dingdent/pipeline/chain.h"
@@ -185,19 +186,7 @@ int runBatch(const BatchArgs& a) {
   if (!fs::is_directory(a.input_dir, ec)) throw InputError(a.input_dir, "is not a folder");
   if (a.jobs < 1 || a.jobs > 1024) throw InputError("--jobs", "must be in [1, 1024]");
   pipeline::checkSizeRange(a.min_size, a.max_size);
-  if (!a.viewpoint.empty()) {
-    std::stringstream ss(a.viewpoint);
-    std::string part;
-    int n = 0;
-    bool good = true;
-    while (std::getline(ss, part, ',')) {
-      char* end = nullptr;
-      const double v = std::strtod(part.c_str(), &end);
-      good = good && !part.empty() && *end == '\0' && std::isfinite(v);
-      ++n;
-    }
-    if (!good || n != 3) throw InputError("--viewpoint", "'" + a.viewpoint + "' is not X,Y,Z in mm");
-  }
+  if (!a.viewpoint.empty()) parseXyzOption(a.viewpoint, "--viewpoint");  // checked here, passed on as text
   pipeline::Chain chain = a.config.empty() ? pipeline::loadChainText(pipeline::defaultChainYaml(), "<built-in default chain>")
                                            : pipeline::loadChainFile(a.config);
   for (const auto& o : a.overrides) pipeline::applyOverride(chain, o);

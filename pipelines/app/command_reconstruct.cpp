@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "option_values.h"
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
 #include "dingdent/filters/normal_estimation.h"
@@ -29,23 +30,6 @@ struct ReconstructArgs {
   double normal_radius_factor = 3.0;
 };
 
-Eigen::Vector3f parseXYZ(const std::string& text, const std::string& option) {
-  std::stringstream ss(text);
-  std::string part;
-  std::vector<float> values;
-  while (std::getline(ss, part, ',')) {
-    try {
-      std::size_t used = 0;
-      const float v = std::stof(part, &used);
-      if (used != part.size() || !std::isfinite(v)) throw std::invalid_argument(part);
-      values.push_back(v);
-    } catch (const std::exception&) {
-      throw InputError(option, "'" + text + "' is not X,Y,Z in mm");
-    }
-  }
-  if (values.size() != 3) throw InputError(option, "'" + text + "' is not X,Y,Z in mm");
-  return {values[0], values[1], values[2]};
-}
 
 int runReconstruct(const ReconstructArgs& args) {
   for (double r : args.radii)
@@ -60,7 +44,7 @@ int runReconstruct(const ReconstructArgs& args) {
   if (!scan.has_normals) {
     Eigen::Vector3f viewpoint;
     if (!args.viewpoint.empty()) {
-      viewpoint = parseXYZ(args.viewpoint, "--viewpoint");
+      viewpoint = parseXyzOption(args.viewpoint, "--viewpoint");
     } else if (scan.viewpoint) {
       viewpoint = *scan.viewpoint;
     } else {
@@ -77,7 +61,7 @@ int runReconstruct(const ReconstructArgs& args) {
     cloud = filters::estimateNormals(*cloud, settings, viewpoint, &dropped);
     if (dropped) log::detail(std::to_string(dropped) + " points had too few neighbours for a normal and were dropped");
   } else if (!args.viewpoint.empty()) {
-    cloud = filters::orientNormalsToward(*cloud, parseXYZ(args.viewpoint, "--viewpoint"));
+    cloud = filters::orientNormalsToward(*cloud, parseXyzOption(args.viewpoint, "--viewpoint"));
   }
   if (!cloud || cloud->empty()) throw InputError(args.input, "no points left to mesh");
 

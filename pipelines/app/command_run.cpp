@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "option_values.h"
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
 #include "dingdent/pipeline/memory_estimate.h"
@@ -20,23 +21,6 @@ struct RunArgs {
   std::string max_memory;  // empty: 75% of the physical memory
 };
 
-Eigen::Vector3f parseViewpoint(const std::string& text) {
-  std::stringstream ss(text);
-  std::string part;
-  std::vector<float> values;
-  while (std::getline(ss, part, ',')) {
-    try {
-      std::size_t used = 0;
-      const float v = std::stof(part, &used);
-      if (used != part.size() || !std::isfinite(v)) throw std::invalid_argument(part);
-      values.push_back(v);
-    } catch (const std::exception&) {
-      throw InputError("--viewpoint", "'" + text + "' is not X,Y,Z in mm");
-    }
-  }
-  if (values.size() != 3) throw InputError("--viewpoint", "'" + text + "' is not X,Y,Z in mm");
-  return {values[0], values[1], values[2]};
-}
 
 void printTable(const nlohmann::json& report, const std::string& output_dir) {
   const auto& found = report["deformations"];
@@ -76,16 +60,18 @@ void addRunCommand(CLI::App& app, Action& action) {
                   "refuse up front a scan estimated to need more (e.g. 16G; 0: no limit; default: 75% of RAM)");
   // The inspection page (modules/viz): first --no-html, second --html-images.
   auto page = std::make_shared<std::pair<bool, bool>>(false, false);
+  auto view = std::make_shared<bool>(false);
+  run->add_flag("--view", *view, "afterwards, inspect the run in a window (as dingdent view DIR)");
   run->add_flag("--no-html", page->first, "do not write DIR/report.html (the inspection page)");
   run->add_flag("--html-images", page->second,
                 "no display: start a virtual one (Xvfb, if installed) for report.html's images");
-  run->callback([args, page, &action] {
-    action = [args, page] {
+  run->callback([args, page, view, &action] {
+    action = [args, page, view] {
       pipeline::ScanRunOptions options;
       options.input = args->input;
       if (!args->config.empty()) options.config_path = args->config;
       if (!args->output.empty()) options.output_dir = args->output;
-      if (!args->viewpoint.empty()) options.viewpoint = parseViewpoint(args->viewpoint);
+      if (!args->viewpoint.empty()) options.viewpoint = parseXyzOption(args->viewpoint, "--viewpoint");
       options.min_size_mm = args->min_size;
       options.max_size_mm = args->max_size;
       options.unit_scale = args->units == "m" ? 1000.0 : 1.0;
@@ -95,6 +81,7 @@ void addRunCommand(CLI::App& app, Action& action) {
       const auto result = pipeline::runScan(options);
       printTable(result.report, result.output_dir.string());
       if (!page->first) viz::writeRunReportAfterRun(result.output_dir, page->second);
+      if (*view) return viewRunFolder(result.output_dir.string());
       return 0;
     };
   });

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <string>
 
 namespace dingdent::app {
 
@@ -21,6 +22,8 @@ void addEvaluateSuiteCommand(CLI::App& app, Action& action);
 void addReconstructCommand(CLI::App& app, Action& action);
 void addBatchCommand(CLI::App& app, Action& action);
 void addViewCommand(CLI::App& app, Action& action);
+// The inspection window on a run folder (dingdent view, run --view); exit code.
+int viewRunFolder(const std::string& run_dir);
 void addSnapshotCommand(CLI::App& app, Action& action);
 void addExperimentCommand(CLI::App& app, Action& action);
 
