@@ -65,6 +65,33 @@ TEST(VoxelGrid, OnePointPerLeafAndUnitNormals) {
   EXPECT_NEAR(filters::meanPointSpacing(*out), 1.0, 0.15);
 }
 
+TEST(VoxelGrid, FiltersABoxWithMoreLeavesThanPclCanIndex) {
+  // 3 m x 3 m x 3 m at a 0.01 mm leaf: ~2.7e19 leaves, far beyond PCL's 32-bit index, which
+  // would pass the cloud through unfiltered. Pairs of points 0.001 mm apart share a leaf.
+  Cloud cloud;
+  for (int i = 0; i < 200; ++i) {
+    pcl::PointNormal p;
+    p.x = static_cast<float>(i * 15.0); p.y = static_cast<float>((i * 37) % 3000); p.z = static_cast<float>((i * 91) % 3000);
+    p.normal_x = 0; p.normal_y = 0; p.normal_z = 1;
+    cloud.push_back(p);
+    p.x += 0.001f;
+    cloud.push_back(p);
+  }
+  auto out = filters::voxelGrid(cloud, 0.01);
+  EXPECT_EQ(out->size(), 200u);
+  // A dense patch far from the sparse points is thinned as usual: 11 x 11 points 0.002 mm
+  // apart, in 3 x 3 leaves of 0.01 mm at most.
+  for (int i = 0; i <= 10; ++i)
+    for (int j = 0; j <= 10; ++j) {
+      pcl::PointNormal p;
+      p.x = 1500.0f + 0.002f * i; p.y = 1500.0f + 0.002f * j; p.z = 1500.0f;
+      cloud.push_back(p);
+    }
+  out = filters::voxelGrid(cloud, 0.01);
+  EXPECT_GE(out->size(), 201u);
+  EXPECT_LE(out->size(), 209u);
+}
+
 TEST(CropBox, KeepsInsideOrOutside) {
   auto cloud = test::makeNoisyPlane(10, 1.0f, 0.0f);  // x, y in 0..9
   auto inside = filters::cropBox(*cloud, {-0.5f, -0.5f, -1.0f}, {4.5f, 9.5f, 1.0f}, false);

@@ -1,5 +1,6 @@
 #include "dingdent/filters/cloud_filters.h"
 
+#include <pcl/common/common.h>
 #include <pcl/filters/crop_box.h>
 #include <pcl/filters/passthrough.h>
 #include <pcl/filters/radius_outlier_removal.h>
@@ -72,11 +73,39 @@ CloudPtr radiusOutlierRemoval(const Cloud& cloud, double radius, int min_neighbo
 CloudPtr voxelGrid(const Cloud& cloud, double leaf_size) {
   auto out = std::make_shared<Cloud>();
   if (cloud.empty()) return out;
-  pcl::VoxelGrid<pcl::PointNormal> filter;
-  filter.setInputCloud(share(cloud));
-  const auto leaf = static_cast<float>(leaf_size);
-  filter.setLeafSize(leaf, leaf, leaf);
-  filter.filter(*out);
+  // PCL's VoxelGrid indexes leaves with 32-bit integers and, when a box holds more leaves
+  // than that, warns and passes the cloud through unfiltered. So a box too large is split
+  // along its longest side at a multiple of the leaf size (PCL's leaves sit on multiples of
+  // it, so no leaf is cut), until every part fits.
+  const auto f = static_cast<float>(leaf_size);
+  const double max_leaves = 0.25 * static_cast<double>(std::numeric_limits<std::int32_t>::max());
+  std::vector<Cloud> pending;
+  pending.push_back(cloud);
+  while (!pending.empty()) {
+    Cloud part = std::move(pending.back());
+    pending.pop_back();
+    pcl::PointNormal lo, hi;
+    pcl::getMinMax3D(part, lo, hi);
+    const Eigen::Vector3d extent = (hi.getVector3fMap() - lo.getVector3fMap()).cast<double>();
+    const double leaves = (std::floor(extent.x() / leaf_size) + 1) * (std::floor(extent.y() / leaf_size) + 1) *
+                          (std::floor(extent.z() / leaf_size) + 1);
+    int axis = 0;
+    extent.maxCoeff(&axis);
+    const double cut = std::floor(0.5 * (lo.getVector3fMap()[axis] + hi.getVector3fMap()[axis]) / leaf_size) * leaf_size;
+    if (leaves <= max_leaves || part.size() < 2 || !(cut > lo.getVector3fMap()[axis])) {
+      pcl::VoxelGrid<pcl::PointNormal> filter;
+      filter.setInputCloud(share(part));
+      filter.setLeafSize(f, f, f);
+      Cloud filtered;
+      filter.filter(filtered);
+      *out += filtered;
+      continue;
+    }
+    Cloud below, above;
+    for (const auto& p : part) (p.getVector3fMap()[axis] < cut ? below : above).push_back(p);
+    pending.push_back(std::move(above));
+    pending.push_back(std::move(below));
+  }
   // Averaged normals are no longer unit length; renormalise those that are not degenerate.
   for (auto& p : *out) {
     const float len = std::sqrt(p.normal_x * p.normal_x + p.normal_y * p.normal_y + p.normal_z * p.normal_z);
