@@ -18,9 +18,7 @@ struct ResidualStage {
     if (!context.data.mesh || context.data.mesh->triangles.empty()) throw InputError("analysis.residual", "there is no mesh to analyse");
     const double edge = baselines::meanEdgeLength(*context.data.mesh);
     const double radius = p.isAuto("fit_radius") ? std::max(context.max_size_mm, 10.0 * edge) : p.getDouble("fit_radius");
-    const double min_points = p.isAuto("min_cluster_size")
-                                  ? std::max(5.0, std::round(0.1 * M_PI * 0.25 * context.min_size_mm * context.min_size_mm / (edge * edge)))
-                                  : p.getDouble("min_cluster_size");
+    const double min_points = p.isAuto("min_cluster_size") ? autoMinClusterSize(context, edge) : p.getDouble("min_cluster_size");
     baselines::ResidualDetector detector;
     detector.setInputMesh(context.data.mesh);
     detector.setFitRadius(radius);
@@ -40,8 +38,7 @@ struct ResidualStage {
     report["flagged_vertices"] = s.flagged;
     report["min_cluster_size"] = min_points;
     report["segments"] = segments->segments.size();
-    context.data.segments = segments;
-    context.data.measurements.reset();
+    setSegments(context, segments);
   }
 };
 }  // namespace

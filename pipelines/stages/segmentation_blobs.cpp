@@ -23,8 +23,7 @@ struct Blobs {
     report["cell_mm"] = segments->cell_size;
     report["feature_voxels"] = segments->feature_voxels;
     report["segments"] = segments->segments.size();
-    context.data.segments = segments;
-    context.data.measurements.reset();
+    setSegments(context, segments);
   }
 };
 }  // namespace

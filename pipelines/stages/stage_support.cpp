@@ -3,6 +3,8 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -33,6 +35,16 @@ Eigen::Vector3f resolveViewpoint(RunContext& context) {
   context.viewpoint.position = vp;
   context.viewpoint.source = "heuristic (least principal axis, +z side)";
   return vp;
+}
+
+void setSegments(RunContext& context, std::shared_ptr<const segmentation::SegmentSet> segments) {
+  context.data.segments = std::move(segments);
+  context.data.measurements.reset();
+}
+
+double autoMinClusterSize(const RunContext& context, double mean_edge_mm) {
+  const double disc_vertices = M_PI * 0.25 * context.min_size_mm * context.min_size_mm / (mean_edge_mm * mean_edge_mm);
+  return std::max(5.0, std::round(0.1 * disc_vertices));
 }
 
 std::string checkedOutputName(const std::string& name, const std::string& stage_type) {

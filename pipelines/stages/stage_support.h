@@ -10,6 +10,10 @@
 #include "dingdent/pipeline/stage.h"
 #include "dingdent/pipeline/stage_registry.h"
 
+namespace dingdent::segmentation {
+struct SegmentSet;
+}
+
 namespace dingdent::pipeline::stages {
 
 // The context's cloud; throws InputError when there is none or it is empty.
@@ -48,6 +52,13 @@ StageInfo makeStageInfo(std::string type, std::string summary, std::vector<Param
   info.create = [](const Parameters& p) -> std::unique_ptr<Stage> { return std::make_unique<AdapterStage<Impl>>(p); };
   return info;
 }
+
+// Puts a segmentation into the context; measurements of an earlier segmentation no longer apply.
+void setSegments(RunContext& context, std::shared_ptr<const segmentation::SegmentSet> segments);
+
+// The baselines' smallest segment when min_cluster_size is auto: a tenth of the vertices a
+// --min-size disc holds at the mesh's mean edge length, at least 5.
+double autoMinClusterSize(const RunContext& context, double mean_edge_mm);
 
 // A file name for a writer: plain, relative, inside the output folder.
 std::string checkedOutputName(const std::string& name, const std::string& stage_type);
