@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "dingdent/common/error.h"
 #include "dingdent/evaluation/detection_report.h"
 #include "dingdent/evaluation/ground_truth.h"
@@ -44,6 +46,62 @@ TEST(GroundTruthFile, RoundTrips) {
   EXPECT_EQ(r.max_size_mm, 30);
   ASSERT_TRUE(r.viewpoint.has_value());
   EXPECT_EQ(r.viewpoint->z(), 900);
+  EXPECT_EQ(r.noise_sigma_mm, 0.0);  // not set: unknown
+}
+
+TEST(GroundTruthFile, NoiseSigmaRoundTripsBesideEveryOldKey) {
+  TempDir dir;
+  GroundTruth t;
+  TruthDeformation d;
+  d.type = "dent";
+  d.center = {1, 2, 3};
+  d.radius_mm = 12.5;
+  d.depth_mm = 0.5;
+  d.profile = "cosine";
+  d.minor_radius_mm = 6;
+  d.orientation_deg = 30;
+  d.normal = {0, 0, 1};
+  t.deformations = {d};
+  t.min_size_mm = 8;
+  t.max_size_mm = 50;
+  t.viewpoint = Eigen::Vector3d(60, -120, 650);
+  t.scan = "a.ply";
+  t.noise_sigma_mm = 0.12;
+  const std::string p = (dir / "a.truth.json").string();
+  writeGroundTruth(p, t);
+  const GroundTruth r = readGroundTruth(p);
+  EXPECT_EQ(r.noise_sigma_mm, 0.12);
+  EXPECT_EQ(r.scan, "a.ply");
+  EXPECT_EQ(r.min_size_mm, 8);
+  // At the top level, and no existing key is lost.
+  const auto doc = nlohmann::json::parse(dingdent::test::readTextFile(p));
+  EXPECT_EQ(doc.at("noise_sigma_mm"), 0.12);
+  for (const char* key : {"deformations", "operator", "viewpoint", "scan"}) EXPECT_TRUE(doc.contains(key)) << key;
+  for (const char* key : {"type", "center", "radius_mm", "depth_mm", "profile", "minor_radius_mm", "orientation_deg", "normal"})
+    EXPECT_TRUE(doc.at("deformations")[0].contains(key)) << key;
+}
+
+TEST(GroundTruthFile, OldFilesWithoutNoiseSigmaStillRead) {
+  TempDir dir;
+  const std::string p = (dir / "old.truth.json").string();
+  // A truth file as written before noise_sigma_mm existed.
+  writeTextFile(p, R"({"deformations": [{"center": [-52.0, 24.0, -2.5], "depth_mm": 2.5, "minor_radius_mm": 9.45,
+      "normal": [0.0, 0.0, 1.0], "orientation_deg": 20.0, "profile": "hammer", "radius_mm": 10.5, "type": "dent"}],
+    "operator": {"max_size_mm": 40.0, "min_size_mm": 10.0}, "scan": "casing_panel_14626.ply",
+    "viewpoint": [40.0, -90.0, 480.0]})");
+  const GroundTruth r = readGroundTruth(p);
+  ASSERT_EQ(r.deformations.size(), 1u);
+  EXPECT_EQ(r.noise_sigma_mm, 0.0);
+  EXPECT_EQ(r.max_size_mm, 40.0);
+  // Unknown noise: depth alone excludes nothing, so the 21 mm dent is in scope.
+  EXPECT_TRUE(inTargetScope(r.deformations[0], r));
+  // null is unknown too; a negative or non-number sigma is an error.
+  writeTextFile(p, R"({"deformations": [], "noise_sigma_mm": null})");
+  EXPECT_EQ(readGroundTruth(p).noise_sigma_mm, 0.0);
+  writeTextFile(p, R"({"deformations": [], "noise_sigma_mm": -0.1})");
+  EXPECT_NE(problemOf([&] { readGroundTruth(p); }).find("noise_sigma_mm"), std::string::npos);
+  writeTextFile(p, R"({"deformations": [], "noise_sigma_mm": "0.1"})");
+  EXPECT_NE(problemOf([&] { readGroundTruth(p); }).find("noise_sigma_mm"), std::string::npos);
 }
 
 TEST(GroundTruthFile, BadFilesAreInputErrors) {

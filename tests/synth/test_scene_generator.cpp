@@ -75,6 +75,26 @@ TEST(SceneGenerator, WrittenFilesAreIdenticalForTheSameSeed) {
   EXPECT_NE(dingdent::test::readTextFile(d1 / "t.ply"), dingdent::test::readTextFile(d3 / "t.ply"));
 }
 
+TEST(SceneGenerator, TruthCarriesTheScannerNoiseAndRoundTrips) {
+  dingdent::test::TempDir dir;
+  SceneGenerator g;
+  SceneSpec spec = noisyScan(17);
+  spec.scanner.noise_sigma_mm = 0.12;
+  g.setSpec(spec);
+  const GeneratedScene scene = g.generate();
+  EXPECT_EQ(scene.truth.noise_sigma_mm, 0.12);
+  g.write(scene, dir.path().string());
+  const auto read = dingdent::evaluation::readGroundTruth((dir / "t.truth.json").string());
+  EXPECT_EQ(read.noise_sigma_mm, 0.12);
+  EXPECT_EQ(read.min_size_mm, spec.min_size_mm);
+  ASSERT_EQ(read.deformations.size(), 1u);
+  EXPECT_EQ(read.deformations[0].depth_mm, 2.5);
+  // Exact sampling has no scanner noise, whatever the scanner block says.
+  spec.sampling = Sampling::Exact;
+  g.setSpec(spec);
+  EXPECT_EQ(g.generate().truth.noise_sigma_mm, 0.0);
+}
+
 TEST(SceneGenerator, TruthCentreIsAVertexOfTheNoiselessSampleAndStandsDepthOffThePanel) {
   // Exact sampling on a 1 mm grid with the deformation on a grid node: the truth centre is
   // a generated vertex; the same spec without the deformation gives the undeformed vertex,
@@ -226,6 +246,10 @@ TEST(SceneGenerator, CommittedChapterScansAreWhatTheirSpecsMake) {
     ASSERT_EQ(truth.deformations.size(), scene.truth.deformations.size());
     for (std::size_t k = 0; k < truth.deformations.size(); ++k)
       EXPECT_LT((truth.deformations[k].center - scene.truth.deformations[k].center).norm(), 1e-3);
+    EXPECT_EQ(truth.noise_sigma_mm, scene.truth.noise_sigma_mm);
+    EXPECT_NE(dingdent::test::readTextFile(dir / "chapter" / (spec.name + ".truth.json")).find("\"noise_sigma_mm\""),
+              std::string::npos)
+        << "regenerate with scans/generate.sh";
     ++checked;
   }
   EXPECT_GE(checked, 7u);

@@ -39,7 +39,11 @@ scans:
   EXPECT_DOUBLE_EQ(truth.min_size_mm, 10.0);
   ASSERT_TRUE(truth.viewpoint.has_value());
   EXPECT_DOUBLE_EQ(truth.viewpoint->z(), 400.0);
-  EXPECT_TRUE(dingdent::evaluation::readGroundTruth((out / "b.truth.json").string()).deformations.empty());
+  EXPECT_DOUBLE_EQ(truth.noise_sigma_mm, 0.05);  // scanner.noise_sigma_mm, at the top level
+  EXPECT_NE(dingdent::test::readTextFile(out / "a.truth.json").find("\n  \"noise_sigma_mm\": 0.05,\n"), std::string::npos);
+  const auto exact = dingdent::evaluation::readGroundTruth((out / "b.truth.json").string());
+  EXPECT_TRUE(exact.deformations.empty());
+  EXPECT_EQ(exact.noise_sigma_mm, 0.0);  // exact samples have no noise
 }
 
 TEST(SynthCommand, BadSpecExitsTwoWithTheErrorLine) {

@@ -1,6 +1,7 @@
 #include "dingdent/evaluation/ground_truth.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 
 #include "dingdent/common/error.h"
@@ -46,7 +47,39 @@ GroundTruth readGroundTruth(const std::string& path) {
   if (doc.contains("viewpoint") && !doc.at("viewpoint").is_null())
     truth.viewpoint = detail::readVector3(doc.at("viewpoint"), path + ": viewpoint");
   if (doc.contains("scan") && doc.at("scan").is_string()) truth.scan = doc.at("scan").get<std::string>();
+  if (doc.contains("noise_sigma_mm") && !doc.at("noise_sigma_mm").is_null()) {
+    truth.noise_sigma_mm = detail::readNumber(doc, "noise_sigma_mm", path);
+    if (!(truth.noise_sigma_mm >= 0.0) || !std::isfinite(truth.noise_sigma_mm))
+      throw InputError(path, "\"noise_sigma_mm\" must be a non-negative number");
+  }
   return truth;
+}
+
+bool inTargetScope(const TruthDeformation& d, const GroundTruth& truth) {
+  constexpr double slack = 1e-9;
+  const double diameter = 2.0 * d.radius_mm;
+  if (truth.max_size_mm > 0.0 &&
+      (diameter < truth.min_size_mm * (1.0 - slack) || diameter > truth.max_size_mm * (1.0 + slack)))
+    return false;
+  return d.depth_mm >= kTargetDepthToNoise * truth.noise_sigma_mm * (1.0 - slack);
+}
+
+std::string describeTargetScope(const GroundTruth& truth) {
+  char buffer[160];
+  std::string out;
+  if (truth.max_size_mm > 0.0) {
+    std::snprintf(buffer, sizeof buffer, "diameter %g-%g mm", truth.min_size_mm, truth.max_size_mm);
+    out = buffer;
+  } else {
+    out = "any diameter (no operator range)";
+  }
+  if (truth.noise_sigma_mm > 0.0) {
+    std::snprintf(buffer, sizeof buffer, ", depth >= %g x noise %g mm", kTargetDepthToNoise, truth.noise_sigma_mm);
+    out += buffer;
+  } else {
+    out += ", any depth (noise unknown or none)";
+  }
+  return out;
 }
 
 void writeGroundTruth(const std::string& path, const GroundTruth& truth) {
@@ -71,6 +104,7 @@ void writeGroundTruth(const std::string& path, const GroundTruth& truth) {
   doc["operator"] = {{"min_size_mm", truth.min_size_mm}, {"max_size_mm", truth.max_size_mm}};
   doc["viewpoint"] = truth.viewpoint ? vec(*truth.viewpoint) : json(nullptr);
   if (!truth.scan.empty()) doc["scan"] = truth.scan;
+  doc["noise_sigma_mm"] = truth.noise_sigma_mm;
   std::ofstream out(path, std::ios::binary);
   if (!out) throw InputError(path, "cannot write the truth file");
   out << doc.dump(2) << "\n";

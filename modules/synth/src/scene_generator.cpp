@@ -74,6 +74,8 @@ GeneratedScene SceneGenerator::generate() const {
   scene.truth.viewpoint = scene.viewpoint;
   scene.truth.min_size_mm = s.min_size_mm;
   scene.truth.max_size_mm = s.max_size_mm;
+  // The nominal sigma (before the incidence gain and the border band); exact samples have none.
+  scene.truth.noise_sigma_mm = s.sampling == Sampling::Scanner ? s.scanner.noise_sigma_mm : 0.0;
 
   if (s.writesMesh()) {
     auto mesh = std::make_shared<geometry::TriangleMesh>(meshFromGrid(scene.grid));

@@ -1,10 +1,11 @@
 #pragma once
 // NAME.truth.json, written by `dingdent synth` beside each scan:
 //   {"deformations": [{"type": "ding"|"dent", "center": [x,y,z], "radius_mm": r, "depth_mm": d, ...}],
-//    "operator": {"min_size_mm": a, "max_size_mm": b}, "viewpoint": [x,y,z]}
+//    "operator": {"min_size_mm": a, "max_size_mm": b}, "viewpoint": [x,y,z], "noise_sigma_mm": s}
 // center is the point at the middle of the deformed surface, radius the footprint radius
 // (the major semi-axis for elliptical ones), depth positive. Extra keys are kept for people
-// (profile, minor radius, orientation) and ignored by the evaluator.
+// (profile, minor radius, orientation) and ignored by the evaluator. noise_sigma_mm is the
+// scanner's nominal range noise (scanner.noise_sigma_mm; 0 for exact samples); optional.
 #include <Eigen/Core>
 
 #include <optional>
@@ -31,7 +32,22 @@ struct GroundTruth {
   double max_size_mm = 0.0;
   std::optional<Eigen::Vector3d> viewpoint;
   std::string scan;  // the scan file's name beside it, when the synthesizer wrote one
+  double noise_sigma_mm = 0.0;  // the scanner's noise sigma; 0: unknown (absent) or noiseless
 };
+
+// The detection target (recall, precision >= 0.95, type accuracy >= 0.98) is stated
+// for deformations at least this many times deeper than the scanner's noise sigma...
+constexpr double kTargetDepthToNoise = 5.0;
+
+// ...and inside the operator's range: a truth deformation is in the target scope when its
+// diameter (2 x radius_mm) lies within [min_size_mm, max_size_mm] and depth_mm >=
+// kTargetDepthToNoise x noise_sigma_mm. An unknown noise (0) cannot exclude a deformation,
+// nor can an unknown operator range (max_size_mm 0, no "operator" in the file). Both bounds
+// are inclusive, with a relative slack of 1e-9 so that decimal values exactly on a bound
+// (depth 0.35 mm at sigma 0.07 mm) count as inside despite binary rounding.
+bool inTargetScope(const TruthDeformation& deformation, const GroundTruth& truth);
+// The rule as applied to this truth, for people: "diameter 8-50 mm, depth >= 5 x noise 0.05 mm".
+std::string describeTargetScope(const GroundTruth& truth);
 
 // Throws dingdent::InputError("<path>", ...) when the file is missing, empty, not JSON, or
 // lacks "deformations" / a field of one, or has a type other than ding/dent.
