@@ -39,15 +39,24 @@ int runEvaluate(const EvaluateArgs& args) {
   std::printf("type accuracy: %s\n", evaluation::formatRatio(m.typeAccuracy()).c_str());
   const double loc = m.meanLocalizationError();
   std::printf("mean localization error: %s\n", std::isnan(loc) ? "-" : (evaluation::formatRatio(loc) + " mm").c_str());
+  const evaluation::EvaluationMetrics& tm = r.target.metrics;
+  std::printf("target scope (%s): truths %zu, TP %zu, FP %zu, FN %zu, recall %s, precision %s, type accuracy %s; "
+              "out of scope %zu, found %zu (not counted)\n",
+              evaluation::describeTargetScope(truth).c_str(), tm.truths, tm.true_positives, tm.falsePositives(),
+              tm.falseNegatives(), evaluation::formatRatio(tm.recall()).c_str(), evaluation::formatRatio(tm.precision()).c_str(),
+              evaluation::formatRatio(tm.typeAccuracy()).c_str(), r.target.out_of_scope_truths, r.target.out_of_scope_matches);
+  const char* out_of_scope = ", out of target scope";
   for (const evaluation::Match& match : r.matches) {
     const auto& t = truth.deformations[match.truth];
     const auto& d = report.detections[match.detection];
-    std::printf("match: truth %zu (%s) <- detection %lld (%s), %.3f mm%s\n", match.truth + 1, t.type.c_str(), d.id,
-                d.type.c_str(), match.distance_mm, match.type_correct ? "" : ", wrong type");
+    std::printf("match: truth %zu (%s) <- detection %lld (%s), %.3f mm%s%s\n", match.truth + 1, t.type.c_str(), d.id,
+                d.type.c_str(), match.distance_mm, match.type_correct ? "" : ", wrong type",
+                r.truth_in_target_scope[match.truth] ? "" : out_of_scope);
   }
   for (std::size_t t : r.missed_truths)
-    std::printf("missed: truth %zu (%s) at %.1f, %.1f, %.1f\n", t + 1, truth.deformations[t].type.c_str(),
-                truth.deformations[t].center.x(), truth.deformations[t].center.y(), truth.deformations[t].center.z());
+    std::printf("missed: truth %zu (%s) at %.1f, %.1f, %.1f%s\n", t + 1, truth.deformations[t].type.c_str(),
+                truth.deformations[t].center.x(), truth.deformations[t].center.y(), truth.deformations[t].center.z(),
+                r.truth_in_target_scope[t] ? "" : out_of_scope);
   for (std::size_t d : r.false_detections)
     std::printf("false alarm: detection %lld (%s) at %.1f, %.1f, %.1f\n", report.detections[d].id,
                 report.detections[d].type.c_str(), report.detections[d].centroid.x(), report.detections[d].centroid.y(),

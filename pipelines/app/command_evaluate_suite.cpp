@@ -1,7 +1,8 @@
 // dingdent evaluate-suite DIR [--config FILE.yaml]: runs the chain on every scan in DIR that
 // has a NAME.truth.json (with the truth's operator size range and viewpoint), scores each,
-// and writes OUT/suite.md and OUT/suite.csv (one row per scan and a total row), and each
-// scan's matches, misses and false alarms to OUT/runs/NAME/evaluation.json.
+// and writes OUT/suite.md and OUT/suite.csv (one row per scan and a total row, over all truths
+// and over the target scope), and each scan's matches, misses and false alarms to
+// OUT/runs/NAME/evaluation.json.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -140,6 +141,7 @@ int runSuite(const SuiteArgs& args) {
     try {
       const evaluation::GroundTruth truth = evaluation::readGroundTruth(s.truth_path.string());
       row.metrics.truths = truth.deformations.size();
+      row.target = matcher.match(truth, {}).target;  // the truth counts, should the run fail
       const fs::path scan = scanBeside(s, truth);
       if (scan.empty()) throw InputError(s.truth_path.string(), "no scan file " + s.name + ".<ply|pcd|obj|stl|xyz> beside it");
       const fs::path run_dir = out / "runs" / s.name;
@@ -148,6 +150,7 @@ int runSuite(const SuiteArgs& args) {
       const evaluation::DetectionReport report = evaluation::readDetectionReport((run_dir / "report.json").string());
       const evaluation::EvaluationResult result = matcher.match(truth, report.detections);
       row.metrics = result.metrics;
+      row.target = result.target;
       row.ran = true;
       std::ofstream(run_dir / "evaluation.json", std::ios::binary)
           << evaluation::evaluationToJson(result, truth, report.detections).dump(2) << "\n";
@@ -163,7 +166,13 @@ int runSuite(const SuiteArgs& args) {
   md << "# dingdent evaluate-suite: " << dir.filename().string() << "\n\n"
      << "Chain: " << (args.config.empty() ? std::string("built-in default") : fs::path(args.config).filename().string())
      << "; a detection matches a truth within radius + " << args.tolerance_mm << " mm of its centre.\n\n"
-     << table.markdown();
+     << table.markdown() << "\n## Target scope\n\n"
+     << "The issue's target (recall, precision >= 0.95, type accuracy >= 0.98) covers the truths whose diameter "
+        "lies within the scan's operator range and whose depth is at least "
+     << evaluation::kTargetDepthToNoise
+     << " x the scanner's noise sigma (from the truth file). A detection matched to an out-of-scope truth counts "
+        "neither as a true nor as a false positive; an out-of-scope truth left unfound is not a miss.\n\n"
+     << table.targetMarkdown();
   {
     std::ofstream f(out / "suite.md", std::ios::binary);
     f << md.str();

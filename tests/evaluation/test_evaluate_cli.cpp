@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "test_support.h"
 
@@ -32,6 +36,34 @@ TEST(EvaluateCommand, PrintsTheMetrics) {
   for (const char* s : {"truths: 2", "detections: 2", "true positives: 1", "recall: 0.500", "precision: 0.500",
                         "F1: 0.500", "type accuracy: 1.000", "mean localization error: 5.000 mm"})
     EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
+}
+
+TEST(EvaluateCommand, PrintsTheTargetScopeLine) {
+  if (!haveBinary()) GTEST_SKIP() << "skipped: the dingdent binary is not built";
+  dingdent::test::TempDir dir;
+  // Truth 1 in scope (2 mm >= 5 x 0.1 mm); truth 2 too shallow (0.3 mm): out of scope.
+  writeTextFile(dir / "t.json", R"({"noise_sigma_mm": 0.1, "operator": {"min_size_mm": 8, "max_size_mm": 50},
+    "deformations": [
+      {"type": "dent", "center": [0, 0, 0], "radius_mm": 10, "depth_mm": 2},
+      {"type": "ding", "center": [100, 0, 0], "radius_mm": 10, "depth_mm": 0.3}]})");
+  // One detection on the out-of-scope ding, one false alarm; the dent is missed.
+  writeTextFile(dir / "r.json", R"({"schema": "dingdent.report/1", "deformations": [
+      {"id": 1, "type": "ding", "certainty": 0.7, "centroid": [101, 0, 0]},
+      {"id": 2, "type": "dent", "certainty": 0.6, "centroid": [300, 0, 0]}]})");
+  const auto r = runCommand(bin() + " evaluate --truth " + (dir / "t.json").string() + " --report " + (dir / "r.json").string() +
+                            " --json " + (dir / "e.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* s : {"truths: 2", "true positives: 1", "false positives: 1", "false negatives: 1",
+                        "target scope (diameter 8-50 mm, depth >= 5 x noise 0.1 mm): truths 1, TP 0, FP 1, FN 1, "
+                        "recall 0.000, precision 0.000, type accuracy -; out of scope 1, found 1 (not counted)",
+                        "match: truth 2 (ding) <- detection 1 (ding), 1.000 mm, out of target scope\n",
+                        "missed: truth 1 (dent) at 0.0, 0.0, 0.0\n"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
+  const auto json = nlohmann::json::parse(dingdent::test::readTextFile(dir / "e.json"));
+  EXPECT_EQ(json["metrics"]["true_positives"], 1);
+  EXPECT_EQ(json["target_metrics"]["true_positives"], 0);
+  EXPECT_EQ(json["target_metrics"]["false_positives"], 1);
+  EXPECT_EQ(json["target_metrics"]["out_of_scope_matches"], 1);
 }
 
 TEST(EvaluateCommand, MissingOrEmptyFilesExitTwo) {
@@ -82,6 +114,26 @@ scans:
     EXPECT_NE(csv.find("\none_dent,ok,1,"), std::string::npos) << csv;
     EXPECT_NE(csv.find("\ntotal,ok,1,"), std::string::npos) << csv;
     EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << csv;
+    // The target-scope columns come after the old ones: the 20 x 1.5 mm dent at noise
+    // 0.02 mm and range 10-30 mm is in scope.
+    EXPECT_NE(csv.find(",mean_localization_mm,seconds,target_truths,"), std::string::npos) << csv;
+    const auto begin = csv.find("\none_dent,ok,") + 1;
+    std::vector<std::string> cells;
+    std::string cell;
+    for (char c : csv.substr(begin, csv.find('\n', begin) - begin) + ",") {
+      if (c != ',') { cell += c; continue; }
+      cells.push_back(cell);
+      cell.clear();
+    }
+    ASSERT_EQ(cells.size(), 22u) << csv;
+    EXPECT_EQ(cells[13], "1") << csv;  // target_truths
+    EXPECT_EQ(cells[20], "0") << csv;  // out_of_scope_truths
+    const std::string md = dingdent::test::readTextFile(out / "suite.md");
+    EXPECT_NE(md.find("## Target scope"), std::string::npos) << md;
+    EXPECT_NE(md.find("| scan | truths in scope | TP | FP | FN |"), std::string::npos) << md;
+    const auto eval = nlohmann::json::parse(dingdent::test::readTextFile(out / "runs" / "one_dent" / "evaluation.json"));
+    EXPECT_EQ(eval["target_metrics"]["truths"], 1);
+    EXPECT_EQ(eval["target_scope"]["noise_sigma_mm"], 0.02);
     EXPECT_TRUE(fs::exists(out / "suite.md"));
     EXPECT_TRUE(fs::exists(out / "runs" / "one_dent" / "report.json"));
     EXPECT_TRUE(fs::exists(out / "runs" / "one_dent" / "evaluation.json"));

@@ -14,6 +14,13 @@ EvaluationMetrics& EvaluationMetrics::operator+=(const EvaluationMetrics& o) {
   return *this;
 }
 
+TargetScopeMetrics& TargetScopeMetrics::operator+=(const TargetScopeMetrics& o) {
+  metrics += o.metrics;
+  out_of_scope_truths += o.out_of_scope_truths;
+  out_of_scope_matches += o.out_of_scope_matches;
+  return *this;
+}
+
 EvaluationResult DetectionMatcher::match(const GroundTruth& truth, const std::vector<Detection>& detections) const {
   const auto& truths = truth.deformations;
   struct Candidate {
@@ -55,6 +62,27 @@ EvaluationResult DetectionMatcher::match(const GroundTruth& truth, const std::ve
     m.type_correct += match.type_correct ? 1 : 0;
     m.localization_error_sum += match.distance_mm;
   }
+
+  // The target scope: classify the matches made above, no second matching.
+  TargetScopeMetrics& target = result.target;
+  result.truth_in_target_scope.resize(truths.size());
+  for (std::size_t t = 0; t < truths.size(); ++t) {
+    result.truth_in_target_scope[t] = inTargetScope(truths[t], truth);
+    if (result.truth_in_target_scope[t])
+      ++target.metrics.truths;
+    else
+      ++target.out_of_scope_truths;
+  }
+  for (const Match& match : result.matches) {
+    if (!result.truth_in_target_scope[match.truth]) {
+      ++target.out_of_scope_matches;
+      continue;
+    }
+    ++target.metrics.true_positives;
+    target.metrics.type_correct += match.type_correct ? 1 : 0;
+    target.metrics.localization_error_sum += match.distance_mm;
+  }
+  target.metrics.detections = detections.size() - target.out_of_scope_matches;
   return result;
 }
 

@@ -47,11 +47,25 @@ struct EvaluationMetrics {
   EvaluationMetrics& operator+=(const EvaluationMetrics& other);
 };
 
+// The metrics over the target scope (inTargetScope in ground_truth.h), from the same
+// one-to-one matching over all truths: in-scope truths are scored as usual; a detection
+// matched to an out-of-scope truth is a "don't care" (neither a true nor a false positive:
+// it is left out of metrics.detections); an unmatched out-of-scope truth is not a miss;
+// unmatched detections are false positives here as in the metrics over all truths.
+struct TargetScopeMetrics {
+  EvaluationMetrics metrics;              // truths: those in scope; detections: all but the don't-cares
+  std::size_t out_of_scope_truths = 0;
+  std::size_t out_of_scope_matches = 0;   // the don't-cares (out-of-scope truths found)
+  TargetScopeMetrics& operator+=(const TargetScopeMetrics& other);
+};
+
 struct EvaluationResult {
   std::vector<Match> matches;               // in the order they were made (nearest first)
   std::vector<std::size_t> missed_truths;   // truth indices without a detection
   std::vector<std::size_t> false_detections;  // detection indices without a truth
-  EvaluationMetrics metrics;
+  EvaluationMetrics metrics;                // over all truths
+  std::vector<bool> truth_in_target_scope;  // per truth index
+  TargetScopeMetrics target;
 };
 
 class DetectionMatcher {

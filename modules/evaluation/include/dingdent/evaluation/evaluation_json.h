@@ -13,7 +13,9 @@ namespace dingdent::evaluation {
 //  precision, f1, type_accuracy, mean_localization_mm}, "matches": [{truth, detection_id,
 //  distance_mm, truth_type, detected_type, type_correct}], "missed": [{truth, type, center}],
 //  "false_alarms": [{detection_id, type, centroid}]}; truth indices are 1-based; undefined
-// ratios are null.
+// ratios are null. Also "target_metrics" (the same keys over the target scope, plus
+// out_of_scope_truths and out_of_scope_matches), "target_scope" {depth_to_noise,
+// noise_sigma_mm, min_size_mm, max_size_mm} and "in_target_scope" on each match and miss.
 nlohmann::json evaluationToJson(const EvaluationResult& result, const GroundTruth& truth,
                                 const std::vector<Detection>& detections);
 
