@@ -23,14 +23,16 @@ struct Bounds {
     b.min_depth_to_noise = p.getDouble("min_depth_to_noise");
     b.min_compactness = p.getDouble("min_compactness");
     b.min_surround_coverage = p.getDouble("min_surround_coverage");
+    b.min_footprint_fill = p.getDouble("min_footprint_fill");
+    b.min_certainty = p.getDouble("min_certainty");
 
-    // Deformations and measurements share segment ids.
+    // Deformations carry their measurement's id.
     auto kept = std::make_shared<report::DeformationList>();
     auto rejected = std::make_shared<report::DeformationList>(*context.data.rejected);
     for (const auto& d : *context.data.deformations) {
       const classification::SegmentMeasurement* m = nullptr;
       for (const auto& candidate : *context.data.measurements)
-        if (candidate.segment_id == d.id) m = &candidate;
+        if (candidate.id == d.id) m = &candidate;
       const std::string reason = m ? b.rejectionReason(*m) : std::string("not measured");
       if (reason.empty()) {
         kept->push_back(d);
@@ -66,10 +68,14 @@ void registerClassificationBounds(StageRegistry& registry) {
        ParamSpec::realAuto("max_depth", "largest depth (mm); auto: --max-size", 0, 1e6),
        ParamSpec::realAuto("min_area", "smallest segment area (mm2); auto: 0", 0, 1e12),
        ParamSpec::realAuto("max_area", "largest segment area (mm2); auto: 4 x --max-size^2", 0, 1e12),
-       ParamSpec::real("min_depth_to_noise", 3.0, "depth must exceed this many noise sigmas of the surrounding surface", 0, 1000),
+       ParamSpec::real("min_depth_to_noise", 5.0, "depth must exceed this many noise sigmas of the surrounding surface", 0, 1000),
        ParamSpec::real("min_compactness", 0.3, "smallest ratio of footprint height to width (lines are thin)", 0, 1),
        ParamSpec::real("min_surround_coverage", 0.9,
-                       "share of the 12 directions around a segment that must hold scanned surface (0 keeps segments on the scan's border)", 0, 1)},
+                       "share of the 12 directions around a segment that must hold scanned surface (0 keeps segments on the scan's border)", 0, 1),
+       ParamSpec::real("min_footprint_fill", 0.4,
+                       "share of the ellipse spanned by the half-depth footprint that its points must cover (classification.weighted; "
+                       "a bowl fills it, a ragged path of noise does not)", 0, 1),
+       ParamSpec::real("min_certainty", 0.75, "lowest certainty kept (0.5: either type equally likely)", 0, 1)},
       bits(DataKind::Deformations), bits(DataKind::Deformations), false));
 }
 

@@ -19,6 +19,8 @@ struct Classify {
     classifier.setNoiseBand(p.getDouble("noise_band"));
     classifier.setMinBoundaryPoints(static_cast<std::size_t>(p.getInt("min_boundary_points")));
     classifier.setCertaintyMethod(Method);
+    if (Method == classification::CertaintyMethod::Weighted)
+      classifier.setSmoothing(p.getDoubleOr("smoothing", context.min_size_mm / 12.0));
     classifier.setReference(p.getString("reference") == "plane" ? classification::ReferenceKind::Plane
                                                                 : classification::ReferenceKind::Quadric);
     auto measurements = std::make_shared<std::vector<classification::SegmentMeasurement>>();
@@ -41,6 +43,15 @@ std::vector<ParamSpec> classifyParams(const char* reference) {
           ParamSpec::real("noise_band", 3.0, "points closer to the plane than this many noise sigmas count as undamaged surface", 0, 100),
           ParamSpec::integer("min_boundary_points", 8, "fewest points around a segment to fit its reference plane", 3, 100000)};
 }
+
+std::vector<ParamSpec> weightedParams() {
+  auto params = classifyParams("quadric");
+  params.push_back(ParamSpec::realAuto(
+      "smoothing", "sigma (mm) of the Gaussian the heights are smoothed with before depth and noise are read; auto: "
+                   "--min-size / 12 (a cosine dent of the smallest size then reads 14% shallow, one of twice that 4%)",
+      0, 1e6));
+  return params;
+}
 }  // namespace
 
 void registerClassificationPlane(StageRegistry& registry) {
@@ -51,9 +62,11 @@ void registerClassificationPlane(StageRegistry& registry) {
       classifyParams("plane"), DataKind::Mesh | DataKind::Segments, bits(DataKind::Deformations), false));
   registry.add(makeStageInfo<Classify<classification::CertaintyMethod::Weighted>>(
       "classification.weighted",
-      "Like classification.point_count, but points inside the noise band are ignored and the rest weighted by area and "
-      "height: certainty = 0.5 + 0.5 x (one side's share of the volume) x (significance of the depth over the noise).",
-      classifyParams("quadric"), DataKind::Mesh | DataKind::Segments, bits(DataKind::Deformations), false));
+      "Like classification.point_count, against a reference refitted without the ring points off it, on heights smoothed "
+      "over the mesh: the regions standing out of the noise band are separated where the surface between them rises above "
+      "half their depth (two dents side by side, a ding beside a dent: two answers); each region's certainty = 0.5 + 0.5 x "
+      "(its side's share of the volume within its width) x (significance of its depth over the noise).",
+      weightedParams(), DataKind::Mesh | DataKind::Segments, bits(DataKind::Deformations), false));
 }
 
 }  // namespace dingdent::pipeline::stages

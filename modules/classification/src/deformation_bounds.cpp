@@ -17,11 +17,13 @@ DeformationBounds DeformationBounds::fromSizeRange(double min_size_mm, double ma
   b.max_diameter_mm = 1.5 * max_size_mm;
   b.min_depth_mm = 0.0;
   b.max_depth_mm = max_size_mm;
-  b.min_depth_to_noise = 3.0;
+  b.min_depth_to_noise = 5.0;
   b.min_area_mm2 = 0.0;
   b.max_area_mm2 = 4.0 * max_size_mm * max_size_mm;
   b.min_compactness = 0.3;
   b.min_surround_coverage = 0.9;
+  b.min_footprint_fill = 0.4;
+  b.min_certainty = 0.75;
   return b;
 }
 
@@ -41,6 +43,11 @@ std::string DeformationBounds::rejectionReason(const SegmentMeasurement& m) cons
   if (m.width_mm > 0 && m.height_mm / m.width_mm < min_compactness)
     return format("elongated (%.2f of its width across, below %.2f): a line, not a deformation", m.height_mm / m.width_mm,
                   min_compactness);
+  if (m.footprint_fill < min_footprint_fill)
+    return format("ragged: its footprint fills %.0f%% of its outline (needs %.0f%%), noise rather than a bowl",
+                  100.0 * m.footprint_fill, 100.0 * min_footprint_fill);
+  if (m.weighted && m.weighted_certainty < min_certainty)
+    return format("certainty %.2f below %.2f: the surface around it rises and falls alike", m.weighted_certainty, min_certainty);
   return "";
 }
 

@@ -4,6 +4,10 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <iterator>
 #include <limits>
 
 #include "dingdent/common/error.h"
@@ -12,7 +16,7 @@ namespace dingdent::classification {
 
 report::Deformation SegmentMeasurement::toDeformation(CertaintyMethod method) const {
   report::Deformation d;
-  d.id = segment_id;
+  d.id = id;
   d.type = method == CertaintyMethod::PointCount ? point_count_type : weighted_type;
   d.certainty = method == CertaintyMethod::PointCount ? point_count_certainty : weighted_certainty;
   d.centroid = centroid;
@@ -31,12 +35,25 @@ void DeformationClassifier::compute(std::vector<SegmentMeasurement>& out) const 
   if (!mesh_) throw InputError("classification", "no mesh");
   if (!segments_) throw InputError("classification", "no segments");
   out.clear();
-  out.resize(segments_->segments.size());
+  const auto& segments = segments_->segments;
+  std::vector<std::vector<SegmentMeasurement>> per_segment(segments.size());
+  geometry::VertexAdjacency adjacency;
+  if (method_ == CertaintyMethod::Weighted && !segments.empty()) adjacency = geometry::buildVertexAdjacency(*mesh_);
 #pragma omp parallel for schedule(dynamic, 1)
-  for (long i = 0; i < static_cast<long>(out.size()); ++i) out[static_cast<std::size_t>(i)] = measure(segments_->segments[static_cast<std::size_t>(i)]);
+  for (long i = 0; i < static_cast<long>(segments.size()); ++i) {
+    const auto& segment = segments[static_cast<std::size_t>(i)];
+    auto& mine = per_segment[static_cast<std::size_t>(i)];
+    if (method_ == CertaintyMethod::Weighted) mine = measureRegions(segment, adjacency);
+    else mine.push_back(measureWhole(segment));
+  }
+  for (auto& list : per_segment)
+    for (auto& m : list) {
+      m.id = static_cast<int>(out.size()) + 1;
+      out.push_back(std::move(m));
+    }
 }
 
-SegmentMeasurement DeformationClassifier::measure(const segmentation::Segment& segment) const {
+SegmentMeasurement DeformationClassifier::measureWhole(const segmentation::Segment& segment) const {
   const geometry::TriangleMesh& mesh = *mesh_;
   SegmentMeasurement m;
   m.segment_id = segment.id;

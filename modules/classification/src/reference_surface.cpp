@@ -58,4 +58,22 @@ ReferenceSurface fitReferenceSurface(const std::vector<Eigen::Vector3d>& points,
   return s;
 }
 
+ReferenceSurface fitReferenceSurfaceTrimmed(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& outside,
+                                            ReferenceKind kind, double trim_sigmas, int rounds) {
+  ReferenceSurface s = fitReferenceSurface(points, outside, kind);
+  std::vector<Eigen::Vector3d> kept;
+  for (int round = 0; round < rounds && s.plane.valid; ++round) {
+    const double limit = trim_sigmas * s.robust_sigma;
+    kept.clear();
+    for (const auto& p : points)
+      if (std::abs(s.height(p)) <= limit) kept.push_back(p);
+    if (kept.size() == points.size() || 2 * kept.size() < points.size()) break;
+    ReferenceSurface refit = fitReferenceSurface(kept, outside, kind);
+    if (!refit.plane.valid) break;
+    s = refit;
+    if (round + 1 == rounds) break;
+  }
+  return s;
+}
+
 }  // namespace dingdent::classification

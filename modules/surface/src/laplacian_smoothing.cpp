@@ -9,65 +9,10 @@
 
 #include "dingdent/common/error.h"
 #include "dingdent/geometry/pcl_conversion.h"
+#include "dingdent/geometry/vertex_adjacency.h"
 #include "parallel.h"
 
 namespace dingdent::surface {
-namespace {
-// Undirected edge neighbours per vertex (CSR), and which vertices lie on a boundary edge.
-struct Adjacency {
-  std::vector<std::uint32_t> start, nbr;
-  std::vector<std::uint8_t> boundary;
-};
-
-// Each triangle gives each of its corners its two other corners; a vertex's list then holds
-// every edge neighbour twice for an interior edge and once for a boundary edge. Sorting each
-// short list (in parallel) gives both the neighbours and the border, without a global sort.
-Adjacency buildAdjacency(const geometry::TriangleMesh& mesh, const detail::Parallel& par) {
-  const std::size_t n = mesh.vertices.size();
-  std::vector<std::uint32_t> raw_start(n + 1, 0);
-  for (const auto& f : mesh.triangles)
-    for (int k = 0; k < 3; ++k) raw_start[static_cast<std::size_t>(f[k]) + 1] += 2;
-  for (std::size_t v = 0; v < n; ++v) raw_start[v + 1] += raw_start[v];
-  std::vector<std::uint32_t> raw(raw_start[n]);
-  {
-    std::vector<std::uint32_t> fill(raw_start.begin(), raw_start.end() - 1);
-    for (const auto& f : mesh.triangles)
-      for (int k = 0; k < 3; ++k) {
-        const auto v = static_cast<std::size_t>(f[k]);
-        raw[fill[v]++] = static_cast<std::uint32_t>(f[(k + 1) % 3]);
-        raw[fill[v]++] = static_cast<std::uint32_t>(f[(k + 2) % 3]);
-      }
-  }
-  Adjacency adj;
-  adj.boundary.assign(n, 0);
-  std::vector<std::uint32_t> unique_count(n, 0);
-  par.forEach(static_cast<std::int64_t>(n), 4096, [&](std::int64_t iv) {
-    const auto v = static_cast<std::uint32_t>(iv);
-    auto* b = raw.data() + raw_start[v];
-    auto* e = raw.data() + raw_start[v + 1];
-    std::sort(b, e);
-    std::uint32_t count = 0;
-    for (auto* it = b; it != e;) {
-      auto* run = it;
-      while (run != e && *run == *it) ++run;
-      if (*it != v) {  // a degenerate triangle lists the vertex itself
-        b[count++] = *it;
-        if (run - it == 1) adj.boundary[v] = 1;
-      }
-      it = run;
-    }
-    unique_count[v] = count;
-  });
-  adj.start.assign(n + 1, 0);
-  for (std::size_t v = 0; v < n; ++v) adj.start[v + 1] = adj.start[v] + unique_count[v];
-  adj.nbr.resize(adj.start[n]);
-  par.forEach(static_cast<std::int64_t>(n), 8192, [&](std::int64_t iv) {
-    const auto v = static_cast<std::size_t>(iv);
-    std::copy(raw.begin() + raw_start[v], raw.begin() + raw_start[v] + unique_count[v], adj.nbr.begin() + adj.start[v]);
-  });
-  return adj;
-}
-}  // namespace
 
 void LaplacianSmoothing::compute(geometry::TriangleMesh& output) {
   if (!mesh_) throw InputError("laplacian smoothing", "no input mesh was set");
@@ -83,7 +28,7 @@ void LaplacianSmoothing::compute(geometry::TriangleMesh& output) {
     for (int k = 0; k < 3; ++k)
       if (f[k] < 0 || static_cast<std::size_t>(f[k]) >= n)
         throw InputError("laplacian smoothing", "a triangle uses vertex " + std::to_string(f[k]) + " of " + std::to_string(n));
-  const Adjacency adj = buildAdjacency(in, par);
+  const geometry::VertexAdjacency adj = geometry::buildVertexAdjacency(in);
 
   std::vector<Eigen::Vector3d> cur(n), next(n);
   for (std::size_t v = 0; v < n; ++v) cur[v] = in.vertices[v].cast<double>();

@@ -1,16 +1,22 @@
 #pragma once
-// Ding or dent, with a certainty, and the segment's size (chapter 5.2): a least-squares plane
-// (or quadric, see reference_surface.h) through the points around the segment, normal toward
+// Ding or dent, with a certainty, and the size (chapter 5.2): a least-squares plane (or
+// quadric, see reference_surface.h) through the points around the segment, normal toward
 // the panel's outside, and the segment's points measured against it.
 //
-// Two certainties are computed side by side:
-//  - point_count (the chapter's): the fraction of the segment's points on the majority side.
-//    Noise and the undamaged surface inside the segment pull it toward 0.5.
-//  - weighted (ours): points within the noise band around the plane (noise_band x the robust
-//    noise of the surrounding points) are ignored; the rest are weighted by their area and
-//    their distance from the plane, so the deformation's volume decides. Certainty
-//    0.5 + 0.5 * D * (1 - exp(-z^2 / 2)), with D = |V+ - V-| / (V+ + V-) the dominance of
-//    one side and z = depth / noise the depth's significance.
+// Two ways to decide, side by side:
+//  - point_count (the chapter's): one answer per segment, the fraction of the segment's
+//    points on the majority side. Noise and the undamaged surface inside the segment pull it
+//    toward 0.5.
+//  - weighted (ours): the reference is refitted without the ring points that lie off it (a
+//    character line in the ring), the heights are smoothed over the mesh (a Gaussian of
+//    `smoothing` mm, so depth is not the noise's largest spike) and the noise is measured on
+//    the ring's smoothed heights the same way. Inside the segment, the regions standing out
+//    of the noise band (noise_band x that noise) are found by flooding from the deepest point
+//    down (a persistence segmentation): two regions stay apart where the surface between
+//    them rises above half the depth of both, so two dents side by side, or a ding beside a
+//    dent, are two answers. Each region is weighted by area x height; certainty
+//    0.5 + 0.5 * D * (1 - exp(-z^2 / 2)), with D = |V_own - V_opposite| / (V_own + V_opposite)
+//    the dominance of its side within its own width and z = depth / noise.
 #include <Eigen/Core>
 
 #include <memory>
@@ -20,6 +26,7 @@
 #include "dingdent/classification/plane_fit.h"
 #include "dingdent/classification/reference_surface.h"
 #include "dingdent/geometry/triangle_mesh.h"
+#include "dingdent/geometry/vertex_adjacency.h"
 #include "dingdent/report/deformation.h"
 #include "dingdent/segmentation/segment_set.h"
 
@@ -28,17 +35,20 @@ namespace dingdent::classification {
 enum class CertaintyMethod { PointCount, Weighted };
 
 struct SegmentMeasurement {
-  int segment_id = 0;
+  int id = 0;                 // 1..n over all measurements (a segment may give several)
+  int segment_id = 0;         // the segment it was found in
   std::string problem;        // non-empty when the segment could not be measured
   PlaneFit plane;             // normal toward the outside
   ReferenceKind reference = ReferenceKind::Plane;  // what the heights were measured against
-  double noise_mm = 0.0;      // robust noise of the surrounding points about the plane
+  // Robust noise of the surrounding points about the reference (weighted: of their smoothed
+  // heights, the quantity depth is measured on).
+  double noise_mm = 0.0;
   std::size_t points_above = 0, points_below = 0;
   report::DeformationType point_count_type = report::DeformationType::Dent;
   double point_count_certainty = 0.5;
   report::DeformationType weighted_type = report::DeformationType::Dent;
   double weighted_certainty = 0.5;
-  double depth_mm = 0.0;      // largest distance from the plane on the deciding side
+  double depth_mm = 0.0;      // largest (weighted: smoothed) height on the deciding side
   // The diameters along the footprint's in-plane principal axes (width >= height): twice
   // the full width at half depth, exact for a cosine-bell profile (a Gaussian reads ~0.8x,
   // a flat-bottomed hammer blow ~1.25x its footprint diameter).
@@ -47,7 +57,12 @@ struct SegmentMeasurement {
   // Share of the directions around the segment (12 sectors in its plane) in which the
   // surrounding surface was scanned: below 1 at the scan's border or beside a large hole.
   double surround_coverage = 0.0;
-  double area_mm2 = 0.0;      // the segment's triangle area
+  // The method whose type and certainty the report carries (the other is kept beside it).
+  bool weighted = false;
+  // Weighted: the share of the ellipse spanned by the half-depth footprint's extents that the
+  // footprint's own vertices cover (~1 for a bowl, small for a ragged path of noise).
+  double footprint_fill = 1.0;
+  double area_mm2 = 0.0;      // triangle area of the segment (weighted: of the region)
   // Where the robot marks: the depth^2-weighted mean of the footprint's points, the deepest
   // part (measured: 0.27 mm mean error on the sweep set, against 0.54 mm for the footprint
   // vertex nearest to it).
@@ -72,17 +87,23 @@ public:
   // The surface heights are measured from: the chapter's plane, or a quadric that follows the
   // panel's curvature (reference_surface.h).
   void setReference(ReferenceKind kind) { reference_ = kind; }
+  // Weighted only: the standard deviation (mm) of the Gaussian the heights are smoothed
+  // with, applied as repeated averaging over mesh neighbours; 0 = none.
+  void setSmoothing(double sigma_mm) { smoothing_mm_ = sigma_mm; }
 
   void compute(std::vector<SegmentMeasurement>& out) const;
 
 private:
-  SegmentMeasurement measure(const segmentation::Segment& segment) const;
+  SegmentMeasurement measureWhole(const segmentation::Segment& segment) const;
+  std::vector<SegmentMeasurement> measureRegions(const segmentation::Segment& segment,
+                                                 const geometry::VertexAdjacency& adjacency) const;
   geometry::TriangleMesh::ConstPtr mesh_;
   std::shared_ptr<const segmentation::SegmentSet> segments_;
   double noise_band_ = 3.0;
   std::size_t min_boundary_points_ = 8;
   CertaintyMethod method_ = CertaintyMethod::Weighted;
   ReferenceKind reference_ = ReferenceKind::Quadric;
+  double smoothing_mm_ = 0.0;
 };
 
 }  // namespace dingdent::classification
