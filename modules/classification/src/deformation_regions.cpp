@@ -1,0 +1,421 @@
+// classification.weighted's measurement (deformation_classifier.h): the regions of a segment
+// that stand out of the noise, each measured again against the surface just around it.
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <iterator>
+#include <limits>
+#include <unordered_set>
+
+#include "dingdent/classification/deformation_classifier.h"
+
+namespace dingdent::classification {
+namespace {
+constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+
+std::size_t slotOf(const std::vector<std::uint32_t>& sorted, std::uint32_t v) {
+  const auto it = std::lower_bound(sorted.begin(), sorted.end(), v);
+  return it != sorted.end() && *it == v ? static_cast<std::size_t>(it - sorted.begin()) : kNone;
+}
+
+// 1.4826 x the median absolute value: the noise sigma of values that should be zero (an
+// offset of the reference counts as noise too: depth suffers from it alike).
+double robustSigmaAboutZero(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  for (double& v : values) v = std::abs(v);
+  auto mid = values.begin() + static_cast<long>(values.size() / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  return 1.4826 * *mid;
+}
+
+// The segment's vertices and its ring's: positions, mesh neighbours among them, and the
+// in-plane frame of the segment's reference plane.
+struct LocalSurface {
+  std::vector<std::uint32_t> ids;    // mesh vertex ids, ascending
+  std::vector<Eigen::Vector3d> p;
+  std::vector<std::uint8_t> inside;  // 1: a vertex of the segment (0: of the ring only)
+  std::vector<std::uint32_t> start, nbr;
+  double vertex_area = 0.0;          // mean area per segment vertex, mm^2
+  double mean_edge = 0.0;
+  std::size_t size() const { return ids.size(); }
+};
+
+// The mesh around `centre` within `radius` (3D), reached over mesh edges from `from`: the
+// surface a deformation is judged against. Holes and the scan's edge bound it, as they should.
+LocalSurface surfaceAround(const geometry::TriangleMesh& mesh, const geometry::VertexAdjacency& adjacency,
+                           std::uint32_t from, const Eigen::Vector3d& centre, double radius, double vertex_area,
+                           double mean_edge) {
+  LocalSurface s;
+  s.vertex_area = vertex_area;
+  s.mean_edge = mean_edge;
+  const double r2 = radius * radius;
+  std::unordered_set<std::uint32_t> visited{from};
+  std::vector<std::uint32_t> queue{from};
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const std::uint32_t v = queue[head];
+    for (std::uint32_t k = adjacency.start[v]; k < adjacency.start[v + 1]; ++k) {
+      const std::uint32_t nb = adjacency.nbr[k];
+      if ((mesh.vertices[nb].cast<double>() - centre).squaredNorm() > r2 || !visited.insert(nb).second) continue;
+      queue.push_back(nb);
+    }
+  }
+  std::sort(queue.begin(), queue.end());
+  s.ids = std::move(queue);
+  const std::size_t n = s.ids.size();
+  s.inside.assign(n, 0);
+  s.p.resize(n);
+  s.start.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    s.p[i] = mesh.vertices[s.ids[i]].cast<double>();
+    for (std::uint32_t k = adjacency.start[s.ids[i]]; k < adjacency.start[s.ids[i] + 1]; ++k) {
+      const std::size_t j = slotOf(s.ids, adjacency.nbr[k]);
+      if (j != kNone) s.nbr.push_back(static_cast<std::uint32_t>(j));
+    }
+    s.start[i + 1] = static_cast<std::uint32_t>(s.nbr.size());
+  }
+  return s;
+}
+
+// Averages each selected vertex with its selected neighbours, `rounds` times; the others keep
+// their value. k rounds spread like a Gaussian of variance ~0.43 k e^2 on a regular
+// triangulation with edge e.
+std::vector<double> smooth(const LocalSurface& s, const std::vector<double>& h, const std::vector<std::uint8_t>& selected,
+                           int rounds) {
+  std::vector<double> cur(h), next(h);
+  for (int r = 0; r < rounds; ++r) {
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (!selected[i]) continue;
+      double sum = cur[i];
+      int count = 1;
+      for (std::uint32_t k = s.start[i]; k < s.start[i + 1]; ++k)
+        if (selected[s.nbr[k]]) {
+          sum += cur[s.nbr[k]];
+          ++count;
+        }
+      next[i] = sum / count;
+    }
+    cur.swap(next);
+  }
+  return cur;
+}
+
+struct Region {
+  std::size_t peak = 0;               // its highest |height| vertex (the flood's root)
+  std::vector<std::size_t> members;   // above the band, highest first
+  double volume = 0.0;                // sum of |height| x vertex area
+};
+
+// Persistence: flood the eligible vertices above `band` from the highest |height| down; a
+// vertex joins the regions of its sign it touches; two regions that meet stay apart when
+// both peaks are at least twice the level they meet at (the surface between them rises above
+// half of either's depth). Regions by volume, largest first.
+std::vector<Region> floodRegions(const LocalSurface& s, const std::vector<double>& hs, const std::vector<std::uint8_t>& eligible,
+                                 double band) {
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (eligible[i] && std::abs(hs[i]) > band) order.push_back(i);
+  auto higher = [&](std::size_t a, std::size_t b) {
+    return std::abs(hs[a]) != std::abs(hs[b]) ? std::abs(hs[a]) > std::abs(hs[b]) : a < b;
+  };
+  std::sort(order.begin(), order.end(), higher);
+  std::vector<std::size_t> parent(s.size(), kNone);
+  auto find = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  std::vector<std::size_t> roots;
+  for (std::size_t v : order) {
+    const bool up = hs[v] > 0.0;
+    roots.clear();
+    for (std::uint32_t k = s.start[v]; k < s.start[v + 1]; ++k) {
+      const std::size_t j = s.nbr[k];
+      if (parent[j] == kNone || (hs[j] > 0.0) != up) continue;
+      const std::size_t r = find(j);
+      if (std::find(roots.begin(), roots.end(), r) == roots.end()) roots.push_back(r);
+    }
+    if (roots.empty()) {
+      parent[v] = v;
+      continue;
+    }
+    std::sort(roots.begin(), roots.end(), higher);  // a root is its region's first, highest vertex
+    parent[v] = roots[0];
+    for (std::size_t k = 1; k < roots.size(); ++k)
+      if (std::abs(hs[roots[k]]) < 2.0 * std::abs(hs[v])) parent[roots[k]] = roots[0];
+  }
+  std::vector<Region> regions;
+  std::vector<std::size_t> index(s.size(), kNone);
+  for (std::size_t v : order) {
+    const std::size_t r = find(v);
+    if (index[r] == kNone) {
+      index[r] = regions.size();
+      regions.push_back(Region{r, {}, 0.0});
+    }
+    regions[index[r]].members.push_back(v);
+    regions[index[r]].volume += s.vertex_area * std::abs(hs[v]);
+  }
+  std::stable_sort(regions.begin(), regions.end(), [](const Region& a, const Region& b) { return a.volume > b.volume; });
+  return regions;
+}
+
+// Share of 12 sectors around `centre` (in the plane of `frame`) holding at least 2 points.
+double surroundCoverage(const std::vector<Eigen::Vector3d>& around, const Eigen::Vector3d& centre, const PlaneFit& frame) {
+  const Eigen::Vector3d u0 = frame.normal.unitOrthogonal(), w0 = frame.normal.cross(u0);
+  constexpr int kSectors = 12;
+  int hits[kSectors] = {0};
+  for (const auto& p : around) {
+    const Eigen::Vector3d d = p - centre;
+    const double angle = std::atan2(d.dot(w0), d.dot(u0));
+    ++hits[std::min(kSectors - 1, static_cast<int>((angle + M_PI) / (2.0 * M_PI) * kSectors))];
+  }
+  int covered = 0;
+  for (int k = 0; k < kSectors; ++k) covered += hits[k] >= 2 ? 1 : 0;
+  return static_cast<double>(covered) / kSectors;
+}
+
+// Fills type, depth, footprint-derived size, centroid, box, certainty and point counts of m
+// from one region of the height field hs (raw heights h for the chapter's counts).
+void describeRegion(const LocalSurface& s, const Region& region, const std::vector<double>& h, const std::vector<double>& hs,
+                    const std::vector<std::uint8_t>& considered, double band, SegmentMeasurement& m) {
+  const double peak = std::abs(hs[region.peak]);
+  const bool up = hs[region.peak] > 0.0;
+  m.weighted_type = up ? report::DeformationType::Ding : report::DeformationType::Dent;
+  m.depth_mm = peak;
+  std::vector<std::size_t> footprint;  // the region above half its depth
+  for (std::size_t v : region.members)
+    if (std::abs(hs[v]) >= 0.5 * peak) footprint.push_back(v);
+  const Eigen::Vector3d u = m.plane.normal.unitOrthogonal(), w = m.plane.normal.cross(u);
+  auto flat = [&](const Eigen::Vector3d& p) { return Eigen::Vector2d((p - m.plane.point).dot(u), (p - m.plane.point).dot(w)); };
+  Eigen::Vector3d weighted_sum = Eigen::Vector3d::Zero(), lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  double weight_sum = 0.0;
+  Eigen::Vector2d mean2 = Eigen::Vector2d::Zero();
+  std::vector<Eigen::Vector2d> q(footprint.size());
+  for (std::size_t k = 0; k < footprint.size(); ++k) {
+    const Eigen::Vector3d& p = s.p[footprint[k]];
+    const double wgt = hs[footprint[k]] * hs[footprint[k]] + 1e-12;
+    weighted_sum += wgt * p;
+    weight_sum += wgt;
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+    q[k] = flat(p);
+    mean2 += q[k];
+  }
+  mean2 /= static_cast<double>(q.size());
+  m.centroid = weighted_sum / weight_sum;
+  m.bbox_min = m.centroid + 2.0 * (lo - m.centroid);
+  m.bbox_max = m.centroid + 2.0 * (hi - m.centroid);
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (const auto& x : q) cov += (x - mean2) * (x - mean2).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> pca(cov);
+  const Eigen::Vector2d major = pca.eigenvectors().col(1), minor = pca.eigenvectors().col(0);
+  double lo1 = 1e300, hi1 = -1e300, lo2 = 1e300, hi2 = -1e300;
+  for (const auto& x : q) {
+    lo1 = std::min(lo1, x.dot(major)); hi1 = std::max(hi1, x.dot(major));
+    lo2 = std::min(lo2, x.dot(minor)); hi2 = std::max(hi2, x.dot(minor));
+  }
+  // Twice the full width at half depth; each sample stands for a patch one edge across.
+  m.width_mm = 2.0 * (hi1 - lo1 + s.mean_edge);
+  m.height_mm = 2.0 * (hi2 - lo2 + s.mean_edge);
+  if (m.height_mm > m.width_mm) std::swap(m.width_mm, m.height_mm);
+  m.footprint_fill = s.vertex_area * static_cast<double>(footprint.size()) / (M_PI / 16.0 * m.width_mm * m.height_mm);
+  m.area_mm2 = s.vertex_area * static_cast<double>(region.members.size());
+  // Within its own width: the opposite side's volume, and the chapter's point counts.
+  const Eigen::Vector2d c2 = flat(m.centroid);
+  const double reach2 = 0.25 * m.width_mm * m.width_mm;
+  double opposite = 0.0;
+  m.points_above = m.points_below = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!considered[i] || (flat(s.p[i]) - c2).squaredNorm() > reach2) continue;
+    if (h[i] > 0.0) ++m.points_above;
+    else if (h[i] < 0.0) ++m.points_below;
+    if ((hs[i] > 0.0) != up && std::abs(hs[i]) > band) opposite += s.vertex_area * std::abs(hs[i]);
+  }
+  const std::size_t counted = m.points_above + m.points_below;
+  m.point_count_type = m.points_above > m.points_below ? report::DeformationType::Ding : report::DeformationType::Dent;
+  m.point_count_certainty = counted ? static_cast<double>(std::max(m.points_above, m.points_below)) / counted : 0.5;
+  const double dominance = std::max(0.0, (region.volume - opposite) / (region.volume + opposite));
+  const double z = peak / m.noise_mm;
+  m.weighted_certainty = 0.5 + 0.5 * dominance * (1.0 - std::exp(-0.5 * z * z));
+}
+}  // namespace
+
+std::vector<SegmentMeasurement> DeformationClassifier::measureRegions(const segmentation::Segment& segment,
+                                                                      const geometry::VertexAdjacency& adjacency) const {
+  const geometry::TriangleMesh& mesh = *mesh_;
+  SegmentMeasurement base;
+  base.weighted = true;
+  base.segment_id = segment.id;
+  base.touches_mesh_border = segment.touches_mesh_border;
+  if (segment.vertices.empty()) {
+    base.problem = "no mesh inside the segment";
+    return {base};
+  }
+  LocalSurface s;
+  std::vector<std::uint32_t> ring(segment.boundary_vertices);
+  std::sort(ring.begin(), ring.end());
+  std::set_union(segment.vertices.begin(), segment.vertices.end(), ring.begin(), ring.end(), std::back_inserter(s.ids));
+  const std::size_t n = s.size();
+  s.inside.assign(n, 0);
+  for (std::uint32_t v : segment.vertices) s.inside[slotOf(s.ids, v)] = 1;
+  s.p.resize(n);
+  for (std::size_t i = 0; i < n; ++i) s.p[i] = mesh.vertices[s.ids[i]].cast<double>();
+  s.start.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint32_t k = adjacency.start[s.ids[i]]; k < adjacency.start[s.ids[i] + 1]; ++k) {
+      const std::size_t j = slotOf(s.ids, adjacency.nbr[k]);
+      if (j != kNone) s.nbr.push_back(static_cast<std::uint32_t>(j));
+    }
+    s.start[i + 1] = static_cast<std::uint32_t>(s.nbr.size());
+  }
+  Eigen::Vector3d outside = Eigen::Vector3d::Zero();
+  for (std::uint32_t t : segment.triangles) {
+    const Eigen::Vector3f fn = mesh.faceNormalScaled(t);  // wound toward the outside; |fn| = 2 area
+    outside += fn.cast<double>();
+    base.area_mm2 += 0.5 * fn.norm();
+  }
+  s.vertex_area = base.area_mm2 / static_cast<double>(segment.vertices.size());
+  s.mean_edge = segment.triangles.empty() ? 0.0 : std::sqrt(2.0 * base.area_mm2 / segment.triangles.size());
+  base.bbox_min = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
+  base.bbox_max = -base.bbox_min;
+  for (std::uint32_t v : segment.vertices) {
+    base.bbox_min = base.bbox_min.cwiseMin(mesh.vertices[v].cast<double>());
+    base.bbox_max = base.bbox_max.cwiseMax(mesh.vertices[v].cast<double>());
+  }
+  base.centroid = 0.5 * (base.bbox_min + base.bbox_max);
+
+  std::vector<Eigen::Vector3d> around;
+  around.reserve(ring.size());
+  for (std::uint32_t v : ring) around.push_back(mesh.vertices[v].cast<double>());
+  if (around.size() < min_boundary_points_) {
+    base.problem = "too few points around the segment to fit a reference plane";
+    return {base};
+  }
+  const ReferenceSurface reference = fitReferenceSurfaceTrimmed(around, outside, reference_);
+  base.plane = reference.plane;
+  base.reference = reference.kind;
+  if (!base.plane.valid) {
+    base.problem = "the points around the segment do not span a plane";
+    return {base};
+  }
+  base.surround_coverage = surroundCoverage(around, base.centroid, base.plane);
+
+  int rounds = 0;
+  if (smoothing_mm_ > 0.0 && s.mean_edge > 0.0)
+    rounds = static_cast<int>(std::lround(std::min(40.0, smoothing_mm_ * smoothing_mm_ / (0.43 * s.mean_edge * s.mean_edge))));
+  const std::vector<std::uint8_t> all(n, 1);
+  // Noise of smoothed heights that should be zero (the points a reference was fitted to).
+  auto noiseOf = [&](const std::vector<double>& hs, const std::vector<std::uint8_t>& fitted, double fallback) {
+    std::vector<double> values;
+    for (std::size_t i = 0; i < n; ++i)
+      if (fitted[i]) values.push_back(hs[i]);
+    return std::max(values.size() >= min_boundary_points_ ? robustSigmaAboutZero(values) : fallback, 1e-6);
+  };
+
+  // Pass 1, the segment against its ring: where the regions are (seeds).
+  std::vector<double> h(n);
+  for (std::size_t i = 0; i < n; ++i) h[i] = reference.height(s.p[i]);
+  const std::vector<double> hs = smooth(s, h, all, rounds);
+  std::vector<std::uint8_t> ring_only(n);
+  for (std::size_t i = 0; i < n; ++i) ring_only[i] = !s.inside[i];
+  base.noise_mm = noiseOf(hs, ring_only, reference.robust_sigma);
+  const double band = noise_band_ * base.noise_mm;
+  for (std::size_t i = 0; i < n; ++i)
+    if (s.inside[i]) (h[i] > 0.0 ? base.points_above : base.points_below) += h[i] != 0.0 ? 1 : 0;
+  const std::vector<Region> seeds = floodRegions(s, hs, s.inside, band);
+  if (seeds.empty()) {
+    std::size_t highest = kNone;
+    for (std::size_t i = 0; i < n; ++i)
+      if (s.inside[i] && (highest == kNone || std::abs(hs[i]) > std::abs(hs[highest]))) highest = i;
+    base.depth_mm = std::abs(hs[highest]);
+    base.weighted_type = hs[highest] > 0.0 ? report::DeformationType::Ding : report::DeformationType::Dent;
+    base.point_count_type = base.weighted_type;
+    base.centroid = s.p[highest];
+    char text[160];
+    std::snprintf(text, sizeof text, "nothing stands out of the noise: highest %.3f mm, band %.3f mm", base.depth_mm, band);
+    base.problem = text;
+    return {base};
+  }
+
+  // Pass 2, each seed against the surface just around it: a reference fitted to an annulus
+  // beyond its rim, so a character line or the panel's roll elsewhere in a large segment
+  // does not bend it, and the noise and the coverage read there.
+  const Eigen::Vector3d u = base.plane.normal.unitOrthogonal(), w = base.plane.normal.cross(u);
+  std::vector<SegmentMeasurement> out;
+  for (std::size_t r = 0; r < seeds.size(); ++r) {
+    const Region& seed = seeds[r];
+    const bool up = hs[seed.peak] > 0.0;
+    // Beside the largest region, only those clearly out of the noise are answers of their own.
+    if (r > 0 && (std::abs(hs[seed.peak]) < 2.0 * band || seed.members.size() < 3)) continue;
+    SegmentMeasurement m = base;
+    describeRegion(s, seed, h, hs, s.inside, band, m);
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      const Eigen::Vector3d c = m.centroid;
+      const double rim = std::max(0.6 * m.width_mm, 2.0 * s.mean_edge);
+      const double outer = rim + std::max(0.4 * m.width_mm, 4.0 * s.mean_edge);
+      // Start from the segment vertex nearest the centre.
+      std::size_t from = 0;
+      for (std::size_t i = 1; i < n; ++i)
+        if ((s.p[i] - c).squaredNorm() < (s.p[from] - c).squaredNorm()) from = i;
+      const LocalSurface a = surfaceAround(mesh, adjacency, s.ids[from], c, outer, s.vertex_area, s.mean_edge);
+      const std::size_t na = a.size();
+      std::vector<std::uint8_t> annulus(na, 0), inner(na, 0);
+      const std::vector<std::uint8_t> disk(na, 1);
+      std::vector<Eigen::Vector3d> fit;
+      for (std::size_t i = 0; i < na; ++i) {
+        const Eigen::Vector3d d = a.p[i] - c;
+        const double r2 = d.dot(u) * d.dot(u) + d.dot(w) * d.dot(w);
+        inner[i] = r2 < rim * rim;
+        annulus[i] = !inner[i];
+        if (annulus[i]) fit.push_back(a.p[i]);
+      }
+      if (fit.size() < min_boundary_points_) break;  // keep the measurement against the ring
+      const ReferenceSurface local = fitReferenceSurfaceTrimmed(fit, base.plane.normal, reference_);
+      if (!local.plane.valid) break;
+      std::vector<double> h2(na);
+      for (std::size_t i = 0; i < na; ++i) h2[i] = local.height(a.p[i]);
+      const std::vector<double> hs2 = smooth(a, h2, disk, rounds);
+      SegmentMeasurement again = base;
+      again.plane = local.plane;
+      again.reference = local.kind;
+      {
+        std::vector<double> values;
+        for (std::size_t i = 0; i < na; ++i)
+          if (annulus[i]) values.push_back(hs2[i]);
+        again.noise_mm = std::max(robustSigmaAboutZero(values), 1e-6);
+      }
+      const double band2 = noise_band_ * again.noise_mm;
+      again.surround_coverage = surroundCoverage(fit, c, local.plane);
+      const std::vector<Region> found = floodRegions(a, hs2, inner, band2);
+      const Region* same = nullptr;
+      for (const Region& f : found)
+        if ((hs2[f.peak] > 0.0) == up) {
+          same = &f;
+          break;
+        }
+      if (!same) {
+        char text[160];
+        std::snprintf(text, sizeof text, "nothing stands out of the noise of the surface around it (band %.3f mm)", band2);
+        again.problem = text;
+        again.centroid = c;
+        m = again;
+        break;
+      }
+      describeRegion(a, *same, h2, hs2, disk, band2, again);
+      const bool grew = again.width_mm > 1.2 * m.width_mm;
+      m = again;
+      if (!grew) break;  // otherwise its rim lay inside the annulus: once more, wider
+    }
+    // The same deformation seen from two seeds: keep the first (larger) one.
+    bool duplicate = false;
+    for (const auto& kept : out) {
+      const double reach = 0.5 * std::min(kept.width_mm, m.width_mm);
+      if (kept.weighted_type == m.weighted_type && (kept.centroid - m.centroid).squaredNorm() < reach * reach) duplicate = true;
+    }
+    if (!duplicate) out.push_back(std::move(m));
+  }
+  return out;
+}
+
+}  // namespace dingdent::classification
