@@ -1,6 +1,7 @@
 #include "dingdent/filters/cloud_filters.h"
 
 #include <pcl/common/common.h>
+#include <pcl/common/io.h>
 #include <pcl/filters/crop_box.h>
 #include <pcl/filters/passthrough.h>
 #include <pcl/filters/radius_outlier_removal.h>
@@ -15,6 +16,7 @@
 #include <limits>
 
 #include "dingdent/filters/normal_estimation.h"
+#include "neighbour_grid.h"
 
 namespace dingdent::filters {
 namespace {
@@ -52,11 +54,43 @@ CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev
     *out = cloud;  // too few points to judge; PCL would drop everything
     return out;
   }
-  pcl::StatisticalOutlierRemoval<pcl::PointNormal> filter;
-  filter.setInputCloud(share(cloud));
-  filter.setMeanK(mean_k);
-  filter.setStddevMulThresh(stddev_mul);
-  filter.filter(*out);
+  if (cloud.isOrganized()) {  // PCL searches an organized cloud differently (OrganizedNeighbor)
+    pcl::StatisticalOutlierRemoval<pcl::PointNormal> filter;
+    filter.setInputCloud(share(cloud));
+    filter.setMeanK(mean_k);
+    filter.setStddevMulThresh(stddev_mul);
+    filter.filter(*out);
+    return out;
+  }
+  // pcl::StatisticalOutlierRemoval's arithmetic, step for step (so the same points go), with
+  // its k-d tree's k searches done on a grid in parallel: the same distances, sooner.
+  const int searcher_k = mean_k + 1;  // the first neighbour is the point itself
+  const detail::NeighbourGrid grid(cloud, detail::NeighbourGrid::cellForK(cloud, searcher_k));
+  std::vector<float> distances(cloud.size(), 0.0f);  // 0 for a non-finite point, as in PCL
+  std::vector<unsigned char> valid(cloud.size(), 0);
+  grid.nearestKDistancesForAll(searcher_k, 0, [&](int i, const std::vector<float>& nn) {
+    if (nn.empty()) return;
+    double dist_sum = 0.0;  // ascending, as the tree returns them
+    for (std::size_t k = 1; k < nn.size(); ++k) dist_sum += std::sqrt(static_cast<double>(nn[k]));
+    distances[static_cast<std::size_t>(i)] = static_cast<float>(dist_sum / mean_k);
+    valid[static_cast<std::size_t>(i)] = 1;
+  });
+  int valid_distances = 0;
+  for (unsigned char v : valid) valid_distances += v;
+  double sum = 0.0, sq_sum = 0.0;
+  for (const float distance : distances) {
+    sum += distance;
+    const float squared = distance * distance;  // in float, as PCL squares it
+    sq_sum += squared;
+  }
+  const double mean = sum / static_cast<double>(valid_distances);
+  const double variance = (sq_sum - sum * sum / static_cast<double>(valid_distances)) / (static_cast<double>(valid_distances) - 1);
+  const double threshold = mean + stddev_mul * std::sqrt(variance);
+  pcl::Indices kept;
+  kept.reserve(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (!(distances[i] > threshold)) kept.push_back(static_cast<int>(i));
+  pcl::copyPointCloud(cloud, kept, *out);
   return out;
 }
 

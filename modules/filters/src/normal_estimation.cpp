@@ -10,6 +10,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <limits>
+
+#include "neighbour_grid.h"
 
 namespace dingdent::filters {
 
@@ -19,14 +22,41 @@ CloudPtr estimateNormals(const Cloud& cloud, const NormalEstimationSettings& set
   input->resize(cloud.size());
   for (std::size_t i = 0; i < cloud.size(); ++i) input->points[i].getVector3fMap() = cloud[i].getVector3fMap();
 
-  pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> estimator(settings.threads);
-  estimator.setInputCloud(input);
-  estimator.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
-  if (settings.radius > 0.0) estimator.setRadiusSearch(settings.radius);
-  else estimator.setKSearch(settings.k > 0 ? settings.k : 16);
-  estimator.setViewPoint(viewpoint.x(), viewpoint.y(), viewpoint.z());
   pcl::PointCloud<pcl::Normal> normals;
-  estimator.compute(normals);
+  if (settings.radius > 0.0) {
+    // pcl::NormalEstimationOMP with a radius, step for step: the same neighbours in the same
+    // order (sorted by squared distance, then index, as its k-d tree returns them), the same
+    // covariance, eigen solution and flip, so the same normals; the radius searches run on a
+    // grid, much faster than the tree's.
+    const detail::NeighbourGrid grid(cloud, detail::NeighbourGrid::cellForRadius(settings.radius));
+    const auto r2 = static_cast<float>(settings.radius * settings.radius);  // as KdTreeFLANN squares it
+    const float vx = viewpoint.x(), vy = viewpoint.y(), vz = viewpoint.z();
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    normals.resize(cloud.size());
+    for (auto& n : normals) n.normal_x = n.normal_y = n.normal_z = n.curvature = nan;  // non-finite points stay NaN
+    grid.radiusForAll(r2, settings.threads, [&](int i, const std::vector<std::pair<float, int>>& nn) {
+      thread_local pcl::Indices nn_indices;
+      auto& out = normals[static_cast<std::size_t>(i)];
+      nn_indices.resize(nn.size());
+      for (std::size_t j = 0; j < nn.size(); ++j) nn_indices[j] = nn[j].second;
+      Eigen::Vector4f n;
+      if (nn_indices.empty() || !pcl::computePointNormal(*input, nn_indices, n, out.curvature)) {
+        out.normal_x = out.normal_y = out.normal_z = out.curvature = nan;
+        return;
+      }
+      out.normal_x = n[0];
+      out.normal_y = n[1];
+      out.normal_z = n[2];
+      pcl::flipNormalTowardsViewpoint((*input)[static_cast<std::size_t>(i)], vx, vy, vz, out.normal_x, out.normal_y, out.normal_z);
+    });
+  } else {
+    pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> estimator(settings.threads);
+    estimator.setInputCloud(input);
+    estimator.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
+    estimator.setKSearch(settings.k > 0 ? settings.k : 16);
+    estimator.setViewPoint(viewpoint.x(), viewpoint.y(), viewpoint.z());
+    estimator.compute(normals);
+  }
 
   auto out = std::make_shared<Cloud>();
   out->reserve(cloud.size());

@@ -1,0 +1,181 @@
+#pragma once
+// Exact neighbour searches on a uniform hash grid, giving what pcl::KdTreeFLANN (exact
+// search, eps 0) gives, bit for bit, at a fraction of its cost on scans:
+// - squared distances in float, computed as FLANN's L2_Simple does: ((dx dx) + dy dy) + dz dz
+//   with d = query - point, in that order;
+// - radius search: the points with d2 < float(r * r), sorted by (d2, index) like FLANN's
+//   sorted RadiusResultSet;
+// - k search: the k smallest d2 in ascending order (which of several points at exactly the
+//   k-th distance is returned may differ from FLANN; the distances do not).
+// Non-finite points are left out, as KdTreeFLANN leaves them out. Indices are the cloud's.
+// Internal to the filters module.
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "dingdent/geometry/cloud_fwd.h"
+
+#ifdef DINGDENT_HAVE_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#elif defined(_OPENMP)
+#include <omp.h>
+#endif
+
+namespace dingdent::filters::detail {
+
+// f(i) for i in [0, n), in parallel on `threads` threads (0: all); every i is independent, so
+// results do not depend on the thread count. oneTBB when available (on a busy machine a
+// descheduled thread does not hold the others at a barrier), OpenMP otherwise.
+template <class F>
+void parallelFor(std::int64_t n, int threads, F&& f) {
+  constexpr std::int64_t grain = 2048;
+#ifdef DINGDENT_HAVE_TBB
+  if (threads == 1 || n < 2 * grain) {
+    for (std::int64_t i = 0; i < n; ++i) f(i);
+    return;
+  }
+  auto body = [&] {
+    tbb::parallel_for(tbb::blocked_range<std::int64_t>(0, n, grain), [&](const tbb::blocked_range<std::int64_t>& r) {
+      for (std::int64_t i = r.begin(); i != r.end(); ++i) f(i);
+    });
+  };
+  if (threads > 1) tbb::task_arena(threads).execute(body);
+  else body();
+#elif defined(_OPENMP)
+#pragma omp parallel for schedule(dynamic, 2048) num_threads(threads > 0 ? threads : omp_get_max_threads()) if (n >= 2 * grain && threads != 1)
+  for (std::int64_t i = 0; i < n; ++i) f(i);
+#else
+  for (std::int64_t i = 0; i < n; ++i) f(i);
+#endif
+}
+
+class NeighbourGrid {
+public:
+  // cell: the grid's cell edge (mm); any positive value gives the same results, it only
+  // decides the speed (about the search radius, or the k-th neighbour's distance). It is
+  // enlarged when the box would need more than 2^21 cells along an axis.
+  NeighbourGrid(const Cloud& cloud, double cell);
+
+  // A cell edge for k searches on a scan, from the density of points on a surface spanning
+  // the two largest sides of their bounding box.
+  static double cellForK(const Cloud& cloud, int k);
+  // A cell edge for radius searches: just above the radius, so the 3 x 3 x 3 cells around a
+  // point's cell hold every point within the radius.
+  static double cellForRadius(double radius) { return radius * 1.001; }
+
+  std::size_t size() const { return ids_.size(); }
+
+  // Points within sqrt(r2) of q (d2 < r2), sorted by (d2, index), into out (cleared first).
+  void radius(const float* q, float r2, std::vector<std::pair<float, int>>& out) const;
+
+  // The k nearest points to q, ascending d2, into out (cleared first; fewer when the grid
+  // holds fewer than k points). The query point itself is among them when it is in the grid.
+  void nearestK(const float* q, int k, std::vector<std::pair<float, int>>& out) const;
+
+  // The same searches for every point of the grid as the query, in parallel, cell by cell
+  // (the cells around a cell are looked up once for all its points): f(index, neighbours)
+  // once per point, from several threads at once.
+  template <class F>
+  void radiusForAll(float r2, int threads, F&& f) const;
+  // For k searches, only the squared distances (ascending) are passed: f(index, d2s).
+  template <class F>
+  void nearestKDistancesForAll(int k, int threads, F&& f) const;
+
+private:
+  static float dist2(const float* q, const float* p) {
+    const float dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
+    float r = dx * dx;
+    r += dy * dy;
+    r += dz * dz;
+    return r;
+  }
+  std::int64_t coord(int axis, double v) const;
+  // The non-empty runs of points in the cells within `ring` cells of cell c (a cube).
+  void block(std::size_t c, std::int64_t ring, std::vector<std::pair<std::uint32_t, std::uint32_t>>& runs) const;
+  // Whether every point outside block(c, ring) is farther than sqrt(d2) from q.
+  bool blockHolds(std::size_t c, std::int64_t ring, const float* q, float d2) const;
+  static void insertK(std::vector<std::pair<float, int>>& best, std::size_t k, float d2, int id) {
+    if (best.size() == k) {
+      if (!(d2 < best.back().first)) return;  // FLANN's KNNSimpleResultSet: strictly closer
+      best.pop_back();
+    }
+    auto it = best.end();
+    while (it != best.begin() && (it - 1)->first > d2) --it;
+    best.insert(it, {d2, id});
+  }
+  // The run of points [begin, end) in cell (i, j, l), or begin == end when it is empty.
+  void cellRange(std::int64_t i, std::int64_t j, std::int64_t l, std::uint32_t& begin, std::uint32_t& end) const;
+
+  double cell_ = 1.0, inv_ = 1.0, slack_ = 0.0;
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  std::int64_t dims_[3] = {1, 1, 1};
+  std::vector<std::uint64_t> cell_key_;     // occupied cells, sorted
+  std::vector<std::uint32_t> cell_start_;   // first point of each cell; size cells + 1
+  std::vector<std::uint32_t> slots_;        // open-addressing table: cell index + 1, 0 = empty
+  std::uint64_t slot_mask_ = 0;
+  int slot_shift_ = 60;
+  std::vector<float> pos_;                  // xyz in cell order
+  std::vector<int> ids_;                    // cloud index in cell order
+};
+
+template <class F>
+void NeighbourGrid::radiusForAll(float r2, int threads, F&& f) const {
+  if (!(r2 > 0.0f)) return;
+  const double pad = std::sqrt(static_cast<double>(r2)) * (1.0 + 1e-5) + slack_;
+  const auto ring = static_cast<std::int64_t>(std::ceil(pad / cell_));
+  parallelFor(static_cast<std::int64_t>(cell_key_.size()), threads, [&](std::int64_t c) {
+    thread_local std::vector<std::pair<std::uint32_t, std::uint32_t>> runs;
+    thread_local std::vector<std::pair<float, int>> out;
+    block(static_cast<std::size_t>(c), ring, runs);
+    for (std::uint32_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
+      const float* q = &pos_[3 * std::size_t(s)];
+      out.clear();
+      for (const auto& [b, e] : runs)
+        for (std::uint32_t t = b; t < e; ++t) {
+          const float d2 = dist2(q, &pos_[3 * std::size_t(t)]);
+          if (d2 < r2) out.emplace_back(d2, ids_[t]);
+        }
+      std::sort(out.begin(), out.end());
+      f(ids_[s], static_cast<const std::vector<std::pair<float, int>>&>(out));
+    }
+  });
+}
+
+template <class F>
+void NeighbourGrid::nearestKDistancesForAll(int k, int threads, F&& f) const {
+  if (k <= 0) return;
+  const std::size_t want = static_cast<std::size_t>(k);
+  parallelFor(static_cast<std::int64_t>(cell_key_.size()), threads, [&](std::int64_t c) {
+    thread_local std::vector<std::pair<std::uint32_t, std::uint32_t>> runs;
+    thread_local std::vector<float> d;
+    thread_local std::vector<std::pair<float, int>> far;
+    block(static_cast<std::size_t>(c), 1, runs);
+    for (std::uint32_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
+      const float* q = &pos_[3 * std::size_t(s)];
+      d.clear();
+      for (const auto& [b, e] : runs)
+        for (std::uint32_t t = b; t < e; ++t) d.push_back(dist2(q, &pos_[3 * std::size_t(t)]));
+      if (d.size() > want) {
+        std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(want - 1), d.end());
+        d.resize(want);
+      }
+      std::sort(d.begin(), d.end());
+      // Rarely (a sparse spot), the k-th nearest may lie beyond the 3 x 3 x 3 cells: search
+      // outward from the point instead.
+      if (d.size() < want || !blockHolds(static_cast<std::size_t>(c), 1, q, d.back())) {
+        nearestK(q, k, far);
+        d.clear();
+        for (const auto& n : far) d.push_back(n.first);
+      }
+      f(ids_[s], static_cast<const std::vector<float>&>(d));
+    }
+  });
+}
+
+}  // namespace dingdent::filters::detail

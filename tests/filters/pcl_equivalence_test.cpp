@@ -1,0 +1,152 @@
+// filters.statistical_outlier, filters.normals (radius) and the mean point spacing search
+// their neighbours on a grid instead of PCL's k-d tree, for speed. They must give exactly
+// what the PCL classes they replaced give: the same points kept, the same normals bit for bit.
+#include <gtest/gtest.h>
+#include <pcl/features/normal_3d_omp.h>
+#include <pcl/filters/statistical_outlier_removal.h>
+#include <pcl/kdtree/kdtree_flann.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/search/kdtree.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "cloud_factory.h"
+#include "dingdent/filters/cloud_filters.h"
+#include "dingdent/filters/normal_estimation.h"
+#include "dingdent/filters/point_spacing.h"
+
+namespace dingdent {
+namespace {
+
+// A curved, noisy sheet with stray points, an exact duplicate cluster, a sparse corner and
+// coordinates far from the origin: what makes neighbour searches go wrong at cell borders.
+CloudPtr awkwardScan(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  std::normal_distribution<float> noise(0.0f, 0.03f);
+  auto cloud = std::make_shared<Cloud>();
+  auto add = [&](float x, float y, float z) {
+    pcl::PointNormal p{};
+    p.x = 1500.0f + x; p.y = -800.0f + y; p.z = 300.0f + z;
+    cloud->push_back(p);
+  };
+  for (int i = 0; i < 30000; ++i) {
+    const float x = 80.0f * u(rng), y = 60.0f * u(rng);
+    add(x, y, 0.004f * (x - 40.0f) * (x - 40.0f) + noise(rng));
+  }
+  for (int i = 0; i < 300; ++i) {  // sparse corner
+    const float x = -20.0f * u(rng), y = -20.0f * u(rng);
+    add(x, y, noise(rng));
+  }
+  for (int i = 0; i < 60; ++i) add(80.0f * u(rng), 60.0f * u(rng), 2.0f + 20.0f * u(rng));  // stray points
+  for (int i = 0; i < 25; ++i) add(10.0f, 10.0f, 0.4f);                                        // duplicates
+  for (int i = 0; i < 200; ++i) {                                                                // on a grid: ties
+    add(40.0f + 0.5f * (i % 20), 30.0f + 0.5f * (i / 20), 6.4f);
+  }
+  return cloud;
+}
+
+bool samePoints(const Cloud& a, const Cloud& b) {
+  return a.size() == b.size() && a.width == b.width && a.height == b.height && a.is_dense == b.is_dense &&
+         std::memcmp(a.data(), b.data(), sizeof(pcl::PointNormal) * a.size()) == 0;
+}
+
+TEST(PclEquivalence, StatisticalOutlierRemovalKeepsTheSamePointsAsPcl) {
+  for (unsigned seed : {1u, 2u}) {
+    const auto cloud = awkwardScan(seed);
+    for (int k : {1, 4, 16, 50})
+      for (double mul : {0.2, 3.0}) {
+        const auto ours = filters::statisticalOutlierRemoval(*cloud, k, mul);
+        Cloud reference;
+        pcl::StatisticalOutlierRemoval<pcl::PointNormal> sor;
+        sor.setInputCloud(cloud);
+        sor.setMeanK(k);
+        sor.setStddevMulThresh(mul);
+        sor.filter(reference);
+        EXPECT_TRUE(samePoints(*ours, reference)) << "seed " << seed << " k " << k << " stddev " << mul << ": "
+                                                  << ours->size() << " kept against PCL's " << reference.size();
+      }
+  }
+}
+
+TEST(PclEquivalence, StatisticalOutlierRemovalSkipsNonFinitePointsAsPclDoes) {
+  auto cloud = awkwardScan(3);
+  for (std::size_t i = 0; i < cloud->size(); i += 997) (*cloud)[i].y = std::numeric_limits<float>::quiet_NaN();
+  cloud->is_dense = false;
+  const auto ours = filters::statisticalOutlierRemoval(*cloud, 16, 1.0);
+  Cloud reference;
+  pcl::StatisticalOutlierRemoval<pcl::PointNormal> sor;
+  sor.setInputCloud(cloud);
+  sor.setMeanK(16);
+  sor.setStddevMulThresh(1.0);
+  sor.filter(reference);
+  ASSERT_EQ(ours->size(), reference.size());
+  EXPECT_EQ(std::memcmp(ours->data(), reference.data(), sizeof(pcl::PointNormal) * ours->size()), 0);
+}
+
+TEST(PclEquivalence, RadiusNormalsAreBitForBitPclNormalEstimationOmp) {
+  const auto cloud = awkwardScan(4);
+  const Eigen::Vector3f viewpoint(1540.0f, -770.0f, 900.0f);
+  for (double radius : {0.3, 0.9, 2.5}) {
+    filters::NormalEstimationSettings settings;
+    settings.radius = radius;
+    for (int threads : {1, 2}) {
+      settings.threads = threads;
+      std::size_t dropped = 0;
+      const auto ours = filters::estimateNormals(*cloud, settings, viewpoint, &dropped);
+
+      auto xyz = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+      for (const auto& p : *cloud) xyz->push_back(pcl::PointXYZ(p.x, p.y, p.z));
+      pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> estimator(1);
+      estimator.setInputCloud(xyz);
+      estimator.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
+      estimator.setRadiusSearch(radius);
+      estimator.setViewPoint(viewpoint.x(), viewpoint.y(), viewpoint.z());
+      pcl::PointCloud<pcl::Normal> normals;
+      estimator.compute(normals);
+      Cloud reference;
+      for (std::size_t i = 0; i < cloud->size(); ++i) {
+        const auto& n = normals[i];
+        if (!std::isfinite(n.normal_x) || !std::isfinite(n.normal_y) || !std::isfinite(n.normal_z)) continue;
+        pcl::PointNormal p = (*cloud)[i];
+        p.normal_x = n.normal_x; p.normal_y = n.normal_y; p.normal_z = n.normal_z; p.curvature = n.curvature;
+        reference.push_back(p);
+      }
+      const auto oriented = filters::orientNormalsToward(reference, viewpoint);
+      EXPECT_EQ(dropped, cloud->size() - reference.size()) << "radius " << radius;
+      ASSERT_EQ(ours->size(), oriented->size()) << "radius " << radius;
+      std::size_t differing = 0;
+      for (std::size_t i = 0; i < ours->size(); ++i)
+        differing += std::memcmp(&(*ours)[i], &(*oriented)[i], sizeof(pcl::PointNormal)) != 0;
+      EXPECT_EQ(differing, 0u) << "radius " << radius << ", threads " << threads;
+    }
+  }
+}
+
+TEST(PclEquivalence, MeanPointSpacingIsTheKdTreeNearestNeighbourMean) {
+  const auto cloud = awkwardScan(5);
+  auto xyz = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  for (const auto& p : *cloud) xyz->push_back(pcl::PointXYZ(p.x, p.y, p.z));
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setInputCloud(xyz);
+  for (std::size_t sample : {std::size_t(100), std::size_t(20000), cloud->size()}) {
+    const std::size_t stride = std::max<std::size_t>(1, cloud->size() / sample);
+    std::vector<int> idx(2);
+    std::vector<float> d2(2);
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < cloud->size(); i += stride)
+      if (tree.nearestKSearch(xyz->points[i], 2, idx, d2) == 2) {
+        sum += std::sqrt(static_cast<double>(d2[1]));
+        ++n;
+      }
+    EXPECT_EQ(filters::meanPointSpacing(*cloud, sample), sum / static_cast<double>(n)) << "sample " << sample;
+  }
+  EXPECT_EQ(filters::meanPointSpacing(*test::makeNoisyPlane(40, 0.5f, 0.0f)), 0.5f);  // a perfect grid
+}
+
+}  // namespace
+}  // namespace dingdent
