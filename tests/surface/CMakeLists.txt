@@ -1,4 +1,4 @@
-dingdent_test(NAME surface SOURCES test_ball_pivoting.cpp test_smoothing.cpp test_greedy_projection.cpp
+dingdent_test(NAME surface SOURCES test_ball_pivoting.cpp test_smoothing.cpp test_greedy_projection.cpp test_mesh_topology.cpp
               surface_test_clouds.cpp LIBS dingdent::surface)
 # The stage adapters and the `dingdent reconstruct` command (needs the pipeline and the binary).
 if(TARGET dingdent_pipeline AND TARGET dingdent_app)

@@ -9,42 +9,51 @@ namespace dingdent::geometry {
 MeshTopology analyzeTopology(const TriangleMesh& mesh) {
   MeshTopology topo;
   topo.triangles = mesh.triangles.size();
-  // Directed half-edges sorted by their undirected key: counting runs gives edge use.
-  struct HalfEdge {
-    std::uint64_t key;
-    bool forward;  // true when traversed low -> high
-  };
-  std::vector<HalfEdge> half_edges;
-  half_edges.reserve(mesh.triangles.size() * 3);
-  std::vector<char> used(mesh.vertices.size(), 0);
+  // Directed half-edges grouped by their lower vertex (a counting sort, linear in the mesh),
+  // then by the higher one within each small group: counting runs gives edge use.
+  const std::size_t nv = mesh.vertices.size();
+  std::vector<std::uint32_t> start(nv + 1, 0);
+  std::vector<char> used(nv, 0);
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const Eigen::Vector3i& f = mesh.triangles[t];
     if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2] || mesh.triangleArea(t) <= 0.0f) ++topo.degenerate_triangles;
     topo.area += mesh.triangleArea(t);
     for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = static_cast<std::uint32_t>(f[k]);
-      const std::uint32_t b = static_cast<std::uint32_t>(f[(k + 1) % 3]);
+      const auto a = static_cast<std::uint32_t>(f[k]), b = static_cast<std::uint32_t>(f[(k + 1) % 3]);
       used[a] = 1;
-      const std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
-      half_edges.push_back({(static_cast<std::uint64_t>(lo) << 32) | hi, a < b});
+      ++start[std::min(a, b) + 1];
     }
   }
   topo.vertices = static_cast<std::size_t>(std::count(used.begin(), used.end(), 1));
-  std::sort(half_edges.begin(), half_edges.end(),
-            [](const HalfEdge& x, const HalfEdge& y) { return x.key < y.key; });
-  for (std::size_t i = 0; i < half_edges.size();) {
-    std::size_t j = i;
-    int forward = 0;
-    while (j < half_edges.size() && half_edges[j].key == half_edges[i].key) {
-      forward += half_edges[j].forward ? 1 : 0;
-      ++j;
+  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+  // Per half-edge: the higher vertex, shifted left by one, with the low bit set when the
+  // triangle traverses it low -> high.
+  std::vector<std::uint64_t> other(start[nv]);
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (const Eigen::Vector3i& f : mesh.triangles)
+      for (int k = 0; k < 3; ++k) {
+        const auto a = static_cast<std::uint32_t>(f[k]), b = static_cast<std::uint32_t>(f[(k + 1) % 3]);
+        other[fill[std::min(a, b)]++] = (static_cast<std::uint64_t>(std::max(a, b)) << 1) | (a < b ? 1u : 0u);
+      }
+  }
+  for (std::size_t v = 0; v < nv; ++v) {
+    const auto first = other.begin() + start[v], last = other.begin() + start[v + 1];
+    std::sort(first, last);
+    for (auto i = first; i != last;) {
+      auto j = i;
+      int forward = 0;
+      while (j != last && (*j >> 1) == (*i >> 1)) {
+        forward += static_cast<int>(*j & 1u);
+        ++j;
+      }
+      const auto uses = static_cast<std::size_t>(j - i);
+      ++topo.edges;
+      if (uses == 1) ++topo.boundary_edges;
+      else if (uses >= 3) ++topo.non_manifold_edges;
+      else if (forward != 1) ++topo.inconsistent_edges;
+      i = j;
     }
-    const std::size_t uses = j - i;
-    ++topo.edges;
-    if (uses == 1) ++topo.boundary_edges;
-    else if (uses >= 3) ++topo.non_manifold_edges;
-    else if (forward != 1) ++topo.inconsistent_edges;
-    i = j;
   }
   return topo;
 }
