@@ -1,5 +1,5 @@
-// filters.statistical_outlier, filters.normals (radius) and the mean point spacing search
-// their neighbours on a grid instead of PCL's k-d tree, for speed. They must give exactly
+// filters.statistical_outlier and filters.normals (radius) search their neighbours on a grid
+// instead of PCL's k-d tree, for speed. They must give exactly
 // what the PCL classes they replaced give: the same points kept, the same normals bit for bit.
 #include <gtest/gtest.h>
 #include <pcl/features/normal_3d_omp.h>

@@ -1,32 +1,30 @@
 #include "dingdent/filters/point_spacing.h"
 
+#include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
-#include <algorithm>
-#include <cmath>
 #include <vector>
-
-#include "neighbour_grid.h"
 
 namespace dingdent::filters {
 
 double meanPointSpacing(const Cloud& cloud, std::size_t sample) {
   if (cloud.size() < 2) return 0.0;
-  // The nearest other point of each sampled point, found on a grid: the same distances as a
-  // k-d tree's k = 2 search (the point itself, then its nearest neighbour), summed in the same
-  // order. Exact duplicates give 0, which is the truth about such a cloud's spacing and is kept.
-  const detail::NeighbourGrid grid(cloud, detail::NeighbourGrid::cellForK(cloud, 2));
+  auto xyz = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  xyz->resize(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) xyz->points[i].getVector3fMap() = cloud[i].getVector3fMap();
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setInputCloud(xyz);
   const std::size_t stride = std::max<std::size_t>(1, cloud.size() / std::max<std::size_t>(1, sample));
-  std::vector<std::pair<float, int>> nn;
+  std::vector<int> idx(2);
+  std::vector<float> d2(2);
   double sum = 0.0;
   std::size_t n = 0;
   for (std::size_t i = 0; i < cloud.size(); i += stride) {
-    const auto& p = cloud[i];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
-    grid.nearestK(p.data, 2, nn);
-    if (nn.size() == 2) {
-      sum += std::sqrt(static_cast<double>(nn[1].first));
+    // k = 2: the point itself, then its nearest neighbour. Exact duplicates give 0, which
+    // is the truth about such a cloud's spacing and is kept.
+    if (tree.nearestKSearch(xyz->points[i], 2, idx, d2) == 2) {
+      sum += std::sqrt(static_cast<double>(d2[1]));
       ++n;
     }
   }
