@@ -11,7 +11,9 @@
 #
 # Environment: REPEAT=3 (runs of each kind), WORK=<dir for the scan and the runs; kept, and a
 # scan already there is reused>, SCAN=<a scan of your own instead of bench/full_chain/scan.yaml's>,
-# MIN_SIZE / MAX_SIZE / VIEWPOINT (defaults: the spec's operator range and scanner position).
+# MIN_SIZE / MAX_SIZE / VIEWPOINT (defaults: the spec's operator range and scanner position),
+# BASELINE=<another dingdent binary, e.g. an older commit's>: its runs alternate with ours (the
+# load of a shared machine then weighs on both alike) and its columns are printed beside ours.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 repo="$(cd "$here/../.." && pwd)"
@@ -42,16 +44,20 @@ echo "scan: $(basename "$scan"), --min-size $min_size --max-size $max_size --vie
 echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
 
 runs=()
+run_one() {  # label binary kind i
+  local out="$work/run_${1}_${3}_$4"
+  local flags=(--quiet)
+  [ "$3" = nohtml ] && flags+=(--no-html)
+  /usr/bin/time -f '%e %M %U %S' -o "$out.time" \
+    "$2" run "$scan" --min-size "$min_size" --max-size "$max_size" --viewpoint "$viewpoint" \
+    --output "$out" "${flags[@]}" >"$out.stdout" 2>"$out.stderr" \
+    || { echo "run failed: see $out.stderr" >&2; exit 1; }
+  runs+=("$1 $3:$out")
+}
 for kind in nohtml html; do
   for i in $(seq 1 "$repeat"); do
-    out="$work/run_${kind}_$i"
-    flags=(--quiet)
-    [ "$kind" = nohtml ] && flags+=(--no-html)
-    /usr/bin/time -f '%e %M %U %S' -o "$out.time" \
-      "$bin" run "$scan" --min-size "$min_size" --max-size "$max_size" --viewpoint "$viewpoint" \
-      --output "$out" "${flags[@]}" >"$out.stdout" 2>"$out.stderr" \
-      || { echo "run failed: see $out.stderr" >&2; exit 1; }
-    runs+=("$kind:$out")
+    [ -n "${BASELINE:-}" ] && run_one baseline "$BASELINE" "$kind" "$i"
+    run_one ours "$bin" "$kind" "$i"
   done
 done
 echo "load after:  $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Table for bench/full_chain/run.sh: one argument KIND:RUN_DIR per run (KIND nohtml or html);
+"""Table for bench/full_chain/run.sh: one argument "WHO KIND:RUN_DIR" per run (WHO ours or
+baseline, KIND nohtml or html);
 each RUN_DIR holds report.json, and RUN_DIR.time holds '/usr/bin/time -f "%e %M %U %S"'.
 Prints a Markdown table, the kinds side by side: per stage the median seconds over the runs and
 its share of the median wall time, the time outside the stages, the wall (median, min-max),
@@ -10,7 +11,8 @@ import sys
 
 TARGET_S = 5.0
 TARGET_MB = 2000.0  # 2 GB, in 10^6 bytes (conservative against 2 GiB)
-KINDS = [("nohtml", "--no-html"), ("html", "with report.html (default)")]
+KINDS = [("baseline nohtml", "baseline --no-html"), ("ours nohtml", "--no-html"),
+         ("baseline html", "baseline, report.html"), ("ours html", "with report.html (default)")]
 
 
 def read_run(path):
@@ -30,7 +32,7 @@ def main(args):
         kind, path = a.split(":", 1)
         runs[kind].append(read_run(path))
     kinds = [(k, label) for k, label in KINDS if runs[k]]
-    first = runs[kinds[0][0]][0]
+    first = runs[kinds[-1][0]][0]
     names = [n for n, _ in first["stages"]]
 
     def med(kind, f):
@@ -62,8 +64,15 @@ def main(args):
     line(f"wall / {TARGET_S:.0f} s target", lambda k: f"{med(k, lambda r: r['wall']) / TARGET_S:.2f}")
     line("peak / 2 GB target", lambda k: f"{max(r['peak_mb'] for r in runs[k]) / TARGET_MB:.2f}")
     line("deformations found", lambda k: "/".join(str(r["found"]) for r in runs[k]))
-    ok = all(med(k, lambda r: r["wall"]) < TARGET_S and max(r["peak_mb"] for r in runs[k]) < TARGET_MB for k, _ in kinds)
-    print(f"\ntarget (< {TARGET_S:.0f} s, < 2 GB) {'met' if ok else 'NOT met'} by the medians above; runs per kind: "
+    if runs["baseline nohtml"] and runs["ours nohtml"]:
+        for kind in ("nohtml", "html"):
+            b, o = runs["baseline " + kind], runs["ours " + kind]
+            if b and o:
+                print(f"\nbaseline / ours, {kind}: wall {statistics.median(r['wall'] for r in b) / statistics.median(r['wall'] for r in o):.2f}x, "
+                      f"CPU {statistics.median(r['cpu'] for r in b) / statistics.median(r['cpu'] for r in o):.2f}x")
+    ok = all(med(k, lambda r: r["wall"]) < TARGET_S and max(r["peak_mb"] for r in runs[k]) < TARGET_MB
+             for k, _ in kinds if k.startswith("ours"))
+    print(f"\ntarget (< {TARGET_S:.0f} s, < 2 GB) {'met' if ok else 'NOT met'} by our medians above; runs per kind: "
           + ", ".join(f"{label} {len(runs[k])}" for k, label in kinds))
 
 
