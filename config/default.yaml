@@ -12,6 +12,8 @@ pipeline:
     iterations: 5
   - type: analysis.octree                 # area-weighted normal spread, s over L-1..L+1, auto threshold
   - type: segmentation.blobs              # 26-connected feature voxels
+  - type: analysis.residual               # second detector: distance from a robust local quadric,
+    add: true                             # for dents too shallow to spread the normals
   - type: classification.weighted         # ding/dent against the plane around each segment
   - type: classification.bounds           # sizes from the operator's range; the rest "rejected"
   - type: writers.ply                     # the mesh with per-vertex s and segment ids

@@ -7,8 +7,10 @@ description: >-
 chains:
   - name: s
     set: [analysis.octree.metric=s]
+    remove: [analysis.residual]
   - name: sigma
     set: [analysis.octree.metric=sigma]
+    remove: [analysis.residual]
 scan_sets:
   - {name: casing, path: "../../build/scans/chapter/casing_panel_*"}
   - {name: artificial, path: "../../build/scans/chapter/artificial_*"}

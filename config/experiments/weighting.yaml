@@ -6,10 +6,13 @@ description: >-
 chains:
   - name: triangle_area
     set: [analysis.octree.variant=triangle_area]
+    remove: [analysis.residual]
   - name: triangle_uniform
     set: [analysis.octree.variant=triangle_uniform]
+    remove: [analysis.residual]
   - name: point_uniform
     set: [analysis.octree.variant=point_uniform]
+    remove: [analysis.residual]
 scan_sets:
   - {name: chapter, path: ../../build/scans/chapter}
 sweeps:

@@ -1,1 +1,1 @@
-dingdent_module(NAME segmentation SOURCES src/blob_segmentation.cpp DEPENDS dingdent::analysis dingdent::geometry dingdent::common)
+dingdent_module(NAME segmentation SOURCES src/blob_segmentation.cpp src/segment_set.cpp DEPENDS dingdent::analysis dingdent::geometry dingdent::common)

@@ -38,7 +38,14 @@ struct ResidualStage {
     report["flagged_vertices"] = s.flagged;
     report["min_cluster_size"] = min_points;
     report["segments"] = segments->segments.size();
-    setSegments(context, segments);
+    if (p.getBool("add") && context.data.segments) {
+      auto both = std::make_shared<segmentation::SegmentSet>(*context.data.segments);
+      segmentation::appendSegments(*both, *segments);
+      report["segments_before"] = context.data.segments->segments.size();
+      setSegments(context, both);
+    } else {
+      setSegments(context, segments);
+    }
   }
 };
 }  // namespace
@@ -57,7 +64,10 @@ void registerAnalysisResidual(StageRegistry& registry) {
        ParamSpec::realAuto("min_cluster_size",
                            "fewest flagged vertices in a segment; auto: a tenth of the vertices in a --min-size disc, at least 5",
                            1, 1e9),
-       ParamSpec::integer("ring_steps", 3, "mesh-edge steps outside a segment that give its surrounding points", 1, 100)},
+       ParamSpec::integer("ring_steps", 3, "mesh-edge steps outside a segment that give its surrounding points", 1, 100),
+       ParamSpec::boolean("add", false,
+                          "add these segments to those found before (segmentation.blobs) instead of replacing them: the "
+                          "default chain's second detector, for dents too shallow to spread the normals")},
       bits(DataKind::Mesh), bits(DataKind::Segments), false));
 }
 

@@ -24,7 +24,10 @@ struct Bounds {
     b.min_compactness = p.getDouble("min_compactness");
     b.min_surround_coverage = p.getDouble("min_surround_coverage");
     b.min_footprint_fill = p.getDouble("min_footprint_fill");
+    b.min_footprint_points = static_cast<std::size_t>(p.getInt("min_footprint_points"));
     b.min_certainty = p.getDouble("min_certainty");
+    b.max_steepness = p.getDouble("max_steepness");
+    b.max_depth_to_height = p.getDouble("max_depth_to_width");
 
     // Deformations carry their measurement's id.
     auto kept = std::make_shared<report::DeformationList>();
@@ -41,9 +44,28 @@ struct Bounds {
         rejected->back().reason = reason;
       }
     }
-    // Renumber: the robot's list counts 1..n in order of certainty.
-    std::stable_sort(kept->begin(), kept->end(), [](const auto& x, const auto& y) { return x.certainty > y.certainty; });
-    for (std::size_t i = 0; i < kept->size(); ++i) (*kept)[i].id = static_cast<int>(i) + 1;
+    // Renumber: the robot's list counts 1..n in order of certainty (the larger first among
+    // equals), once each deformation seen twice keeps only its better view.
+    std::stable_sort(kept->begin(), kept->end(), [](const auto& x, const auto& y) {
+      return x.certainty != y.certainty ? x.certainty > y.certainty : x.area_mm2 > y.area_mm2;
+    });
+    {
+      const std::vector<long> duplicate_of = classification::findDuplicates(*kept);
+      auto unique = std::make_shared<report::DeformationList>();
+      std::vector<int> new_id(kept->size(), 0);
+      for (std::size_t i = 0; i < kept->size(); ++i)
+        if (duplicate_of[i] < 0) {
+          unique->push_back((*kept)[i]);
+          new_id[i] = static_cast<int>(unique->size());
+          unique->back().id = new_id[i];
+        }
+      for (std::size_t i = 0; i < kept->size(); ++i)
+        if (duplicate_of[i] >= 0) {
+          rejected->push_back((*kept)[i]);
+          rejected->back().reason = "the same deformation as #" + std::to_string(new_id[static_cast<std::size_t>(duplicate_of[i])]);
+        }
+      kept = unique;
+    }
     auto& report = context.stageReport();
     report["min_width_mm"] = b.min_diameter_mm;
     report["max_width_mm"] = b.max_diameter_mm;
@@ -72,10 +94,15 @@ void registerClassificationBounds(StageRegistry& registry) {
        ParamSpec::real("min_compactness", 0.3, "smallest ratio of footprint height to width (lines are thin)", 0, 1),
        ParamSpec::real("min_surround_coverage", 0.9,
                        "share of the 12 directions around a segment that must hold scanned surface (0 keeps segments on the scan's border)", 0, 1),
+       ParamSpec::integer("min_footprint_points", 2, "fewest mesh points above half the depth (classification.weighted)", 0, 1000000),
        ParamSpec::real("min_footprint_fill", 0.4,
                        "share of the ellipse spanned by the half-depth footprint that its points must cover (classification.weighted; "
                        "a bowl fills it, a ragged path of noise does not)", 0, 1),
-       ParamSpec::real("min_certainty", 0.75, "lowest certainty kept (0.5: either type equally likely)", 0, 1)},
+       ParamSpec::real("min_certainty", 0.75, "lowest certainty kept (0.5: either type equally likely)", 0, 1),
+       ParamSpec::real("max_depth_to_width", 0.25, "deepest dent kept, as a share of the footprint's narrower extent (a pocket is deeper; dings may be spikes)", 0, 1e9),
+       ParamSpec::real("max_steepness", 3.5,
+                       "steepest walls kept, as a multiple of a cosine bell's of the same depth and narrower width "
+                       "(classification.weighted; design recesses and steps have walls, dents do not)", 0, 1e9)},
       bits(DataKind::Deformations), bits(DataKind::Deformations), false));
 }
 

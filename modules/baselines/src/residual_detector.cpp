@@ -11,6 +11,7 @@
 #include <limits>
 #include <map>
 #include <tuple>
+#include <unordered_map>
 
 #include "dingdent/baselines/robust_statistics.h"
 #include "dingdent/baselines/vertex_clusters.h"
@@ -88,9 +89,25 @@ void ResidualDetector::compute(segmentation::SegmentSet& out) {
     const Eigen::Vector3d fn = mesh.faceNormalScaled(t).cast<double>();
     for (int k = 0; k < 3; ++k) normal[static_cast<std::size_t>(mesh.triangles[t][k])] += fn;
   }
+  // The fits search a subsample: one vertex per cube sized so that a fit disc holds about
+  // max_fit_points of them. Searching all vertices and thinning each answer cost a radius
+  // search of ~8 000 points per fit at 1 mm spacing (three quarters of the stage's time).
+  const double mean_edge = meanEdgeLength(mesh);
+  const double thin = std::max(mean_edge, std::sqrt(M_PI * fit_radius_mm_ * fit_radius_mm_ / static_cast<double>(std::max<std::size_t>(1, max_fit_points_))));
+  std::vector<std::uint32_t> sample;
+  {
+    std::unordered_map<std::uint64_t, std::uint32_t> taken;
+    taken.reserve(nv / 4 + 16);
+    for (std::size_t i = 0; i < nv; ++i) {
+      const auto& p = mesh.vertices[i];
+      const auto q = [&](float x) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x / thin)) & 0x1fffff); };
+      if (taken.emplace((q(p.x()) << 42) | (q(p.y()) << 21) | q(p.z()), static_cast<std::uint32_t>(i)).second)
+        sample.push_back(static_cast<std::uint32_t>(i));
+    }
+  }
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-  cloud->reserve(nv);
-  for (const auto& v : mesh.vertices) cloud->push_back(pcl::PointXYZ(v.x(), v.y(), v.z()));
+  cloud->reserve(sample.size());
+  for (std::uint32_t i : sample) cloud->push_back(pcl::PointXYZ(mesh.vertices[i].x(), mesh.vertices[i].y(), mesh.vertices[i].z()));
   pcl::KdTreeFLANN<pcl::PointXYZ> tree;
   tree.setInputCloud(cloud);
 
@@ -123,8 +140,9 @@ void ResidualDetector::compute(segmentation::SegmentSet& out) {
     std::vector<Eigen::Vector3d> points;
     Eigen::Vector3d outward = Eigen::Vector3d::Zero();
     for (std::size_t k = 0; k < found.size(); k += stride) {
-      points.push_back(mesh.vertices[static_cast<std::size_t>(found[k])].cast<double>());
-      outward += normal[static_cast<std::size_t>(found[k])];
+      const std::size_t v = sample[static_cast<std::size_t>(found[k])];
+      points.push_back(mesh.vertices[v].cast<double>());
+      outward += normal[v];
     }
     LocalQuadric fit;
     if (!fitQuadric(points, outward, fit)) continue;
@@ -146,7 +164,7 @@ void ResidualDetector::compute(segmentation::SegmentSet& out) {
     if (r < -stats_.threshold_mm) below.push_back(static_cast<std::uint32_t>(i));
   }
   stats_.flagged = above.size() + below.size();
-  const double tolerance = tolerance_mm_ > 0.0 ? tolerance_mm_ : 2.0 * meanEdgeLength(mesh);
+  const double tolerance = tolerance_mm_ > 0.0 ? tolerance_mm_ : 2.0 * mean_edge;
   auto clusters = clusterVertices(mesh, above, tolerance, min_points_);
   auto lower = clusterVertices(mesh, below, tolerance, min_points_);
   clusters.insert(clusters.end(), lower.begin(), lower.end());

@@ -1,5 +1,6 @@
 #include "dingdent/classification/deformation_bounds.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace dingdent::classification {
@@ -22,8 +23,11 @@ DeformationBounds DeformationBounds::fromSizeRange(double min_size_mm, double ma
   b.max_area_mm2 = 4.0 * max_size_mm * max_size_mm;
   b.min_compactness = 0.3;
   b.min_surround_coverage = 0.9;
+  b.min_footprint_points = 2;
   b.min_footprint_fill = 0.4;
   b.min_certainty = 0.75;
+  b.max_steepness = 3.5;
+  b.max_depth_to_height = 0.25;
   return b;
 }
 
@@ -43,12 +47,32 @@ std::string DeformationBounds::rejectionReason(const SegmentMeasurement& m) cons
   if (m.width_mm > 0 && m.height_mm / m.width_mm < min_compactness)
     return format("elongated (%.2f of its width across, below %.2f): a line, not a deformation", m.height_mm / m.width_mm,
                   min_compactness);
+  if (m.weighted && m.footprint_points < min_footprint_points)
+    return format("only %.0f points above half its depth (needs %.0f): too few samples for a shape",
+                  static_cast<double>(m.footprint_points), static_cast<double>(min_footprint_points));
   if (m.footprint_fill < min_footprint_fill)
     return format("ragged: its footprint fills %.0f%% of its outline (needs %.0f%%), noise rather than a bowl",
                   100.0 * m.footprint_fill, 100.0 * min_footprint_fill);
+  if (m.weighted_type == report::DeformationType::Dent && m.height_mm > 0.0 && m.depth_mm > max_depth_to_height * m.height_mm)
+    return format("%.2f of its width deep (at most %.2f): a pocket of the design, not a dent", m.depth_mm / m.height_mm,
+                  max_depth_to_height);
+  if (m.weighted && m.steepness > max_steepness)
+    return format("walls %.1f x as steep as a smooth dent's (at most %.1f): a recess or step of the design", m.steepness,
+                  max_steepness);
   if (m.weighted && m.weighted_certainty < min_certainty)
     return format("certainty %.2f below %.2f: the surface around it rises and falls alike", m.weighted_certainty, min_certainty);
   return "";
+}
+
+std::vector<long> findDuplicates(const report::DeformationList& ranked) {
+  std::vector<long> of(ranked.size(), -1);
+  for (std::size_t i = 0; i < ranked.size(); ++i)
+    for (std::size_t j = 0; j < i && of[i] < 0; ++j) {
+      if (of[j] >= 0 || ranked[j].type != ranked[i].type) continue;
+      const double reach = 0.5 * std::min(ranked[i].width_mm, ranked[j].width_mm);
+      if ((ranked[i].centroid - ranked[j].centroid).squaredNorm() < reach * reach) of[i] = static_cast<long>(j);
+    }
+  return of;
 }
 
 }  // namespace dingdent::classification

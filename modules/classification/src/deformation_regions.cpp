@@ -219,6 +219,7 @@ void describeRegion(const LocalSurface& s, const Region& region, const std::vect
   m.width_mm = 2.0 * (hi1 - lo1 + s.mean_edge);
   m.height_mm = 2.0 * (hi2 - lo2 + s.mean_edge);
   if (m.height_mm > m.width_mm) std::swap(m.width_mm, m.height_mm);
+  m.footprint_points = footprint.size();
   m.footprint_fill = s.vertex_area * static_cast<double>(footprint.size()) / (M_PI / 16.0 * m.width_mm * m.height_mm);
   m.area_mm2 = s.vertex_area * static_cast<double>(region.members.size());
   // Within its own width: the opposite side's volume, and the chapter's point counts.
@@ -235,6 +236,24 @@ void describeRegion(const LocalSurface& s, const Region& region, const std::vect
   const std::size_t counted = m.points_above + m.points_below;
   m.point_count_type = m.points_above > m.points_below ? report::DeformationType::Ding : report::DeformationType::Dent;
   m.point_count_certainty = counted ? static_cast<double>(std::max(m.points_above, m.points_below)) / counted : 0.5;
+  {
+    // Steepness: the region's 90th-percentile slope against a smooth bowl's largest, pi depth /
+    // its narrower extent (a cosine bell reads ~1, a hammer blow ~2.3, an elongated dent like a
+    // round one; an emblem's or a step's wall far more).
+    std::vector<double> slopes;
+    for (std::size_t v : region.members) {
+      double steepest = 0.0;
+      for (std::uint32_t k = s.start[v]; k < s.start[v + 1]; ++k) {
+        const std::size_t j = s.nbr[k];
+        const Eigen::Vector2d d = flat(s.p[j]) - flat(s.p[v]);
+        if (d.norm() > 0.0) steepest = std::max(steepest, std::abs(hs[j] - hs[v]) / d.norm());
+      }
+      slopes.push_back(steepest);
+    }
+    auto at = slopes.begin() + static_cast<long>(0.9 * static_cast<double>(slopes.size() - 1));
+    std::nth_element(slopes.begin(), at, slopes.end());
+    m.steepness = *at / (M_PI * peak / std::max(m.height_mm, 1e-9));
+  }
   const double dominance = std::max(0.0, (region.volume - opposite) / (region.volume + opposite));
   const double z = peak / m.noise_mm;
   m.weighted_certainty = 0.5 + 0.5 * dominance * (1.0 - std::exp(-0.5 * z * z));
@@ -381,8 +400,9 @@ std::vector<SegmentMeasurement> DeformationClassifier::measureRegions(const segm
       again.reference = local.kind;
       {
         std::vector<double> values;
+        // On the points the trimmed fit kept: a character line crossing the annulus is not noise.
         for (std::size_t i = 0; i < na; ++i)
-          if (annulus[i]) values.push_back(hs2[i]);
+          if (annulus[i] && std::abs(h2[i]) <= 3.0 * local.robust_sigma) values.push_back(hs2[i]);
         again.noise_mm = std::max(robustSigmaAboutZero(values), 1e-6);
       }
       const double band2 = noise_band_ * again.noise_mm;

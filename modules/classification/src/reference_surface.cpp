@@ -62,16 +62,34 @@ ReferenceSurface fitReferenceSurfaceTrimmed(const std::vector<Eigen::Vector3d>& 
                                             ReferenceKind kind, double trim_sigmas, int rounds) {
   ReferenceSurface s = fitReferenceSurface(points, outside, kind);
   std::vector<Eigen::Vector3d> kept;
+  std::vector<double> r(points.size()), spread(points.size());
   for (int round = 0; round < rounds && s.plane.valid; ++round) {
-    const double limit = trim_sigmas * s.robust_sigma;
+    // Distances from the residuals' median: a feature in the ring tilts the first fit, so its
+    // points are not the only ones far from it. The first rounds keep the closest three
+    // quarters (trimmed least squares: converges to the undamaged majority); the last keeps
+    // every point within trim_sigmas robust sigmas of the now clean fit.
+    for (std::size_t i = 0; i < points.size(); ++i) r[i] = s.height(points[i]);
+    spread = r;
+    auto mid = spread.begin() + static_cast<long>(spread.size() / 2);
+    std::nth_element(spread.begin(), mid, spread.end());
+    const double median = *mid;
+    for (std::size_t i = 0; i < points.size(); ++i) spread[i] = std::abs(r[i] - median);
+    double limit;
+    if (round + 1 < rounds) {
+      auto quarter = spread.begin() + static_cast<long>(3 * spread.size() / 4);
+      std::nth_element(spread.begin(), quarter, spread.end());
+      limit = *quarter;
+    } else {
+      std::nth_element(spread.begin(), mid, spread.end());
+      limit = trim_sigmas * std::max(1.4826 * *mid, 1e-9);
+    }
     kept.clear();
-    for (const auto& p : points)
-      if (std::abs(s.height(p)) <= limit) kept.push_back(p);
-    if (kept.size() == points.size() || 2 * kept.size() < points.size()) break;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (std::abs(r[i] - median) <= limit) kept.push_back(points[i]);
+    if (2 * kept.size() < points.size()) break;
     ReferenceSurface refit = fitReferenceSurface(kept, outside, kind);
     if (!refit.plane.valid) break;
     s = refit;
-    if (round + 1 == rounds) break;
   }
   return s;
 }

@@ -1,7 +1,9 @@
 #pragma once
 // Which measured segments are deformations of the size asked for, and why the others are
 // not (chapter 5.2's bounds, plus the shape and noise tests of ALGORITHM.md section 6).
+#include <cstddef>
 #include <string>
+#include <vector>
 
 #include "dingdent/classification/deformation_classifier.h"
 
@@ -17,8 +19,11 @@ struct DeformationBounds {
   double max_area_mm2 = 1e18;
   double min_compactness = 0.0;     // height / width: character lines are long and thin
   double min_surround_coverage = 0.0;  // share of directions around it with scanned surface
+  std::size_t min_footprint_points = 0;  // fewer samples above half its depth cannot give a shape
   double min_footprint_fill = 0.0;  // a bowl fills its outline; a ragged path of noise does not
   double min_certainty = 0.0;       // 0.5 = either side equally likely
+  double max_steepness = 1e9;
+  double max_depth_to_height = 1e9;  // a dent deeper than this share of its narrower extent: a pocket       // walls steeper than a dent's: a recess or step in the design
 
   // The defaults for an operator's diameter range [min_size, max_size]: footprints from half
   // the smallest to 1.5 x the largest diameter (the footprint is measured where the surface
@@ -26,12 +31,21 @@ struct DeformationBounds {
   // profiles and larger at coarse voxels), depth at most the largest diameter, depth at
   // least 5 x the local noise, compactness >= 0.3, and scanned surface around the segment in
   // at least 11 of 12 directions (a segment on the scan's border has it on one side only; a
-  // hole inside a deformation does not matter), a footprint filling at least 40% of its
-  // outline, and a certainty of at least 0.75 (its side holds 3x the other's volume).
+  // hole inside a deformation does not matter), a footprint of at least 2 points filling at least 40% of its
+  // outline, a certainty of at least 0.75 (its side holds 3x the other's volume) and walls at
+  // most 3.5 x as steep as a cosine bell's (sheet metal dents are smooth; design recesses
+  // have walls), and a dent's depth at most a quarter of its narrower extent (a handle pocket
+  // is deeper; the steepest dent of the sweep set, 3 mm in 20 mm, reads 0.12; a ding may be a
+  // tall spike).
   static DeformationBounds fromSizeRange(double min_size_mm, double max_size_mm);
 
   // Empty when the measurement passes; otherwise one sentence saying which bound failed.
   std::string rejectionReason(const SegmentMeasurement& m) const;
 };
+
+// For a list ranked best first: for each deformation, the index of an earlier one of the
+// same type whose centroid lies within half the smaller of their widths (the same deformation
+// seen by two detectors or from two segments), or -1.
+std::vector<long> findDuplicates(const report::DeformationList& ranked);
 
 }  // namespace dingdent::classification

@@ -62,6 +62,12 @@ struct SegmentMeasurement {
   // Weighted: the share of the ellipse spanned by the half-depth footprint's extents that the
   // footprint's own vertices cover (~1 for a bowl, small for a ragged path of noise).
   double footprint_fill = 1.0;
+  std::size_t footprint_points = 0;  // weighted: vertices above half the depth
+  // Weighted: the region's 90th-percentile slope over pi x depth / height, the largest slope
+  // of a cosine bell as narrow and deep: ~1 for a cosine or Gaussian dent, ~2.3 for a hammer
+  // blow's steeper wall (measured on the sweep set: at most 2.7 on a real deformation); the
+  // wall of an emblem recess reads 4.7.
+  double steepness = 0.0;
   double area_mm2 = 0.0;      // triangle area of the segment (weighted: of the region)
   // Where the robot marks: the depth^2-weighted mean of the footprint's points, the deepest
   // part (measured: 0.27 mm mean error on the sweep set, against 0.54 mm for the footprint

@@ -33,11 +33,11 @@ struct ReferenceSurface {
 ReferenceSurface fitReferenceSurface(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& outside,
                                      ReferenceKind kind);
 
-// fitReferenceSurface, then refitted up to `rounds` times without the points farther than
-// trim_sigmas robust sigmas from it (a character line, an emblem's wall or another
-// deformation caught in the ring would otherwise tilt or bend the reference), as long as at
-// least half of the points remain. robust_sigma is then that of the points kept.
+// fitReferenceSurface, then refitted `rounds` times on the points nearest it: twice on the
+// closest three quarters (trimmed least squares), then on all within trim_sigmas robust
+// sigmas. A character line, an emblem's wall or another deformation caught in the ring would
+// otherwise tilt or bend the reference. robust_sigma is that of the points of the last fit.
 ReferenceSurface fitReferenceSurfaceTrimmed(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& outside,
-                                            ReferenceKind kind, double trim_sigmas = 3.0, int rounds = 2);
+                                            ReferenceKind kind, double trim_sigmas = 3.0, int rounds = 3);
 
 }  // namespace dingdent::classification

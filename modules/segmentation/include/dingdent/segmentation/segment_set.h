@@ -30,4 +30,10 @@ struct SegmentSet {
   std::vector<int> triangle_segment;  // per mesh triangle: segment id, or 0
 };
 
+// The union of two detectors' segments over one mesh: `more`'s segments follow `into`'s with
+// their ids shifted past it; a triangle already in a segment of `into` keeps it. Segments are
+// not merged where they overlap: each is measured on its own and the classifier's and the
+// bounds' duplicate checks decide (a dent inside a large feature segment stays findable).
+void appendSegments(SegmentSet& into, const SegmentSet& more);
+
 }  // namespace dingdent::segmentation
