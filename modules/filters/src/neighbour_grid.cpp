@@ -93,15 +93,20 @@ NeighbourGrid::NeighbourGrid(const Cloud& cloud, double cell) {
   }
   cell_start_.push_back(static_cast<std::uint32_t>(n));
 
+  // Columns: the cells of one (i, j), consecutive in the sorted cells (l varies fastest).
+  for (std::size_t c = 0; c < cell_key_.size(); ++c)
+    if (c == 0 || (cell_key_[c] >> kBits) != (cell_key_[c - 1] >> kBits)) col_first_cell_.push_back(static_cast<std::uint32_t>(c));
+  const std::size_t columns = col_first_cell_.size();
+  col_first_cell_.push_back(static_cast<std::uint32_t>(cell_key_.size()));
   std::size_t capacity = 16;
   slot_shift_ = 60;
-  while (capacity < 2 * cell_key_.size()) capacity *= 2, --slot_shift_;
+  while (capacity < 2 * columns) capacity *= 2, --slot_shift_;
   slots_.assign(capacity, 0);
   slot_mask_ = capacity - 1;
-  for (std::size_t c = 0; c < cell_key_.size(); ++c) {
-    std::uint64_t h = (cell_key_[c] * kHashMul) >> slot_shift_;  // the product's top bits
+  for (std::size_t col = 0; col < columns; ++col) {
+    std::uint64_t h = ((cell_key_[col_first_cell_[col]] >> kBits) * kHashMul) >> slot_shift_;  // the product's top bits
     while (slots_[h & slot_mask_]) ++h;
-    slots_[h & slot_mask_] = static_cast<std::uint32_t>(c + 1);
+    slots_[h & slot_mask_] = static_cast<std::uint32_t>(col + 1);
   }
 }
 
@@ -111,19 +116,28 @@ std::int64_t NeighbourGrid::coord(int axis, double v) const {
   return c >= static_cast<double>(kMaxCoord) ? kMaxCoord : static_cast<std::int64_t>(c);
 }
 
-void NeighbourGrid::cellRange(std::int64_t i, std::int64_t j, std::int64_t l, std::uint32_t& begin,
-                              std::uint32_t& end) const {
+void NeighbourGrid::columnRange(std::int64_t i, std::int64_t j, std::int64_t l0, std::int64_t l1, std::uint32_t& begin,
+                                std::uint32_t& end) const {
   begin = end = 0;
-  if (i < 0 || j < 0 || l < 0 || i >= dims_[0] || j >= dims_[1] || l >= dims_[2]) return;
-  const std::uint64_t key = makeKey(i, j, l);
-  for (std::uint64_t h = (key * kHashMul) >> slot_shift_;; ++h) {
+  if (i < 0 || j < 0 || i >= dims_[0] || j >= dims_[1]) return;
+  l0 = std::max<std::int64_t>(l0, 0);
+  l1 = std::min<std::int64_t>(l1, dims_[2] - 1);
+  if (l0 > l1) return;
+  const std::uint64_t col_key = (std::uint64_t(i) << kBits) | std::uint64_t(j);
+  for (std::uint64_t h = (col_key * kHashMul) >> slot_shift_;; ++h) {
     const std::uint32_t slot = slots_[h & slot_mask_];
     if (!slot) return;
-    if (cell_key_[slot - 1] == key) {
-      begin = cell_start_[slot - 1];
-      end = cell_start_[slot];
-      return;
-    }
+    const std::uint32_t first = col_first_cell_[slot - 1], last = col_first_cell_[slot];
+    if ((cell_key_[first] >> kBits) != col_key) continue;
+    // The column's cells are sorted by l and their points are consecutive: the cells with l
+    // in [l0, l1] are one run of points.
+    std::uint32_t c = first;
+    while (c < last && static_cast<std::int64_t>(cell_key_[c] & kMaxCoord) < l0) ++c;
+    std::uint32_t d = c;
+    while (d < last && static_cast<std::int64_t>(cell_key_[d] & kMaxCoord) <= l1) ++d;
+    begin = cell_start_[c];
+    end = cell_start_[d];
+    return;
   }
 }
 
@@ -139,15 +153,14 @@ void NeighbourGrid::radius(const float* q, float r2, std::vector<std::pair<float
     b[k] = std::min(coord(k, q[k] + pad), dims_[k] - 1);
   }
   for (std::int64_t i = a[0]; i <= b[0]; ++i)
-    for (std::int64_t j = a[1]; j <= b[1]; ++j)
-      for (std::int64_t l = a[2]; l <= b[2]; ++l) {
-        std::uint32_t s, e;
-        cellRange(i, j, l, s, e);
-        for (; s < e; ++s) {
-          const float d2 = dist2(q, &pos_[3 * std::size_t(s)]);
-          if (d2 < r2) out.emplace_back(d2, ids_[s]);
-        }
+    for (std::int64_t j = a[1]; j <= b[1]; ++j) {
+      std::uint32_t s, e;
+      columnRange(i, j, a[2], b[2], s, e);
+      for (; s < e; ++s) {
+        const float d2 = dist2(q, &pos_[3 * std::size_t(s)]);
+        if (d2 < r2) out.emplace_back(d2, ids_[s]);
       }
+    }
   std::sort(out.begin(), out.end());
 }
 
@@ -164,7 +177,7 @@ void NeighbourGrid::nearestK(const float* q, int k, std::vector<std::pair<float,
         for (std::int64_t l = c[2] - r; l <= c[2] + r; ++l) {
           if (std::max({std::abs(i - c[0]), std::abs(j - c[1]), std::abs(l - c[2])}) != r) continue;
           std::uint32_t s, e;
-          cellRange(i, j, l, s, e);
+          columnRange(i, j, l, l, s, e);
           if (s == e) continue;
           if (out.size() == want) {
             // Skip a cell all of whose points are farther than the current k-th: m2 is at
@@ -200,14 +213,13 @@ void NeighbourGrid::block(std::size_t c, std::int64_t ring, std::vector<std::pai
   const auto ci = static_cast<std::int64_t>(key >> (2 * kBits)), cj = static_cast<std::int64_t>((key >> kBits) & kMaxCoord),
              cl = static_cast<std::int64_t>(key & kMaxCoord);
   for (std::int64_t i = ci - ring; i <= ci + ring; ++i)
-    for (std::int64_t j = cj - ring; j <= cj + ring; ++j)
-      for (std::int64_t l = cl - ring; l <= cl + ring; ++l) {
-        std::uint32_t b, e;
-        cellRange(i, j, l, b, e);
-        if (b == e) continue;
-        if (!runs.empty() && runs.back().second == b) runs.back().second = e;  // consecutive cells: one run
-        else runs.emplace_back(b, e);
-      }
+    for (std::int64_t j = cj - ring; j <= cj + ring; ++j) {
+      std::uint32_t b, e;
+      columnRange(i, j, cl - ring, cl + ring, b, e);
+      if (b == e) continue;
+      if (!runs.empty() && runs.back().second == b) runs.back().second = e;  // consecutive: one run
+      else runs.emplace_back(b, e);
+    }
 }
 
 bool NeighbourGrid::blockHolds(std::size_t c, std::int64_t ring, const float* q, float d2) const {

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <utility>
 #include <vector>
 
@@ -88,6 +89,16 @@ public:
   void nearestKDistancesForAll(int k, int threads, F&& f) const;
 
 private:
+  static std::uint32_t floatBits(float v) {
+    std::uint32_t u;
+    std::memcpy(&u, &v, sizeof u);
+    return u;
+  }
+  static float bitsFloat(std::uint32_t u) {
+    float v;
+    std::memcpy(&v, &u, sizeof v);
+    return v;
+  }
   static float dist2(const float* q, const float* p) {
     const float dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
     float r = dx * dx;
@@ -109,15 +120,17 @@ private:
     while (it != best.begin() && (it - 1)->first > d2) --it;
     best.insert(it, {d2, id});
   }
-  // The run of points [begin, end) in cell (i, j, l), or begin == end when it is empty.
-  void cellRange(std::int64_t i, std::int64_t j, std::int64_t l, std::uint32_t& begin, std::uint32_t& end) const;
+  // The run of points [begin, end) in the cells (i, j, l0..l1), or begin == end when empty.
+  void columnRange(std::int64_t i, std::int64_t j, std::int64_t l0, std::int64_t l1, std::uint32_t& begin,
+                   std::uint32_t& end) const;
 
   double cell_ = 1.0, inv_ = 1.0, slack_ = 0.0;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
   std::int64_t dims_[3] = {1, 1, 1};
   std::vector<std::uint64_t> cell_key_;     // occupied cells, sorted
   std::vector<std::uint32_t> cell_start_;   // first point of each cell; size cells + 1
-  std::vector<std::uint32_t> slots_;        // open-addressing table: cell index + 1, 0 = empty
+  std::vector<std::uint32_t> col_first_cell_;  // first cell of each (i, j) column; size columns + 1
+  std::vector<std::uint32_t> slots_;        // open-addressing table of columns: index + 1, 0 = empty
   std::uint64_t slot_mask_ = 0;
   int slot_shift_ = 60;
   std::vector<float> pos_;                  // xyz in cell order
@@ -132,16 +145,21 @@ void NeighbourGrid::radiusForAll(float r2, int threads, F&& f) const {
   parallelFor(static_cast<std::int64_t>(cell_key_.size()), threads, [&](std::int64_t c) {
     thread_local std::vector<std::pair<std::uint32_t, std::uint32_t>> runs;
     thread_local std::vector<std::pair<float, int>> out;
+    thread_local std::vector<std::uint64_t> keys;
     block(static_cast<std::size_t>(c), ring, runs);
     for (std::uint32_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
       const float* q = &pos_[3 * std::size_t(s)];
-      out.clear();
+      keys.clear();
       for (const auto& [b, e] : runs)
         for (std::uint32_t t = b; t < e; ++t) {
           const float d2 = dist2(q, &pos_[3 * std::size_t(t)]);
-          if (d2 < r2) out.emplace_back(d2, ids_[t]);
+          // d2 >= +0, so its bits order as its value: (d2, index) as one integer.
+          if (d2 < r2) keys.push_back((std::uint64_t(floatBits(d2)) << 32) | static_cast<std::uint32_t>(ids_[t]));
         }
-      std::sort(out.begin(), out.end());
+      std::sort(keys.begin(), keys.end());
+      out.resize(keys.size());
+      for (std::size_t k = 0; k < keys.size(); ++k)
+        out[k] = {bitsFloat(static_cast<std::uint32_t>(keys[k] >> 32)), static_cast<int>(keys[k] & 0xffffffffu)};
       f(ids_[s], static_cast<const std::vector<std::pair<float, int>>&>(out));
     }
   });
@@ -158,9 +176,12 @@ void NeighbourGrid::nearestKDistancesForAll(int k, int threads, F&& f) const {
     block(static_cast<std::size_t>(c), 1, runs);
     for (std::uint32_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
       const float* q = &pos_[3 * std::size_t(s)];
-      d.clear();
+      std::size_t total = 0;
+      for (const auto& [b, e] : runs) total += e - b;
+      d.resize(total);
+      float* out = d.data();
       for (const auto& [b, e] : runs)
-        for (std::uint32_t t = b; t < e; ++t) d.push_back(dist2(q, &pos_[3 * std::size_t(t)]));
+        for (std::uint32_t t = b; t < e; ++t) *out++ = dist2(q, &pos_[3 * std::size_t(t)]);
       if (d.size() > want) {
         std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(want - 1), d.end());
         d.resize(want);
