@@ -21,6 +21,7 @@ struct Bounds {
     b.min_area_mm2 = p.getDoubleOr("min_area", b.min_area_mm2);
     b.max_area_mm2 = p.getDoubleOr("max_area", b.max_area_mm2);
     b.min_depth_to_noise = p.getDouble("min_depth_to_noise");
+    b.min_depth_to_surface_noise = p.getDouble("min_depth_to_scatter");
     b.min_compactness = p.getDouble("min_compactness");
     b.min_surround_coverage = p.getDouble("min_surround_coverage");
     b.min_footprint_fill = p.getDouble("min_footprint_fill");
@@ -91,6 +92,8 @@ void registerClassificationBounds(StageRegistry& registry) {
        ParamSpec::realAuto("min_area", "smallest segment area (mm2); auto: 0", 0, 1e12),
        ParamSpec::realAuto("max_area", "largest segment area (mm2); auto: 4 x --max-size^2", 0, 1e12),
        ParamSpec::real("min_depth_to_noise", 5.0, "depth must exceed this many noise sigmas of the surrounding surface", 0, 1000),
+       ParamSpec::real("min_depth_to_scatter", 5.0,
+                       "depth must also exceed this many robust sigmas of the unsmoothed mesh around it (classification.weighted)", 0, 1000),
        ParamSpec::real("min_compactness", 0.3, "smallest ratio of footprint height to width (lines are thin)", 0, 1),
        ParamSpec::real("min_surround_coverage", 0.9,
                        "share of the 12 directions around a segment that must hold scanned surface (0 keeps segments on the scan's border)", 0, 1),

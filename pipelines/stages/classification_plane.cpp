@@ -19,8 +19,11 @@ struct Classify {
     classifier.setNoiseBand(p.getDouble("noise_band"));
     classifier.setMinBoundaryPoints(static_cast<std::size_t>(p.getInt("min_boundary_points")));
     classifier.setCertaintyMethod(Method);
-    if (Method == classification::CertaintyMethod::Weighted)
+    if (Method == classification::CertaintyMethod::Weighted) {
       classifier.setSmoothing(p.getDoubleOr("smoothing", context.min_size_mm / 12.0));
+      // As classification.bounds' widest by default: wider regions are rejected for their width.
+      classifier.setMaxWidth(1.5 * context.max_size_mm);
+    }
     classifier.setReference(p.getString("reference") == "plane" ? classification::ReferenceKind::Plane
                                                                 : classification::ReferenceKind::Quadric);
     auto measurements = std::make_shared<std::vector<classification::SegmentMeasurement>>();

@@ -19,6 +19,7 @@ DeformationBounds DeformationBounds::fromSizeRange(double min_size_mm, double ma
   b.min_depth_mm = 0.0;
   b.max_depth_mm = max_size_mm;
   b.min_depth_to_noise = 5.0;
+  b.min_depth_to_surface_noise = 5.0;
   b.min_area_mm2 = 0.0;
   b.max_area_mm2 = 4.0 * max_size_mm * max_size_mm;
   b.min_compactness = 0.3;
@@ -42,6 +43,8 @@ std::string DeformationBounds::rejectionReason(const SegmentMeasurement& m) cons
   if (m.depth_mm > max_depth_mm) return format("%.2f mm deep, above the maximum depth %.2f mm", m.depth_mm, max_depth_mm);
   if (m.depth_mm < min_depth_to_noise * m.noise_mm)
     return format("%.3f mm deep, within the noise (%.3f mm) of the surface around it", m.depth_mm, m.noise_mm);
+  if (m.weighted && m.depth_mm < min_depth_to_surface_noise * m.surface_noise_mm)
+    return format("%.3f mm deep, within the scatter (%.3f mm) of the scanned surface around it", m.depth_mm, m.surface_noise_mm);
   if (m.area_mm2 < min_area_mm2) return format("area %.1f mm2 below the minimum %.1f mm2", m.area_mm2, min_area_mm2);
   if (m.area_mm2 > max_area_mm2) return format("area %.0f mm2 above the maximum %.0f mm2", m.area_mm2, max_area_mm2);
   if (m.width_mm > 0 && m.height_mm / m.width_mm < min_compactness)

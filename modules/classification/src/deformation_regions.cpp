@@ -177,8 +177,10 @@ double surroundCoverage(const std::vector<Eigen::Vector3d>& around, const Eigen:
 
 // Fills type, depth, footprint-derived size, centroid, box, certainty and point counts of m
 // from one region of the height field hs (raw heights h for the chapter's counts).
+// `shape_only`: type, depth, size, centroid and box only (where a seed is; the certainty and
+// the rest come from its measurement against the surface around it).
 void describeRegion(const LocalSurface& s, const Region& region, const std::vector<double>& h, const std::vector<double>& hs,
-                    const std::vector<std::uint8_t>& considered, double band, SegmentMeasurement& m) {
+                    const std::vector<std::uint8_t>& considered, double band, SegmentMeasurement& m, bool shape_only = false) {
   const double peak = std::abs(hs[region.peak]);
   const bool up = hs[region.peak] > 0.0;
   m.weighted_type = up ? report::DeformationType::Ding : report::DeformationType::Dent;
@@ -222,6 +224,7 @@ void describeRegion(const LocalSurface& s, const Region& region, const std::vect
   m.footprint_points = footprint.size();
   m.footprint_fill = s.vertex_area * static_cast<double>(footprint.size()) / (M_PI / 16.0 * m.width_mm * m.height_mm);
   m.area_mm2 = s.vertex_area * static_cast<double>(region.members.size());
+  if (shape_only) return;
   // Within its own width: the opposite side's volume, and the chapter's point counts.
   const Eigen::Vector2d c2 = flat(m.centroid);
   const double reach2 = 0.25 * m.width_mm * m.width_mm;
@@ -339,6 +342,7 @@ std::vector<SegmentMeasurement> DeformationClassifier::measureRegions(const segm
   std::vector<std::uint8_t> ring_only(n);
   for (std::size_t i = 0; i < n; ++i) ring_only[i] = !s.inside[i];
   base.noise_mm = noiseOf(hs, ring_only, reference.robust_sigma);
+  base.surface_noise_mm = reference.robust_sigma;
   const double band = noise_band_ * base.noise_mm;
   for (std::size_t i = 0; i < n; ++i)
     if (s.inside[i]) (h[i] > 0.0 ? base.points_above : base.points_below) += h[i] != 0.0 ? 1 : 0;
@@ -368,14 +372,20 @@ std::vector<SegmentMeasurement> DeformationClassifier::measureRegions(const segm
     // Beside the largest region, only those clearly out of the noise are answers of their own.
     if (r > 0 && (std::abs(hs[seed.peak]) < 2.0 * band || seed.members.size() < 3)) continue;
     SegmentMeasurement m = base;
-    describeRegion(s, seed, h, hs, s.inside, band, m);
+    describeRegion(s, seed, h, hs, s.inside, band, m, true);
     for (int attempt = 0; attempt < 2; ++attempt) {
+      // A region wider than any deformation asked for stays as seen against the ring (and is
+      // rejected for its width): the surface around it would be most of the scan.
+      if (m.width_mm > max_width_mm_) {
+        describeRegion(s, seed, h, hs, s.inside, band, m);
+        break;
+      }
       const Eigen::Vector3d c = m.centroid;
       const double rim = std::max(0.6 * m.width_mm, 2.0 * s.mean_edge);
       const double outer = rim + std::max(0.4 * m.width_mm, 4.0 * s.mean_edge);
-      // Start from the segment vertex nearest the centre.
-      std::size_t from = 0;
-      for (std::size_t i = 1; i < n; ++i)
+      // Start from the seed's vertex nearest the centre.
+      std::size_t from = seed.peak;
+      for (std::size_t i : seed.members)
         if ((s.p[i] - c).squaredNorm() < (s.p[from] - c).squaredNorm()) from = i;
       const LocalSurface a = surfaceAround(mesh, adjacency, s.ids[from], c, outer, s.vertex_area, s.mean_edge);
       const std::size_t na = a.size();
@@ -405,6 +415,7 @@ std::vector<SegmentMeasurement> DeformationClassifier::measureRegions(const segm
           if (annulus[i] && std::abs(h2[i]) <= 3.0 * local.robust_sigma) values.push_back(hs2[i]);
         again.noise_mm = std::max(robustSigmaAboutZero(values), 1e-6);
       }
+      again.surface_noise_mm = local.robust_sigma;
       const double band2 = noise_band_ * again.noise_mm;
       again.surround_coverage = surroundCoverage(fit, c, local.plane);
       const std::vector<Region> found = floodRegions(a, hs2, inner, band2);

@@ -15,6 +15,7 @@ struct DeformationBounds {
   double min_depth_mm = 0.0;
   double max_depth_mm = 1e9;
   double min_depth_to_noise = 0.0;  // depth / noise of the surrounding surface
+  double min_depth_to_surface_noise = 0.0;  // depth / unsmoothed scatter (weighted)
   double min_area_mm2 = 0.0;
   double max_area_mm2 = 1e18;
   double min_compactness = 0.0;     // height / width: character lines are long and thin
@@ -29,7 +30,7 @@ struct DeformationBounds {
   // the smallest to 1.5 x the largest diameter (the footprint is measured where the surface
   // leaves the noise band, so it reads smaller than the nominal diameter for shallow
   // profiles and larger at coarse voxels), depth at most the largest diameter, depth at
-  // least 5 x the local noise, compactness >= 0.3, and scanned surface around the segment in
+  // least 5 x the local noise (and 5 x the unsmoothed scatter), compactness >= 0.3, and scanned surface around the segment in
   // at least 11 of 12 directions (a segment on the scan's border has it on one side only; a
   // hole inside a deformation does not matter), a footprint of at least 2 points filling at least 40% of its
   // outline, a certainty of at least 0.75 (its side holds 3x the other's volume) and walls at

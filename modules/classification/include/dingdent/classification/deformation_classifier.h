@@ -43,6 +43,10 @@ struct SegmentMeasurement {
   // Robust noise of the surrounding points about the reference (weighted: of their smoothed
   // heights, the quantity depth is measured on).
   double noise_mm = 0.0;
+  // Weighted: the scatter of the unsmoothed mesh about the reference around it (noise_mm is
+  // of the smoothed heights, which averaging makes small): a depth within a few of these is
+  // a noise blob however smooth the field it was read on.
+  double surface_noise_mm = 0.0;
   std::size_t points_above = 0, points_below = 0;
   report::DeformationType point_count_type = report::DeformationType::Dent;
   double point_count_certainty = 0.5;
@@ -96,6 +100,9 @@ public:
   // Weighted only: the standard deviation (mm) of the Gaussian the heights are smoothed
   // with, applied as repeated averaging over mesh neighbours; 0 = none.
   void setSmoothing(double sigma_mm) { smoothing_mm_ = sigma_mm; }
+  // Weighted only: regions wider than this (mm) are not measured again against the surface
+  // around them (it would be most of the scan); they keep the segment's reference.
+  void setMaxWidth(double mm) { max_width_mm_ = mm; }
 
   void compute(std::vector<SegmentMeasurement>& out) const;
 
@@ -110,6 +117,7 @@ private:
   CertaintyMethod method_ = CertaintyMethod::Weighted;
   ReferenceKind reference_ = ReferenceKind::Quadric;
   double smoothing_mm_ = 0.0;
+  double max_width_mm_ = 1e9;
 };
 
 }  // namespace dingdent::classification
