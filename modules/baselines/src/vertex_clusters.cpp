@@ -1,5 +1,7 @@
 #include "dingdent/baselines/vertex_clusters.h"
 
+#include "dingdent/geometry/vertex_adjacency.h"
+
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
@@ -7,7 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <utility>
 
 namespace dingdent::baselines {
@@ -59,16 +60,9 @@ segmentation::SegmentSet segmentsFromClusters(const geometry::TriangleMesh& mesh
   std::vector<int> vertex_cluster(nv, 0);
   for (std::size_t c = 0; c < clusters.size(); ++c)
     for (std::uint32_t v : clusters[c]) vertex_cluster[v] = static_cast<int>(c) + 1;
-  // Vertex adjacency (through triangle edges) and the mesh's border edges.
-  std::vector<std::vector<std::uint32_t>> neighbours(nv);
-  std::map<std::pair<int, int>, int> edge_use;
-  for (const Eigen::Vector3i& f : mesh.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const int a = f[k], b = f[(k + 1) % 3];
-      neighbours[static_cast<std::size_t>(a)].push_back(static_cast<std::uint32_t>(b));
-      neighbours[static_cast<std::size_t>(b)].push_back(static_cast<std::uint32_t>(a));
-      ++edge_use[{std::min(a, b), std::max(a, b)}];
-    }
+  // Vertex adjacency through triangle edges, and which vertices lie on the mesh's border (a
+  // map of every edge's use cost an eighth of the whole stage on a 1 M-point mesh).
+  const geometry::VertexAdjacency adjacency = geometry::buildVertexAdjacency(mesh);
 
   std::vector<std::vector<std::uint32_t>> triangles(clusters.size());
   for (std::size_t t = 0; t < nt; ++t) {
@@ -94,10 +88,8 @@ segmentation::SegmentSet segmentsFromClusters(const geometry::TriangleMesh& mesh
       set.triangle_segment[t] = s.id;
       const Eigen::Vector3i& f = mesh.triangles[t];
       for (int k = 0; k < 3; ++k) s.vertices.push_back(static_cast<std::uint32_t>(f[k]));
-      for (int k = 0; k < 3 && !s.touches_mesh_border; ++k) {
-        const int a = f[k], b = f[(k + 1) % 3];
-        if (edge_use[{std::min(a, b), std::max(a, b)}] == 1) s.touches_mesh_border = true;
-      }
+      for (int k = 0; k < 3 && !s.touches_mesh_border; ++k)
+        if (adjacency.boundary[static_cast<std::size_t>(f[k])]) s.touches_mesh_border = true;
     }
     std::sort(s.vertices.begin(), s.vertices.end());
     s.vertices.erase(std::unique(s.vertices.begin(), s.vertices.end()), s.vertices.end());
@@ -107,8 +99,8 @@ segmentation::SegmentSet segmentsFromClusters(const geometry::TriangleMesh& mesh
     for (int step = 0; step < ring_steps; ++step) {
       std::vector<std::uint32_t> next;
       for (std::uint32_t v : frontier)
-        for (std::uint32_t w : neighbours[v])
-          if (mark[w] != s.id) {
+        for (std::uint32_t k = adjacency.start[v]; k < adjacency.start[v + 1]; ++k)
+          if (const std::uint32_t w = adjacency.nbr[k]; mark[w] != s.id) {
             mark[w] = s.id;
             next.push_back(w);
             s.boundary_vertices.push_back(w);

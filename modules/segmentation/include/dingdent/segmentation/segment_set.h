@@ -15,7 +15,9 @@ struct Segment {
   // vertices of the triangles in the ring of voxels just outside the segment (or, with
   // BoundaryMode::Edge, the segment's own vertices shared with outside triangles).
   std::vector<std::uint32_t> boundary_vertices;
-  bool touches_mesh_border = false;             // a triangle of the segment has a boundary edge
+  // A triangle of the segment has a boundary edge (segmentation.blobs), or a vertex of the
+  // segment lies on one (the baselines' clusters). No bound uses it: surround coverage does.
+  bool touches_mesh_border = false;
 };
 
 struct SegmentSet {
