@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "dingdent/common/error.h"
+#include "region_scratch.h"
 
 namespace dingdent::classification {
 
@@ -39,12 +40,16 @@ void DeformationClassifier::compute(std::vector<SegmentMeasurement>& out) const 
   std::vector<std::vector<SegmentMeasurement>> per_segment(segments.size());
   geometry::VertexAdjacency adjacency;
   if (method_ == CertaintyMethod::Weighted && !segments.empty()) adjacency = geometry::buildVertexAdjacency(*mesh_);
-#pragma omp parallel for schedule(dynamic, 1)
-  for (long i = 0; i < static_cast<long>(segments.size()); ++i) {
-    const auto& segment = segments[static_cast<std::size_t>(i)];
-    auto& mine = per_segment[static_cast<std::size_t>(i)];
-    if (method_ == CertaintyMethod::Weighted) mine = measureRegions(segment, adjacency);
-    else mine.push_back(measureWhole(segment));
+#pragma omp parallel
+  {
+    RegionScratch scratch(method_ == CertaintyMethod::Weighted ? mesh_->vertices.size() : 0);
+#pragma omp for schedule(dynamic, 1)
+    for (long i = 0; i < static_cast<long>(segments.size()); ++i) {
+      const auto& segment = segments[static_cast<std::size_t>(i)];
+      auto& mine = per_segment[static_cast<std::size_t>(i)];
+      if (method_ == CertaintyMethod::Weighted) mine = measureRegions(segment, adjacency, scratch);
+      else mine.push_back(measureWhole(segment));
+    }
   }
   for (auto& list : per_segment)
     for (auto& m : list) {

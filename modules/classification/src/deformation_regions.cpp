@@ -8,9 +8,9 @@
 #include <cstdio>
 #include <iterator>
 #include <limits>
-#include <unordered_set>
 
 #include "dingdent/classification/deformation_classifier.h"
+#include "region_scratch.h"
 
 namespace dingdent::classification {
 namespace {
@@ -47,32 +47,41 @@ struct LocalSurface {
 // surface a deformation is judged against. Holes and the scan's edge bound it, as they should.
 LocalSurface surfaceAround(const geometry::TriangleMesh& mesh, const geometry::VertexAdjacency& adjacency,
                            std::uint32_t from, const Eigen::Vector3d& centre, double radius, double vertex_area,
-                           double mean_edge) {
+                           double mean_edge, RegionScratch& marks) {
   LocalSurface s;
   s.vertex_area = vertex_area;
   s.mean_edge = mean_edge;
   const double r2 = radius * radius;
-  std::unordered_set<std::uint32_t> visited{from};
+  const std::uint32_t epoch = ++marks.epoch;
+  if (epoch == 0) {  // wrapped: every old mark would look current
+    std::fill(marks.epoch_of.begin(), marks.epoch_of.end(), 0);
+    marks.epoch = 1;
+    return surfaceAround(mesh, adjacency, from, centre, radius, vertex_area, mean_edge, marks);
+  }
   std::vector<std::uint32_t> queue{from};
+  marks.epoch_of[from] = epoch;
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const std::uint32_t v = queue[head];
     for (std::uint32_t k = adjacency.start[v]; k < adjacency.start[v + 1]; ++k) {
       const std::uint32_t nb = adjacency.nbr[k];
-      if ((mesh.vertices[nb].cast<double>() - centre).squaredNorm() > r2 || !visited.insert(nb).second) continue;
+      if (marks.epoch_of[nb] == epoch || (mesh.vertices[nb].cast<double>() - centre).squaredNorm() > r2) continue;
+      marks.epoch_of[nb] = epoch;
       queue.push_back(nb);
     }
   }
   std::sort(queue.begin(), queue.end());
   s.ids = std::move(queue);
   const std::size_t n = s.ids.size();
+  for (std::size_t i = 0; i < n; ++i) marks.slot_of[s.ids[i]] = static_cast<std::uint32_t>(i);
   s.inside.assign(n, 0);
   s.p.resize(n);
   s.start.assign(n + 1, 0);
+  s.nbr.reserve(6 * n);
   for (std::size_t i = 0; i < n; ++i) {
     s.p[i] = mesh.vertices[s.ids[i]].cast<double>();
     for (std::uint32_t k = adjacency.start[s.ids[i]]; k < adjacency.start[s.ids[i] + 1]; ++k) {
-      const std::size_t j = slotOf(s.ids, adjacency.nbr[k]);
-      if (j != kNone) s.nbr.push_back(static_cast<std::uint32_t>(j));
+      const std::uint32_t nb = adjacency.nbr[k];
+      if (marks.epoch_of[nb] == epoch) s.nbr.push_back(marks.slot_of[nb]);
     }
     s.start[i + 1] = static_cast<std::uint32_t>(s.nbr.size());
   }
@@ -264,7 +273,8 @@ void describeRegion(const LocalSurface& s, const Region& region, const std::vect
 }  // namespace
 
 std::vector<SegmentMeasurement> DeformationClassifier::measureRegions(const segmentation::Segment& segment,
-                                                                      const geometry::VertexAdjacency& adjacency) const {
+                                                                      const geometry::VertexAdjacency& adjacency,
+                                                                      RegionScratch& scratch) const {
   const geometry::TriangleMesh& mesh = *mesh_;
   SegmentMeasurement base;
   base.weighted = true;
@@ -387,7 +397,7 @@ std::vector<SegmentMeasurement> DeformationClassifier::measureRegions(const segm
       std::size_t from = seed.peak;
       for (std::size_t i : seed.members)
         if ((s.p[i] - c).squaredNorm() < (s.p[from] - c).squaredNorm()) from = i;
-      const LocalSurface a = surfaceAround(mesh, adjacency, s.ids[from], c, outer, s.vertex_area, s.mean_edge);
+      const LocalSurface a = surfaceAround(mesh, adjacency, s.ids[from], c, outer, s.vertex_area, s.mean_edge, scratch);
       const std::size_t na = a.size();
       std::vector<std::uint8_t> annulus(na, 0), inner(na, 0);
       const std::vector<std::uint8_t> disk(na, 1);

@@ -86,6 +86,8 @@ struct SegmentMeasurement {
   report::Deformation toDeformation(CertaintyMethod method) const;
 };
 
+struct RegionScratch;  // per-thread marks of the weighted measurement (src/region_scratch.h)
+
 class DeformationClassifier {
 public:
   void setInputMesh(geometry::TriangleMesh::ConstPtr mesh) { mesh_ = std::move(mesh); }
@@ -109,7 +111,8 @@ public:
 private:
   SegmentMeasurement measureWhole(const segmentation::Segment& segment) const;
   std::vector<SegmentMeasurement> measureRegions(const segmentation::Segment& segment,
-                                                 const geometry::VertexAdjacency& adjacency) const;
+                                                 const geometry::VertexAdjacency& adjacency,
+                                                 RegionScratch& scratch) const;
   geometry::TriangleMesh::ConstPtr mesh_;
   std::shared_ptr<const segmentation::SegmentSet> segments_;
   double noise_band_ = 3.0;
