@@ -43,8 +43,33 @@ if(PCL_DEFINITIONS MATCHES "march")
   message(STATUS "PCL_DEFINITIONS carry -march: ${PCL_DEFINITIONS}")
 endif()
 
+# pcl::PointCloud (and every PCL class with PCL_MAKE_ALIGNED_OPERATOR_NEW) must allocate the
+# same way in our objects as in the system's PCL, or a cloud allocated on one side and freed
+# on the other goes through the wrong operator delete (pcl::io::vtk2mesh on every OBJ/STL read
+# does that; tests/io/test_pcl_allocator.cpp checks it). Debian 12's PCL 1.13 is compiled as
+# C++14, where Eigen's macro defines a class operator new/delete on malloc/free; in C++17 Eigen
+# leaves it empty and the global ones are used: two definitions of one class. Set project-wide
+# (not only on PCL targets) so that all our objects see one definition. PCL 1.14 and later put
+# this definition in PCL_DEFINITIONS themselves when they were built before C++17.
+if(PCL_VERSION VERSION_LESS 1.14 OR "${PCL_DEFINITIONS}" MATCHES "EIGEN_HAS_CXX17_OVERALIGN=0")
+  add_compile_definitions(EIGEN_HAS_CXX17_OVERALIGN=0)
+endif()
+
 add_library(dingdent_warnings INTERFACE)
 target_compile_options(dingdent_warnings INTERFACE -Wall -Wextra -Wno-unused-parameter)
+
+# Under AddressSanitizer Eigen no longer trusts malloc's 16-byte alignment (Eigen/src/Core/util/
+# Memory.h: "! defined(__SANITIZE_ADDRESS__)") and switches to its handmade aligned allocator
+# (malloc + an offset, the original pointer kept in front). The system's PCL is not instrumented
+# and keeps plain malloc/free, so every Eigen-aligned block crossing the boundary (a cloud, its
+# points vector) would be freed wrongly: ASan's bad-free or heap-buffer-overflow in
+# handmade_aligned_free. ASan's malloc aligns to 16 bytes on x86-64 as glibc's does, so say so
+# (scripts/sanitize and scripts/fuzz build this way).
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+  if(CMAKE_SIZEOF_VOID_P EQUAL 8)
+    add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  endif()
+endif()
 
 include(cmake/DingdentModule.cmake)
 
