@@ -69,6 +69,10 @@ if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
   if(CMAKE_SIZEOF_VOID_P EQUAL 8)
     add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   endif()
+  # Shared objects stay loaded until exit, so that LeakSanitizer can see what they hold (the
+  # file says why). Every target made after this line links it; only executables use it.
+  add_library(dingdent_keep_libraries_loaded OBJECT tests/robustness/sanitizer/keep_libraries_loaded.c)
+  link_libraries(dingdent_keep_libraries_loaded)
 endif()
 
 include(cmake/DingdentModule.cmake)
