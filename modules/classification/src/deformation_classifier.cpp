@@ -1,6 +1,5 @@
 #include "dingdent/classification/deformation_classifier.h"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -9,8 +8,10 @@
 #include <cstdlib>
 #include <iterator>
 #include <limits>
+#include <tuple>
 
 #include "dingdent/common/error.h"
+#include "footprint_extents.h"
 #include "region_scratch.h"
 
 namespace dingdent::classification {
@@ -192,19 +193,16 @@ SegmentMeasurement DeformationClassifier::measureWhole(const segmentation::Segme
   // In-plane principal extents of the footprint.
   const Eigen::Vector3d n = m.plane.normal;
   const Eigen::Vector3d u = n.unitOrthogonal(), w = n.cross(u);
-  Eigen::Vector2d mean2 = Eigen::Vector2d::Zero();
   std::vector<Eigen::Vector2d> flat(footprint.size());
   Eigen::Vector3d weighted_sum = Eigen::Vector3d::Zero();
   double weight_sum = 0.0;
   for (std::size_t k = 0; k < footprint.size(); ++k) {
     const Eigen::Vector3d p = mesh.vertices[segment.vertices[footprint[k]]].cast<double>();
     flat[k] = Eigen::Vector2d((p - m.plane.point).dot(u), (p - m.plane.point).dot(w));
-    mean2 += flat[k];
     const double wgt = h[footprint[k]] * h[footprint[k]] + 1e-12;
     weighted_sum += wgt * p;
     weight_sum += wgt;
   }
-  mean2 /= static_cast<double>(flat.size());
   m.centroid = weighted_sum / weight_sum;
   // The box of the deformation, not of its segment (which may hold more feature voxels):
   // the half-depth footprint's box, doubled about the centroid like the width.
@@ -218,22 +216,8 @@ SegmentMeasurement DeformationClassifier::measureWhole(const segmentation::Segme
     m.bbox_min = m.centroid + 2.0 * (lo - m.centroid);
     m.bbox_max = m.centroid + 2.0 * (hi - m.centroid);
   }
-  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-  for (const auto& q : flat) cov += (q - mean2) * (q - mean2).transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> pca(cov);
-  const Eigen::Vector2d major = pca.eigenvectors().col(1), minor = pca.eigenvectors().col(0);
-  double lo1 = 1e300, hi1 = -1e300, lo2 = 1e300, hi2 = -1e300;
-  for (const auto& q : flat) {
-    lo1 = std::min(lo1, q.dot(major)); hi1 = std::max(hi1, q.dot(major));
-    lo2 = std::min(lo2, q.dot(minor)); hi2 = std::max(hi2, q.dot(minor));
-  }
-  // Each sample stands for a patch about one mesh edge across, so the footprint reaches
-  // half an edge beyond its outermost samples on either side (a deformation sampled by a
-  // single point is one edge wide, not zero).
   const double mean_edge = segment.triangles.empty() ? 0.0 : std::sqrt(2.0 * m.area_mm2 / segment.triangles.size());
-  m.width_mm = 2.0 * (hi1 - lo1 + mean_edge);
-  m.height_mm = 2.0 * (hi2 - lo2 + mean_edge);
-  if (m.height_mm > m.width_mm) std::swap(m.width_mm, m.height_mm);
+  std::tie(m.width_mm, m.height_mm) = footprintDiameters(flat, mean_edge);
   return m;
 }
 

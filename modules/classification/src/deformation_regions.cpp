@@ -1,6 +1,5 @@
 // classification.weighted's measurement (deformation_classifier.h): the regions of a segment
 // that stand out of the noise, each measured again against the surface just around it.
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -8,8 +7,10 @@
 #include <cstdio>
 #include <iterator>
 #include <limits>
+#include <tuple>
 
 #include "dingdent/classification/deformation_classifier.h"
+#include "footprint_extents.h"
 #include "region_scratch.h"
 
 namespace dingdent::classification {
@@ -201,7 +202,6 @@ void describeRegion(const LocalSurface& s, const Region& region, const std::vect
   auto flat = [&](const Eigen::Vector3d& p) { return Eigen::Vector2d((p - m.plane.point).dot(u), (p - m.plane.point).dot(w)); };
   Eigen::Vector3d weighted_sum = Eigen::Vector3d::Zero(), lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
   double weight_sum = 0.0;
-  Eigen::Vector2d mean2 = Eigen::Vector2d::Zero();
   std::vector<Eigen::Vector2d> q(footprint.size());
   for (std::size_t k = 0; k < footprint.size(); ++k) {
     const Eigen::Vector3d& p = s.p[footprint[k]];
@@ -211,25 +211,11 @@ void describeRegion(const LocalSurface& s, const Region& region, const std::vect
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
     q[k] = flat(p);
-    mean2 += q[k];
   }
-  mean2 /= static_cast<double>(q.size());
   m.centroid = weighted_sum / weight_sum;
   m.bbox_min = m.centroid + 2.0 * (lo - m.centroid);
   m.bbox_max = m.centroid + 2.0 * (hi - m.centroid);
-  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-  for (const auto& x : q) cov += (x - mean2) * (x - mean2).transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> pca(cov);
-  const Eigen::Vector2d major = pca.eigenvectors().col(1), minor = pca.eigenvectors().col(0);
-  double lo1 = 1e300, hi1 = -1e300, lo2 = 1e300, hi2 = -1e300;
-  for (const auto& x : q) {
-    lo1 = std::min(lo1, x.dot(major)); hi1 = std::max(hi1, x.dot(major));
-    lo2 = std::min(lo2, x.dot(minor)); hi2 = std::max(hi2, x.dot(minor));
-  }
-  // Twice the full width at half depth; each sample stands for a patch one edge across.
-  m.width_mm = 2.0 * (hi1 - lo1 + s.mean_edge);
-  m.height_mm = 2.0 * (hi2 - lo2 + s.mean_edge);
-  if (m.height_mm > m.width_mm) std::swap(m.width_mm, m.height_mm);
+  std::tie(m.width_mm, m.height_mm) = footprintDiameters(q, s.mean_edge);
   m.footprint_points = footprint.size();
   m.footprint_fill = s.vertex_area * static_cast<double>(footprint.size()) / (M_PI / 16.0 * m.width_mm * m.height_mm);
   m.area_mm2 = s.vertex_area * static_cast<double>(region.members.size());
