@@ -1,12 +1,25 @@
 #include "dingdent/classification/deformation_bounds.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "dingdent/common/error.h"
+#include "dingdent/geometry/mesh_topology.h"
 #include "stage_support.h"
 
 namespace dingdent::pipeline::stages {
 namespace {
+// Two samples above half the depth tell a bell from a lone spike; but when the operator asks for
+// deformations the scan samples too coarsely to give two (a 10 mm ding at 4 mm spacing has one
+// sample on its upper half), asking for two would reject every one of them.
+double autoFootprintPoints(const RunContext& context) {
+  const auto& mesh = context.data.mesh;
+  if (!mesh || mesh->vertices.empty()) return 2.0;
+  const double vertex_area = geometry::totalArea(*mesh) / static_cast<double>(mesh->vertices.size());
+  const double half_depth_disc = M_PI / 16.0 * context.min_size_mm * context.min_size_mm;
+  return vertex_area > 0.0 && half_depth_disc < 2.0 * vertex_area ? 1.0 : 2.0;
+}
+
 struct Bounds {
   Parameters p;
   explicit Bounds(const Parameters& params) : p(params) {}
@@ -25,7 +38,7 @@ struct Bounds {
     b.min_compactness = p.getDouble("min_compactness");
     b.min_surround_coverage = p.getDouble("min_surround_coverage");
     b.min_footprint_fill = p.getDouble("min_footprint_fill");
-    b.min_footprint_points = static_cast<std::size_t>(p.getInt("min_footprint_points"));
+    b.min_footprint_points = static_cast<std::size_t>(p.getDoubleOr("min_footprint_points", autoFootprintPoints(context)));
     b.min_certainty = p.getDouble("min_certainty");
     b.max_steepness = p.getDouble("max_steepness");
     b.max_depth_to_height = p.getDouble("max_depth_to_width");
@@ -97,7 +110,10 @@ void registerClassificationBounds(StageRegistry& registry) {
        ParamSpec::real("min_compactness", 0.3, "smallest ratio of footprint height to width (lines are thin)", 0, 1),
        ParamSpec::real("min_surround_coverage", 0.9,
                        "share of the 12 directions around a segment that must hold scanned surface (0 keeps segments on the scan's border)", 0, 1),
-       ParamSpec::integer("min_footprint_points", 2, "fewest mesh points above half the depth (classification.weighted)", 0, 1000000),
+       ParamSpec::realAuto("min_footprint_points",
+                           "fewest mesh points above half the depth (classification.weighted); auto: 2, or 1 where a "
+                           "--min-size bell's half-depth disc holds fewer than 2 of the mesh's points",
+                           0, 1000000),
        ParamSpec::real("min_footprint_fill", 0.4,
                        "share of the ellipse spanned by the half-depth footprint that its points must cover (classification.weighted; "
                        "a bowl fills it, a ragged path of noise does not)", 0, 1),

@@ -3,7 +3,9 @@
 
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
+#include "dingdent/baselines/vertex_clusters.h"
 #include "dingdent/surface/laplacian_smoothing.h"
+#include "dingdent/surface/smoothing_passband.h"
 #include "stage_support.h"
 
 namespace dingdent::pipeline::stages {
@@ -18,9 +20,15 @@ struct LaplacianStage {
     smoothing.setInputMesh(context.data.mesh);
     const bool taubin = p.getString("method") == "taubin";
     smoothing.setMethod(taubin ? surface::LaplacianSmoothing::Method::Taubin : surface::LaplacianSmoothing::Method::Laplacian);
-    smoothing.setIterations(static_cast<int>(p.getInt("iterations")));
-    smoothing.setLambda(p.getDouble("lambda"));
-    smoothing.setMu(p.getDouble("mu"));
+    // Only as many iterations as leave a --min-size bell most of its height: on a coarse scan of
+    // small deformations (a few samples across) smoothing would take the deformations with the noise.
+    const int asked = static_cast<int>(p.getInt("iterations"));
+    const double lambda = p.getDouble("lambda"), mu = p.getDouble("mu"), min_gain = p.getDouble("min_size_gain");
+    const double edge = baselines::meanEdgeLength(*context.data.mesh);
+    const int iterations = surface::iterationsKeeping(min_gain, taubin, lambda, mu, asked, context.min_size_mm, edge);
+    smoothing.setIterations(iterations);
+    smoothing.setLambda(lambda);
+    smoothing.setMu(mu);
     smoothing.setKeepBoundary(p.getBool("keep_boundary"));
     smoothing.setMaxDisplacement(p.getDouble("max_displacement"));
     auto mesh = std::make_shared<geometry::TriangleMesh>();
@@ -30,11 +38,15 @@ struct LaplacianStage {
       moved = std::max(moved, double((mesh->vertices[v] - context.data.mesh->vertices[v]).norm()));
     auto& report = context.stageReport();
     report["method"] = taubin ? "taubin" : "laplacian";
-    report["iterations"] = p.getInt("iterations");
+    report["iterations"] = iterations;
+    report["iterations_asked"] = asked;
+    report["min_size_gain"] = surface::smoothingGain(taubin, lambda, mu, iterations, context.min_size_mm, edge);
     report["max_vertex_displacement_mm"] = moved;
     std::ostringstream os;
-    os << "surface.laplacian: " << (taubin ? "Taubin" : "Laplacian") << ", " << p.getInt("iterations")
-       << " iterations, largest vertex move " << moved << " mm";
+    os << "surface.laplacian: " << (taubin ? "Taubin" : "Laplacian") << ", " << iterations << " of " << asked
+       << " iterations (a " << context.min_size_mm << " mm bell at mean edge " << edge << " mm keeps "
+       << surface::smoothingGain(taubin, lambda, mu, iterations, context.min_size_mm, edge) << " of its height), largest vertex move "
+       << moved << " mm";
     log::detail(os.str());
     context.data.mesh = std::move(mesh);
   }
@@ -45,10 +57,15 @@ void registerSurfaceLaplacian(StageRegistry& registry) {
   registry.add(makeStageInfo<LaplacianStage>(
       "surface.laplacian",
       "Smooths the mesh's noise with the umbrella Laplacian, by default Taubin's lambda/mu form that does not shrink "
-      "the panel; border vertices stay, and max_displacement caps how far a vertex moves so deformations survive.",
+      "the panel; border vertices stay, the iterations stop before a --min-size deformation loses more than "
+      "min_size_gain of its height, and max_displacement caps how far a vertex moves.",
       {ParamSpec::choice("method", "taubin", {"taubin", "laplacian"}, "taubin: lambda then mu per iteration (no "
                                                                      "shrinking); laplacian: lambda only"),
-       ParamSpec::integer("iterations", 10, "smoothing iterations", 0, 10000),
+       ParamSpec::integer("iterations", 10, "smoothing iterations (at most; see min_size_gain)", 0, 10000),
+       ParamSpec::real("min_size_gain", 0.9,
+                       "fewer iterations when needed so that a --min-size deformation keeps this fraction of its height "
+                       "(Taubin's transfer function at the mesh's mean edge); 0: always all iterations",
+                       0.0, 1.0),
        ParamSpec::real("lambda", 0.5, "step toward the neighbours' mean", 1e-6, 1.0),
        ParamSpec::real("mu", -0.53, "Taubin's inflating step (negative, |mu| > lambda)", -1.0, -1e-6),
        ParamSpec::boolean("keep_boundary", true, "vertices on the mesh border do not move"),

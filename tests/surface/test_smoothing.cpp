@@ -8,6 +8,7 @@
 #include "dingdent/geometry/mesh_topology.h"
 #include "dingdent/surface/ball_pivoting.h"
 #include "dingdent/surface/laplacian_smoothing.h"
+#include "dingdent/surface/smoothing_passband.h"
 #include "surface_test_clouds.h"
 #include "test_support.h"
 
@@ -137,6 +138,56 @@ TEST(LaplacianSmoothing, BadSettingsAreInputErrors) {
   broken->triangles.emplace_back(0, 1, 99);
   s.setInputMesh(broken);
   EXPECT_THROW(s.compute(out), InputError);
+}
+
+// A cosine bell of diameter `d` and height 1 on an n x n grid of spacing h, centred.
+TriangleMesh bellGrid(int n, float h, double d) {
+  TriangleMesh m = test::makeGridMesh(n, h);
+  const double c = 0.5 * (n - 1) * h;
+  for (auto& v : m.vertices) {
+    const double r = std::hypot(v.x() - c, v.y() - c);
+    v.z() = r < 0.5 * d ? float(0.5 * (1.0 + std::cos(2.0 * M_PI * r / d))) : 0.0f;
+  }
+  return m;
+}
+
+double apexHeight(const TriangleMesh& m) {
+  double top = -1e9;
+  for (const auto& v : m.vertices) top = std::max(top, double(v.z()));
+  return top;
+}
+
+// The pass band the laplacian stage relies on: a bell ten samples across keeps its height
+// through Taubin's five iterations, one 2.5 samples across (a 10 mm ding at 4 mm) does not,
+// and the prediction says which is which.
+TEST(SmoothingPassband, PredictsWhichBellsSurvive) {
+  const double d = 10.0;
+  for (const float h : {1.0f, 4.0f}) {
+    const TriangleMesh in = bellGrid(h < 2.0f ? 41 : 21, h, d);
+    const double measured = apexHeight(smooth(in, LaplacianSmoothing::Method::Taubin, 5));
+    const double predicted = surface::smoothingGain(true, 0.5, -0.53, 5, d, h);
+    if (h < 2.0f) {
+      EXPECT_GT(predicted, 0.95);
+      EXPECT_GT(measured, 0.9);
+      EXPECT_EQ(surface::iterationsKeeping(0.9, true, 0.5, -0.53, 5, d, h), 5);
+    } else {
+      EXPECT_LT(predicted, 0.5);
+      EXPECT_LT(measured, 0.6);
+      EXPECT_EQ(surface::iterationsKeeping(0.9, true, 0.5, -0.53, 5, d, h), 0);
+    }
+  }
+  // The frequency of a wave: 0 on a flat panel, rising with the edge, J0's first minimum at most.
+  EXPECT_NEAR(surface::umbrellaFrequency(1e9, 1.0), 0.0, 1e-9);
+  EXPECT_LT(surface::umbrellaFrequency(10.0, 1.0), surface::umbrellaFrequency(10.0, 2.0));
+  EXPECT_LT(surface::umbrellaFrequency(1.0, 0.6), 1.41);
+  // The plain Laplacian shrinks more than Taubin's pair; asking for no floor keeps every iteration.
+  EXPECT_LT(surface::smoothingGain(false, 0.5, 0.0, 5, d, 2.0), surface::smoothingGain(true, 0.5, -0.53, 5, d, 2.0));
+  EXPECT_EQ(surface::iterationsKeeping(0.0, true, 0.5, -0.53, 7, d, 4.0), 7);
+  const int some = surface::iterationsKeeping(0.9, true, 0.5, -0.53, 50, d, 2.0);
+  EXPECT_GT(some, 0);
+  EXPECT_LT(some, 50);
+  EXPECT_GE(surface::smoothingGain(true, 0.5, -0.53, some, d, 2.0), 0.9);
+  EXPECT_LT(surface::smoothingGain(true, 0.5, -0.53, some + 1, d, 2.0), 0.9);
 }
 
 }  // namespace

@@ -56,6 +56,27 @@ TEST(SurfaceStages, BallPivotingThenTaubin) {
   EXPECT_EQ(context.stageReport()["method"], "taubin");
 }
 
+// On a mesh too coarse for the operator's smallest deformation the stage smooths less (here
+// not at all), says so in the report, and leaves the vertices where they were.
+TEST(SurfaceStages, LaplacianKeepsMinSizeDeformations) {
+  RunContext context = gridContext(30, 4.0);
+  runStage("surface.ball_pivoting", context);
+  ASSERT_TRUE(context.data.mesh);
+  auto bumped = std::make_shared<geometry::TriangleMesh>(*context.data.mesh);
+  bumped->vertices[15 * 30 + 15].z() = 10.0f;  // a ding one sample wide
+  context.data.mesh = bumped;
+  context.min_size_mm = 10.0;
+  runStage("surface.laplacian", context, {{"iterations", "5"}});
+  EXPECT_EQ(context.stageReport()["iterations"], 0);
+  EXPECT_EQ(context.stageReport()["iterations_asked"], 5);
+  EXPECT_EQ(context.data.mesh->vertices, bumped->vertices);
+  // With the floor off, the ding is smoothed away.
+  context.data.mesh = bumped;
+  runStage("surface.laplacian", context, {{"iterations", "5"}, {"min_size_gain", "0"}});
+  EXPECT_EQ(context.stageReport()["iterations"], 5);
+  EXPECT_LT(context.data.mesh->vertices[15 * 30 + 15].z(), 5.0f);
+}
+
 TEST(SurfaceStages, ExplicitRadiiAndTooSmallRadii) {
   RunContext context = gridContext(10, 1.0);
   runStage("surface.ball_pivoting", context, {{"radii", "0.8,2"}});
