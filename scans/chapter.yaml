@@ -36,11 +36,13 @@ scans:
     operator: {min_size_mm: 10, max_size_mm: 40}
 
   - name: casing_panel_smoothed
-    description: the 14 626-point scan meshed along its ray grid and Laplacian-smoothed (the chapter's filtered copy)
+    description: the 14 626-point scan without its stray points, meshed along its ray grid and Laplacian-smoothed (the chapter's filtered copy)
     seed: 101
     panel: {shape: flat, size_mm: [200, 150], corner_radius_mm: 3, border_roll_mm: 3}
     deformations: *casing_dents
-    scanner: *casing_scanner
+    # A filtered copy is filtered before it is smoothed: smoothing a stray point into the surface
+    # makes a bump of a deformation's shape that no later test can tell from one (docs/scans.md).
+    scanner: {<<: *casing_scanner, outliers: {count: 0}}
     smoothing: {iterations: 4, lambda: 0.5}
     output: {format: ply}
     operator: {min_size_mm: 10, max_size_mm: 40}
@@ -75,13 +77,16 @@ scans:
     operator: {min_size_mm: 5, max_size_mm: 30}
 
   - name: car_door_smoothed
-    description: the door scan meshed along its ray grid and Laplacian-smoothed
+    description: the door scan without its stray points, meshed along its ray grid and Taubin-smoothed once (the chapter's filtered copy)
     seed: 201
     panel: *door_panel
     features: *door_features
     deformations: *door_dings
-    scanner: *door_scanner
-    smoothing: {iterations: 5, lambda: 0.5}
+    scanner: {<<: *door_scanner, outliers: {count: 0}}
+    # The chapter's filtered door lowers the noise "further separating [its peaks] from the
+    # deformation peaks": at 4 mm spacing one Taubin step takes ~40% off the sample-to-sample
+    # noise and ~25% off a 10 mm ding; five plain Laplacian steps took 85% off the dings.
+    smoothing: {iterations: 1, lambda: 0.5, mu: -0.53}
     output: {format: ply}
     operator: {min_size_mm: 5, max_size_mm: 30}
 

@@ -251,3 +251,26 @@ TEST(SegmentSet, AppendingASecondDetectorsSegmentsShiftsTheirIds) {
   EXPECT_EQ(a.segments[2].id, 3);
   EXPECT_EQ(a.triangle_segment, (std::vector<int>{1, 3, 2, 0})) << "a triangle already in a segment keeps it";
 }
+
+// A ding in the middle of a sparse patch (30% of a 4 mm scan's samples missing, so the mesh
+// around it is full of small holes, as around the door's third ding) has surface all around it:
+// it is not on the scan's border. With two samples asked per sector its coverage read 0.83.
+TEST(DeformationRegions, ASparsePatchIsNotTheScansBorder) {
+  auto mesh = std::make_shared<geometry::TriangleMesh>(test::makeDeformedGrid(41, 4.0f, {{80, 80, 12, 8.0f}}, 0.2f));
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+  std::vector<std::uint8_t> dropped(mesh->vertices.size(), 0);
+  for (std::size_t v = 0; v < mesh->vertices.size(); ++v)
+    if (std::hypot(mesh->vertices[v].x() - 80, mesh->vertices[v].y() - 80) > 9 && uniform(rng) > 0.7f) dropped[v] = 1;
+  std::vector<Eigen::Vector3i> kept;
+  for (const auto& t : mesh->triangles)
+    if (!dropped[t[0]] && !dropped[t[1]] && !dropped[t[2]]) kept.push_back(t);
+  mesh->triangles = kept;
+  const auto ms = classify(mesh, handMadeSegment(*mesh, disk(80, 80, 10), annulus(80, 80, 10, 16)));
+  const SegmentMeasurement* ding = near(ms, 80, 80, 4);
+  ASSERT_NE(ding, nullptr);
+  EXPECT_EQ(ding->weighted_type, report::DeformationType::Ding);
+  EXPECT_GE(ding->surround_coverage, 0.9);
+  EXPECT_EQ(DeformationBounds::fromSizeRange(5, 30).rejectionReason(*ding).find("border"), std::string::npos)
+      << DeformationBounds::fromSizeRange(5, 30).rejectionReason(*ding);
+}

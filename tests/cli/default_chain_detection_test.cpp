@@ -4,6 +4,7 @@
 // handle pocket. Every in-scope deformation found with its type, nothing else reported.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -19,7 +20,54 @@ std::vector<std::string> splitCsv(const std::string& line) {
   if (!line.empty() && line.back() == ',') out.emplace_back();
   return out;
 }
+using Row = std::map<std::string, std::string>;
+
+// suite.csv of an evaluate-suite run, one map per scan (the total row left out).
+std::vector<Row> suiteRows(const std::filesystem::path& csv_path) {
+  std::ifstream csv(csv_path);
+  std::string line;
+  std::vector<Row> rows;
+  if (!std::getline(csv, line)) return rows;
+  const auto header = splitCsv(line);
+  while (std::getline(csv, line)) {
+    const auto cells = splitCsv(line);
+    Row row;
+    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+    if (row["scan"] != "total") rows.push_back(row);
+  }
+  return rows;
+}
 }  // namespace
+
+// The chapter's car door (10 mm dings at ~4 mm spacing: a ding is 2.5 samples across, its apex
+// often one sample): the smoothing must not flatten them, one sample above half the depth must
+// do where the scan gives no more, and the sparse patches must not read as the scan's border.
+// The filtered copy: all three dings. The raw scan: at least the two whose apex survives the
+// outlier filter (docs/results-notes.md). Neither: anything else.
+TEST(DefaultChainDetection, ChapterCarDoorDings) {
+  dingdent::test::TempDir dir;
+  const auto scans = dir.path() / "scans";
+  const auto source = dingdent::test::sourceDir() / "scans";
+  auto r = dingdent::test::runDingdent("-q synth " + dingdent::test::quote(source / "chapter.yaml") + " --output " +
+                                       dingdent::test::quote(scans) + " --only car_door_smoothed");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* file : {"car_door_32202.ply", "car_door_32202.truth.json"})
+    std::filesystem::copy_file(source / "chapter" / file, scans / file);
+  const auto out = dir.path() / "suite";
+  r = dingdent::test::runDingdent("-q evaluate-suite " + dingdent::test::quote(scans) + " --output " + dingdent::test::quote(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = suiteRows(out / "suite.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  for (auto row : rows) {
+    const std::string scan = row["scan"];
+    EXPECT_EQ(row["status"], "ok") << scan;
+    EXPECT_EQ(row["target_truths"], "3") << scan;
+    EXPECT_EQ(row["target_false_positives"], "0") << scan << ": a false detection";
+    EXPECT_EQ(row["type_accuracy"], "1.000") << scan;
+    if (scan == "car_door_smoothed") EXPECT_EQ(row["target_true_positives"], "3") << "a ding of the filtered door missed";
+    else EXPECT_GE(std::stoi(row["target_true_positives"]), 2) << scan;
+  }
+}
 
 TEST(DefaultChainDetection, HardSweepScansAreFoundExactlyWithTheirTypes) {
   dingdent::test::TempDir dir;

@@ -170,7 +170,10 @@ std::vector<Region> floodRegions(const LocalSurface& s, const std::vector<double
   return regions;
 }
 
-// Share of 12 sectors around `centre` (in the plane of `frame`) holding at least 2 points.
+// Share of 12 sectors around `centre` (in the plane of `frame`) holding any of `around`. One
+// sample per sector, not two: a sparse patch of a coarse scan (the door's, 4 mm with samples
+// missing) leaves sectors with a single sample though the surface goes on there, while beyond
+// the scan's edge or a cut-out a sector holds none.
 double surroundCoverage(const std::vector<Eigen::Vector3d>& around, const Eigen::Vector3d& centre, const PlaneFit& frame) {
   const Eigen::Vector3d u0 = frame.normal.unitOrthogonal(), w0 = frame.normal.cross(u0);
   constexpr int kSectors = 12;
@@ -181,7 +184,7 @@ double surroundCoverage(const std::vector<Eigen::Vector3d>& around, const Eigen:
     ++hits[std::min(kSectors - 1, static_cast<int>((angle + M_PI) / (2.0 * M_PI) * kSectors))];
   }
   int covered = 0;
-  for (int k = 0; k < kSectors; ++k) covered += hits[k] >= 2 ? 1 : 0;
+  for (int k = 0; k < kSectors; ++k) covered += hits[k] >= 1 ? 1 : 0;
   return static_cast<double>(covered) / kSectors;
 }
 
