@@ -274,3 +274,16 @@ TEST(DeformationRegions, ASparsePatchIsNotTheScansBorder) {
   EXPECT_EQ(DeformationBounds::fromSizeRange(5, 30).rejectionReason(*ding).find("border"), std::string::npos)
       << DeformationBounds::fromSizeRange(5, 30).rejectionReason(*ding);
 }
+
+// The point reported for the robot is on the panel: a ding 10 mm tall and five samples across
+// is marked at its top, not at the mean of its upper samples, inside it (7.8 mm up here).
+TEST(DeformationRegions, TheMarkedPointIsOnTheSurface) {
+  auto mesh = std::make_shared<geometry::TriangleMesh>(test::makeDeformedGrid(51, 2.0f, {{50, 50, 10, 10.0f}}));
+  const auto ms = classify(mesh, handMadeSegment(*mesh, disk(50, 50, 8), annulus(50, 50, 8, 14)));
+  const SegmentMeasurement* ding = near(ms, 50, 50, 2);
+  ASSERT_NE(ding, nullptr);
+  const double r = std::hypot(ding->centroid.x() - 50, ding->centroid.y() - 50);
+  const double surface = 10.0 * 0.5 * (1.0 + std::cos(2.0 * M_PI * r / 10.0));
+  EXPECT_NEAR(ding->centroid.z(), surface, 0.5) << "at " << r << " mm from the apex";
+  EXPECT_GT(ding->centroid.z(), 9.0);
+}

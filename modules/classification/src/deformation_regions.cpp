@@ -218,6 +218,24 @@ void describeRegion(const LocalSurface& s, const Region& region, const std::vect
   m.centroid = weighted_sum / weight_sum;
   m.bbox_min = m.centroid + 2.0 * (lo - m.centroid);
   m.bbox_max = m.centroid + 2.0 * (hi - m.centroid);
+  {
+    // The mean of a bump's samples lies inside it, below its surface (for a ding 10 mm tall
+    // and 2.5 samples across, by half its height): a marking robot needs the point on the
+    // panel. Lift it along the normal to the footprint's surface there, read from the
+    // footprint samples nearest in the plane (inverse squared distance).
+    const Eigen::Vector2d c2 = flat(m.centroid);
+    std::vector<std::pair<double, std::size_t>> nearest(footprint.size());
+    for (std::size_t k = 0; k < footprint.size(); ++k) nearest[k] = {(q[k] - c2).squaredNorm(), k};
+    const std::size_t take = std::min<std::size_t>(3, nearest.size());
+    std::partial_sort(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(take), nearest.end());
+    double lift = 0.0, lift_weight = 0.0;
+    for (std::size_t j = 0; j < take; ++j) {
+      const double wgt = 1.0 / (nearest[j].first + 1e-6 * s.mean_edge * s.mean_edge);
+      lift += wgt * (s.p[footprint[nearest[j].second]] - m.centroid).dot(m.plane.normal);
+      lift_weight += wgt;
+    }
+    if (lift_weight > 0.0) m.centroid += (lift / lift_weight) * m.plane.normal;
+  }
   std::tie(m.width_mm, m.height_mm) = footprintDiameters(q, s.mean_edge);
   m.footprint_points = footprint.size();
   m.footprint_fill = s.vertex_area * static_cast<double>(footprint.size()) / (M_PI / 16.0 * m.width_mm * m.height_mm);
