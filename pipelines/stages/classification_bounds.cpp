@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "dingdent/common/error.h"
+#include "dingdent/common/log.h"
 #include "dingdent/geometry/mesh_topology.h"
 #include "stage_support.h"
 
@@ -12,12 +14,16 @@ namespace {
 // Two samples above half the depth tell a bell from a lone spike; but when the operator asks for
 // deformations the scan samples too coarsely to give two (a 10 mm ding at 4 mm spacing has one
 // sample on its upper half), asking for two would reject every one of them.
-double autoFootprintPoints(const RunContext& context) {
+// Samples the mesh has on the upper half of a --min-size bell (its half-depth disc); 0 unknown.
+double minSizeSamples(const RunContext& context) {
   const auto& mesh = context.data.mesh;
-  if (!mesh || mesh->vertices.empty()) return 2.0;
+  if (!mesh || mesh->vertices.empty()) return 0.0;
   const double vertex_area = geometry::totalArea(*mesh) / static_cast<double>(mesh->vertices.size());
-  const double half_depth_disc = M_PI / 16.0 * context.min_size_mm * context.min_size_mm;
-  return vertex_area > 0.0 && half_depth_disc < 2.0 * vertex_area ? 1.0 : 2.0;
+  return vertex_area > 0.0 ? M_PI / 16.0 * context.min_size_mm * context.min_size_mm / vertex_area : 0.0;
+}
+
+double autoFootprintPoints(double min_size_samples) {
+  return min_size_samples > 0.0 && min_size_samples < 2.0 ? 1.0 : 2.0;
 }
 
 struct Bounds {
@@ -38,7 +44,19 @@ struct Bounds {
     b.min_compactness = p.getDouble("min_compactness");
     b.min_surround_coverage = p.getDouble("min_surround_coverage");
     b.min_footprint_fill = p.getDouble("min_footprint_fill");
-    b.min_footprint_points = static_cast<std::size_t>(p.getDoubleOr("min_footprint_points", autoFootprintPoints(context)));
+    const double samples = minSizeSamples(context);
+    b.min_footprint_points = static_cast<std::size_t>(p.getDoubleOr("min_footprint_points", autoFootprintPoints(samples)));
+    context.stageReport()["min_size_upper_half_samples"] = samples;
+    if (samples > 0.0 && samples < 1.0) {
+      // The operator should know: at this spacing the smallest deformation asked for is one
+      // sample at most, which only the outlier filter tells from a stray point.
+      std::ostringstream os;
+      os.precision(2);
+      os << "a " << context.min_size_mm << " mm deformation (--min-size) has " << samples
+         << " samples on its upper half at this scan's spacing: the smallest ones are single samples, kept or "
+            "dropped with the stray points; scan finer or raise --min-size";
+      log::warn(os.str());
+    }
     b.min_certainty = p.getDouble("min_certainty");
     b.max_steepness = p.getDouble("max_steepness");
     b.max_depth_to_height = p.getDouble("max_depth_to_width");

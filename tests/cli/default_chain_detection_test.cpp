@@ -104,3 +104,17 @@ TEST(DefaultChainDetection, HardSweepScansAreFoundExactlyWithTheirTypes) {
   EXPECT_EQ(rows, 5);
   EXPECT_EQ(truths, 9) << "1 + 4 + 3 + 1 + 0 in-scope truths";
 }
+
+// An operator who asks for deformations the scan samples by one point at most is told so.
+TEST(DefaultChainDetection, WarnsWhenTheSmallestDeformationIsASingleSample) {
+  dingdent::test::TempDir dir;
+  const auto scan = dingdent::test::sourceDir() / "scans" / "chapter" / "car_door_32202.ply";
+  auto r = dingdent::test::runDingdent("run " + dingdent::test::quote(scan) + " --min-size 5 --max-size 30 --no-html --output " +
+                                       dingdent::test::quote(dir.path() / "coarse"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("samples on its upper half"), std::string::npos) << r.err;
+  r = dingdent::test::runDingdent("run " + dingdent::test::quote(scan) + " --min-size 20 --max-size 60 --no-html --output " +
+                                  dingdent::test::quote(dir.path() / "fine_enough"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("samples on its upper half"), std::string::npos) << r.err;
+}
