@@ -52,9 +52,14 @@ std::vector<StageRecord> runChain(const Chain& chain, RunContext& context, bool 
       context.current_stage_report = nlohmann::json::object();
       log::progress(prefix + ": running on " + record.in + " ...");
       const auto start = std::chrono::steady_clock::now();
+      // Held only while it has an adjacency that may carry over to the stage's new mesh.
+      geometry::TriangleMesh::ConstPtr mesh_before;
+      if (context.data.adjacency && context.data.adjacency_of.lock() == context.data.mesh) mesh_before = context.data.mesh;
       try {
         auto stage = config.info->create(config.params);
         stage->run(context);
+        context.keepAdjacencyIfSameTriangles(mesh_before);
+        mesh_before.reset();
       } catch (const InputError& e) {
         throw InputError(e.where().empty() ? context.input_path : e.where(), "stage " + record.name + ": " + e.problem());
       } catch (const std::exception& e) {

@@ -3,7 +3,12 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <cstring>
+#include <string>
+
+#include "dingdent/common/error.h"
 #include "dingdent/filters/point_spacing.h"
+#include "dingdent/geometry/vertex_adjacency.h"
 
 namespace dingdent::pipeline {
 
@@ -27,6 +32,30 @@ double RunContext::pointSpacing() {
     spacing_of_ = data.cloud;
   }
   return *spacing_;
+}
+
+std::shared_ptr<const geometry::VertexAdjacency> RunContext::vertexAdjacency() {
+  if (!data.mesh) return nullptr;
+  if (!data.adjacency || data.adjacency_of.lock() != data.mesh) {
+    const std::size_t n = data.mesh->vertices.size();
+    for (const auto& f : data.mesh->triangles)
+      for (int k = 0; k < 3; ++k)
+        if (f[k] < 0 || static_cast<std::size_t>(f[k]) >= n)
+          throw InputError("mesh", "a triangle uses vertex " + std::to_string(f[k]) + " of " + std::to_string(n));
+    data.adjacency = std::make_shared<const geometry::VertexAdjacency>(geometry::buildVertexAdjacency(*data.mesh));
+    data.adjacency_of = data.mesh;
+  }
+  return data.adjacency;
+}
+
+void RunContext::keepAdjacencyIfSameTriangles(const geometry::TriangleMesh::ConstPtr& before) {
+  if (!before || !data.mesh || before == data.mesh || !data.adjacency || data.adjacency_of.lock() != before) return;
+  const auto& a = before->triangles;
+  const auto& b = data.mesh->triangles;
+  static_assert(sizeof(Eigen::Vector3i) == 3 * sizeof(int), "triangles are packed");
+  if (a.size() == b.size() && before->vertices.size() == data.mesh->vertices.size() &&
+      (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(Eigen::Vector3i)) == 0))
+    data.adjacency_of = data.mesh;
 }
 
 }  // namespace dingdent::pipeline

@@ -27,6 +27,7 @@ struct ResidualStage {
     detector.setClusterTolerance(p.isAuto("cluster_tolerance") ? 0.0 : p.getDouble("cluster_tolerance"));
     detector.setMinClusterSize(static_cast<std::size_t>(min_points));
     detector.setRingSteps(static_cast<int>(p.getInt("ring_steps")));
+    detector.setAdjacency(context.vertexAdjacency());
     auto segments = std::make_shared<segmentation::SegmentSet>();
     detector.compute(*segments);
     const auto& s = detector.stats();

@@ -23,6 +23,7 @@ struct Classify {
       classifier.setSmoothing(p.getDoubleOr("smoothing", context.min_size_mm / 12.0));
       // As classification.bounds' widest by default: wider regions are rejected for their width.
       classifier.setMaxWidth(1.5 * context.max_size_mm);
+      if (!context.data.segments->segments.empty()) classifier.setAdjacency(context.vertexAdjacency());
     }
     classifier.setReference(p.getString("reference") == "plane" ? classification::ReferenceKind::Plane
                                                                 : classification::ReferenceKind::Quadric);

@@ -31,6 +31,7 @@ struct LaplacianStage {
     smoothing.setMu(mu);
     smoothing.setKeepBoundary(p.getBool("keep_boundary"));
     smoothing.setMaxDisplacement(p.getDouble("max_displacement"));
+    smoothing.setAdjacency(context.vertexAdjacency());  // shared with the later stages (same triangles)
     auto mesh = std::make_shared<geometry::TriangleMesh>();
     smoothing.compute(*mesh);
     double moved = 0.0;

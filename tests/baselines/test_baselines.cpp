@@ -10,6 +10,7 @@
 #include "dingdent/baselines/curvature_detector.h"
 #include "dingdent/baselines/residual_detector.h"
 #include "dingdent/baselines/robust_statistics.h"
+#include "dingdent/geometry/vertex_adjacency.h"
 #include "dingdent/pipeline/chain.h"
 #include "dingdent/pipeline/chain_runner.h"
 #include "dingdent/pipeline/run_context.h"
@@ -103,6 +104,29 @@ TEST(ResidualDetector, FindsTheDentAndNothingOnAFlatNoisyGrid) {
   segmentation::SegmentSet none;
   d.compute(none);
   EXPECT_TRUE(none.segments.empty()) << none.segments.size() << " segments on a flat panel";
+}
+
+TEST(ResidualDetector, ASharedAdjacencyGivesTheSameSegments) {
+  const auto dented = dentedGrid();
+  auto run = [&](bool shared) {
+    baselines::ResidualDetector d;
+    d.setInputMesh(dented);
+    d.setFitRadius(40.0);
+    if (shared) d.setAdjacency(std::make_shared<const geometry::VertexAdjacency>(geometry::buildVertexAdjacency(*dented)));
+    segmentation::SegmentSet set;
+    d.compute(set);
+    return set;
+  };
+  const auto own = run(false), shared = run(true);
+  ASSERT_EQ(own.segments.size(), shared.segments.size());
+  ASSERT_FALSE(own.segments.empty());
+  EXPECT_EQ(own.triangle_segment, shared.triangle_segment);
+  for (std::size_t i = 0; i < own.segments.size(); ++i) {
+    EXPECT_EQ(own.segments[i].triangles, shared.segments[i].triangles);
+    EXPECT_EQ(own.segments[i].vertices, shared.segments[i].vertices);
+    EXPECT_EQ(own.segments[i].boundary_vertices, shared.segments[i].boundary_vertices);
+    EXPECT_EQ(own.segments[i].touches_mesh_border, shared.segments[i].touches_mesh_border);
+  }
 }
 
 TEST(BaselineStages, EndInTheSameClassificationAndBounds) {

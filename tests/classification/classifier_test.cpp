@@ -183,3 +183,48 @@ TEST(DeformationClassifier, AFlatPanelHasNoConfidentDeformation) {
   const auto b = DeformationBounds::fromSizeRange(10, 30);
   for (const auto& m : ms) EXPECT_NE(b.rejectionReason(m), "") << "noise segment at " << m.centroid.transpose();
 }
+
+TEST(DeformationClassifier, ASharedAdjacencyGivesTheSameMeasurementsAsItsOwn) {
+  auto mesh = std::make_shared<geometry::TriangleMesh>(
+      test::makeDeformedGrid(161, 0.5f, {{25, 40, 20, -1.0f}, {55, 40, 16, 0.8f}, {60, 60, 8, -0.5f}}, 0.02f));
+  auto result = std::make_shared<analysis::OctreeAnalysisResult>();
+  analysis::OctreeAnalysis oa;
+  oa.setInputMesh(mesh);
+  oa.setSizeRange(5, 30);
+  oa.compute(*result);
+  auto segments = std::make_shared<segmentation::SegmentSet>();
+  segmentation::BlobSegmentation blobs;
+  blobs.setInputMesh(mesh);
+  blobs.setAnalysis(result);
+  blobs.compute(*segments);
+  ASSERT_GE(segments->segments.size(), 2u);
+  auto measure = [&](bool shared) {
+    DeformationClassifier classifier;
+    classifier.setInputMesh(mesh);
+    classifier.setSegments(segments);
+    classifier.setSmoothing(0.4);
+    if (shared) classifier.setAdjacency(std::make_shared<const geometry::VertexAdjacency>(geometry::buildVertexAdjacency(*mesh)));
+    std::vector<SegmentMeasurement> out;
+    classifier.compute(out);
+    return out;
+  };
+  const auto own = measure(false), shared = measure(true);
+  ASSERT_EQ(own.size(), shared.size());
+  for (std::size_t i = 0; i < own.size(); ++i) {
+    const auto &a = own[i], &b = shared[i];
+    EXPECT_EQ(a.problem, b.problem) << i;
+    EXPECT_EQ(a.weighted_type, b.weighted_type) << i;
+    EXPECT_EQ(a.weighted_certainty, b.weighted_certainty) << i;
+    EXPECT_EQ(a.depth_mm, b.depth_mm) << i;
+    EXPECT_EQ(a.width_mm, b.width_mm) << i;
+    EXPECT_EQ(a.height_mm, b.height_mm) << i;
+    EXPECT_EQ(a.area_mm2, b.area_mm2) << i;
+    EXPECT_EQ(a.noise_mm, b.noise_mm) << i;
+    EXPECT_EQ(a.surface_noise_mm, b.surface_noise_mm) << i;
+    EXPECT_EQ(a.steepness, b.steepness) << i;
+    EXPECT_EQ(a.footprint_points, b.footprint_points) << i;
+    EXPECT_EQ(a.centroid, b.centroid) << i;
+    EXPECT_EQ(a.bbox_min, b.bbox_min) << i;
+    EXPECT_EQ(a.bbox_max, b.bbox_max) << i;
+  }
+}

@@ -6,6 +6,7 @@
 
 #include "dingdent/common/error.h"
 #include "dingdent/geometry/mesh_topology.h"
+#include "dingdent/geometry/vertex_adjacency.h"
 #include "dingdent/surface/ball_pivoting.h"
 #include "dingdent/surface/laplacian_smoothing.h"
 #include "dingdent/surface/smoothing_passband.h"
@@ -117,6 +118,28 @@ TEST(LaplacianSmoothing, ResultDoesNotDependOnThreadCount) {
   const TriangleMesh a = smooth(in, LaplacianSmoothing::Method::Taubin, 5, 0.0, 1);
   const TriangleMesh b = smooth(in, LaplacianSmoothing::Method::Taubin, 5, 0.0, 2);
   EXPECT_TRUE(a.vertices == b.vertices);
+}
+
+TEST(LaplacianSmoothing, ASharedAdjacencyGivesTheSameMesh) {
+  // With holes (border vertices stay) and an isolated vertex (keeps its normal).
+  TriangleMesh in = noisyDentedGrid(9, 81);
+  in.triangles.erase(in.triangles.begin() + 3000, in.triangles.begin() + 3100);
+  in.vertices.emplace_back(1.0f, 2.0f, 3.0f);
+  in.vertex_normals.assign(in.vertices.size(), Eigen::Vector3f::UnitZ());
+  const auto mesh = std::make_shared<TriangleMesh>(in);
+  auto run = [&](bool shared) {
+    LaplacianSmoothing s;
+    s.setInputMesh(mesh);
+    s.setIterations(4);
+    if (shared) s.setAdjacency(std::make_shared<const geometry::VertexAdjacency>(geometry::buildVertexAdjacency(*mesh)));
+    TriangleMesh out;
+    s.compute(out);
+    return out;
+  };
+  const TriangleMesh a = run(false), b = run(true);
+  EXPECT_TRUE(a.vertices == b.vertices);
+  EXPECT_TRUE(a.vertex_normals == b.vertex_normals);
+  EXPECT_TRUE(a.triangles == b.triangles);
 }
 
 TEST(LaplacianSmoothing, BadSettingsAreInputErrors) {

@@ -172,7 +172,7 @@ void ResidualDetector::compute(segmentation::SegmentSet& out) {
     return a.size() != b.size() ? a.size() > b.size() : a.front() < b.front();
   });
   stats_.clusters = clusters.size();
-  out = segmentsFromClusters(mesh, clusters, ring_steps_);
+  out = segmentsFromClusters(mesh, clusters, ring_steps_, adjacency_.get());
 }
 
 }  // namespace dingdent::baselines

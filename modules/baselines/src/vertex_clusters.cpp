@@ -53,7 +53,8 @@ std::vector<std::vector<std::uint32_t>> clusterVertices(const geometry::Triangle
 }
 
 segmentation::SegmentSet segmentsFromClusters(const geometry::TriangleMesh& mesh,
-                                              const std::vector<std::vector<std::uint32_t>>& clusters, int ring_steps) {
+                                              const std::vector<std::vector<std::uint32_t>>& clusters, int ring_steps,
+                                              const geometry::VertexAdjacency* shared_adjacency) {
   segmentation::SegmentSet set;
   const std::size_t nv = mesh.vertices.size(), nt = mesh.triangles.size();
   set.triangle_segment.assign(nt, 0);
@@ -62,7 +63,10 @@ segmentation::SegmentSet segmentsFromClusters(const geometry::TriangleMesh& mesh
     for (std::uint32_t v : clusters[c]) vertex_cluster[v] = static_cast<int>(c) + 1;
   // Vertex adjacency through triangle edges, and which vertices lie on the mesh's border (a
   // map of every edge's use cost an eighth of the whole stage on a 1 M-point mesh).
-  const geometry::VertexAdjacency adjacency = geometry::buildVertexAdjacency(mesh);
+  geometry::VertexAdjacency built;
+  const bool shared = shared_adjacency && shared_adjacency->start.size() == nv + 1;
+  if (!shared) built = geometry::buildVertexAdjacency(mesh);
+  const geometry::VertexAdjacency& adjacency = shared ? *shared_adjacency : built;
 
   std::vector<std::vector<std::uint32_t>> triangles(clusters.size());
   for (std::size_t t = 0; t < nt; ++t) {

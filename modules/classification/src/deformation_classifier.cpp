@@ -39,8 +39,10 @@ void DeformationClassifier::compute(std::vector<SegmentMeasurement>& out) const 
   out.clear();
   const auto& segments = segments_->segments;
   std::vector<std::vector<SegmentMeasurement>> per_segment(segments.size());
-  geometry::VertexAdjacency adjacency;
-  if (method_ == CertaintyMethod::Weighted && !segments.empty()) adjacency = geometry::buildVertexAdjacency(*mesh_);
+  geometry::VertexAdjacency built;
+  const bool shared = adjacency_ && adjacency_->start.size() == mesh_->vertices.size() + 1;
+  if (method_ == CertaintyMethod::Weighted && !segments.empty() && !shared) built = geometry::buildVertexAdjacency(*mesh_);
+  const geometry::VertexAdjacency& adjacency = shared ? *adjacency_ : built;
 #pragma omp parallel
   {
     RegionScratch scratch(method_ == CertaintyMethod::Weighted ? mesh_->vertices.size() : 0);

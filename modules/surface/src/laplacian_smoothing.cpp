@@ -28,7 +28,10 @@ void LaplacianSmoothing::compute(geometry::TriangleMesh& output) {
     for (int k = 0; k < 3; ++k)
       if (f[k] < 0 || static_cast<std::size_t>(f[k]) >= n)
         throw InputError("laplacian smoothing", "a triangle uses vertex " + std::to_string(f[k]) + " of " + std::to_string(n));
-  const geometry::VertexAdjacency adj = geometry::buildVertexAdjacency(in);
+  geometry::VertexAdjacency built;
+  const bool shared = adjacency_ && adjacency_->start.size() == n + 1;
+  if (!shared) built = geometry::buildVertexAdjacency(in);
+  const geometry::VertexAdjacency& adj = shared ? *adjacency_ : built;
 
   std::vector<Eigen::Vector3d> cur(n), next(n);
   for (std::size_t v = 0; v < n; ++v) cur[v] = in.vertices[v].cast<double>();

@@ -16,6 +16,9 @@
 #include "dingdent/pipeline/data_kind.h"
 #include "dingdent/report/deformation.h"
 
+namespace dingdent::geometry {
+struct VertexAdjacency;
+}
 namespace dingdent::analysis {
 struct OctreeAnalysisResult;
 }
@@ -42,6 +45,11 @@ struct ChainData {
   // Set (possibly empty) by the classification stages; rejected segments carry a reason.
   std::shared_ptr<const report::DeformationList> deformations;
   std::shared_ptr<const report::DeformationList> rejected;
+  // The vertex adjacency of adjacency_of's triangles, when a stage has asked for it
+  // (RunContext::vertexAdjacency). Valid for `mesh` only while adjacency_of is `mesh`; the
+  // runner keeps it across a stage that replaces the mesh with the same triangles.
+  std::shared_ptr<const geometry::VertexAdjacency> adjacency;
+  std::weak_ptr<const geometry::TriangleMesh> adjacency_of;
 
   DataSet available() const;
 };
@@ -64,6 +72,14 @@ struct RunContext {
   // Mean distance from a point to its nearest neighbour, measured on the current cloud
   // the first time it is asked for and whenever the cloud has changed since.
   double pointSpacing();
+
+  // The vertex adjacency of the current mesh (geometry::buildVertexAdjacency), built the
+  // first time it is asked for and whenever the triangles have changed since; null without a
+  // mesh. Stages hand it to the modules that need it instead of each building its own.
+  std::shared_ptr<const geometry::VertexAdjacency> vertexAdjacency();
+  // After a stage: when the mesh was replaced by one with the same triangles (the smoothing
+  // moves vertices only), the adjacency of `before` is kept for the new mesh.
+  void keepAdjacencyIfSameTriangles(const geometry::TriangleMesh::ConstPtr& before);
 
   // The JSON object of the stage now running, copied into report.json's "stages" entry.
   nlohmann::json& stageReport() { return current_stage_report; }

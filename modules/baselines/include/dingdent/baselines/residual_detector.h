@@ -8,9 +8,15 @@
 // surface-defect maps. Quadrics are fitted at the centres of a grid of cells (fit radius / 4)
 // and each vertex measured against its cell's quadric.
 #include <cstddef>
+#include <memory>
+#include <utility>
 
 #include "dingdent/geometry/triangle_mesh.h"
 #include "dingdent/segmentation/segment_set.h"
+
+namespace dingdent::geometry {
+struct VertexAdjacency;
+}
 
 namespace dingdent::baselines {
 
@@ -31,6 +37,8 @@ public:
   void setMinClusterSize(std::size_t points) { min_points_ = points; }
   void setMaxFitPoints(std::size_t points) { max_fit_points_ = points; }
   void setRingSteps(int steps) { ring_steps_ = steps; }
+  // The input mesh's vertex adjacency, when the caller has it; otherwise built for the segments.
+  void setAdjacency(std::shared_ptr<const geometry::VertexAdjacency> adjacency) { adjacency_ = std::move(adjacency); }
 
   void compute(segmentation::SegmentSet& out);
   const ResidualStats& stats() const { return stats_; }
@@ -46,6 +54,7 @@ private:
   std::size_t min_points_ = 10;
   std::size_t max_fit_points_ = 600;
   int ring_steps_ = 3;
+  std::shared_ptr<const geometry::VertexAdjacency> adjacency_;
   ResidualStats stats_;
   std::vector<double> residuals_;
 };

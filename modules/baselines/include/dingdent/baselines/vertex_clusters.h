@@ -9,6 +9,10 @@
 #include "dingdent/geometry/triangle_mesh.h"
 #include "dingdent/segmentation/segment_set.h"
 
+namespace dingdent::geometry {
+struct VertexAdjacency;
+}
+
 namespace dingdent::baselines {
 
 // Clusters of vertex indices (each ascending), largest first; clusters smaller than
@@ -18,8 +22,11 @@ std::vector<std::vector<std::uint32_t>> clusterVertices(const geometry::Triangle
 
 // ring_steps: how many mesh-edge steps outside a segment its surrounding points reach.
 // Segment ids are 1-based in cluster order; clusters left without a triangle are dropped.
+// adjacency: the mesh's vertex adjacency when the caller has it (geometry::buildVertexAdjacency
+// of these triangles); null: built here.
 segmentation::SegmentSet segmentsFromClusters(const geometry::TriangleMesh& mesh,
-                                              const std::vector<std::vector<std::uint32_t>>& clusters, int ring_steps);
+                                              const std::vector<std::vector<std::uint32_t>>& clusters, int ring_steps,
+                                              const geometry::VertexAdjacency* adjacency = nullptr);
 
 // The mean edge length (sqrt(2 x the mean triangle area)), 1 for an empty mesh.
 double meanEdgeLength(const geometry::TriangleMesh& mesh);

@@ -105,6 +105,9 @@ public:
   // Weighted only: regions wider than this (mm) are not measured again against the surface
   // around them (it would be most of the scan); they keep the segment's reference.
   void setMaxWidth(double mm) { max_width_mm_ = mm; }
+  // Weighted only: the input mesh's vertex adjacency, when the caller has it already
+  // (geometry::buildVertexAdjacency of its triangles); otherwise compute() builds it.
+  void setAdjacency(geometry::VertexAdjacencyPtr adjacency) { adjacency_ = std::move(adjacency); }
 
   void compute(std::vector<SegmentMeasurement>& out) const;
 
@@ -121,6 +124,7 @@ private:
   ReferenceKind reference_ = ReferenceKind::Quadric;
   double smoothing_mm_ = 0.0;
   double max_width_mm_ = 1e9;
+  geometry::VertexAdjacencyPtr adjacency_;
 };
 
 }  // namespace dingdent::classification

@@ -3,6 +3,7 @@
 // and which vertices lie on a boundary edge (an edge used by one triangle only). Shared by
 // the smoothing (surface) and the height field of the classifier.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "dingdent/geometry/triangle_mesh.h"
@@ -16,6 +17,10 @@ struct VertexAdjacency {
 
   std::size_t degree(std::size_t v) const { return start[v + 1] - start[v]; }
 };
+
+// One mesh's adjacency shared between the stages that need it (the smoothing, the residual
+// detector's segments, the classifier): built once per set of triangles (RunContext).
+using VertexAdjacencyPtr = std::shared_ptr<const VertexAdjacency>;
 
 // Degenerate triangles (a repeated index) never make a vertex its own neighbour. Runs in
 // parallel (OpenMP); the result does not depend on the thread count.

@@ -10,8 +10,13 @@
 // thread count. Laplacian: w = lambda every iteration. Taubin: a lambda step then a mu step
 // (mu < -lambda < 0) per iteration. Vertex normals are recomputed from the smoothed faces.
 #include <memory>
+#include <utility>
 
 #include "dingdent/geometry/triangle_mesh.h"
+
+namespace dingdent::geometry {
+struct VertexAdjacency;
+}
 
 namespace dingdent::surface {
 
@@ -40,6 +45,9 @@ public:
   void setMaxDisplacement(double mm) { max_displacement_ = mm; }
   double getMaxDisplacement() const { return max_displacement_; }
   void setNumberOfThreads(unsigned threads) { threads_ = threads; }
+  // The input mesh's vertex adjacency (geometry::buildVertexAdjacency of its triangles), when
+  // the caller has it already; otherwise compute() builds it.
+  void setAdjacency(std::shared_ptr<const geometry::VertexAdjacency> adjacency) { adjacency_ = std::move(adjacency); }
 
   // Throws dingdent::InputError for a missing mesh or parameters out of range.
   void compute(geometry::TriangleMesh& output);
@@ -53,6 +61,7 @@ private:
   bool keep_boundary_ = true;
   double max_displacement_ = 0.0;
   unsigned threads_ = 0;
+  std::shared_ptr<const geometry::VertexAdjacency> adjacency_;
 };
 
 }  // namespace dingdent::surface
