@@ -11,7 +11,11 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "cloud_factory.h"
 #include "dingdent/filters/cloud_filters.h"
@@ -124,6 +128,82 @@ TEST(PclEquivalence, RadiusNormalsAreBitForBitPclNormalEstimationOmp) {
       EXPECT_EQ(differing, 0u) << "radius " << radius << ", threads " << threads;
     }
   }
+}
+
+// What meanPointSpacing gave before it had its own search: pcl::KdTreeFLANN over a copy of
+// the cloud, the 2 nearest of every sampled point.
+double kdTreeSpacing(const Cloud& cloud, std::size_t sample) {
+  if (cloud.size() < 2) return 0.0;
+  auto xyz = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  xyz->resize(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) xyz->points[i].getVector3fMap() = cloud[i].getVector3fMap();
+  xyz->is_dense = false;  // the tree then leaves non-finite points out
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setInputCloud(xyz);
+  const std::size_t stride = std::max<std::size_t>(1, cloud.size() / std::max<std::size_t>(1, sample));
+  std::vector<int> idx(2);
+  std::vector<float> d2(2);
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < cloud.size(); i += stride)
+    if (pcl::isFinite(xyz->points[i]) && tree.nearestKSearch(xyz->points[i], 2, idx, d2) == 2) {
+      sum += std::sqrt(static_cast<double>(d2[1]));
+      ++n;
+    }
+  return n ? sum / static_cast<double>(n) : 0.0;
+}
+
+TEST(PclEquivalence, MeanPointSpacingEqualsTheKdTreesOnAwkwardClouds) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  std::normal_distribution<float> noise(0.0f, 0.05f);
+  auto make = [](std::size_t n, auto&& at) {
+    auto c = std::make_shared<Cloud>();
+    for (std::size_t i = 0; i < n; ++i) {
+      pcl::PointNormal p{};
+      const Eigen::Vector3f v = at(i);
+      p.x = v.x(); p.y = v.y(); p.z = v.z();
+      c->push_back(p);
+    }
+    return c;
+  };
+  std::vector<std::pair<std::string, CloudPtr>> clouds;
+  clouds.emplace_back("awkward scan", awkwardScan(7));
+  clouds.emplace_back("two points", make(2, [](std::size_t i) { return Eigen::Vector3f(float(i), 0.0f, 0.0f); }));
+  clouds.emplace_back("three duplicates", make(3, [](std::size_t) { return Eigen::Vector3f(1.0f, 2.0f, 3.0f); }));
+  clouds.emplace_back("a line", make(5000, [&](std::size_t i) { return Eigen::Vector3f(0.3f * float(i), 5.0f, -2.0f); }));
+  clouds.emplace_back("a vertical wall", make(40000, [&](std::size_t) {
+                        return Eigen::Vector3f(100.0f * u(rng), 0.02f * u(rng), 100.0f * u(rng));
+                      }));
+  clouds.emplace_back("a tall thin column", make(20000, [&](std::size_t) {
+                        return Eigen::Vector3f(2.0f * u(rng), 2.0f * u(rng), 1000.0f * u(rng));
+                      }));
+  clouds.emplace_back("a noisy cylinder far away", make(60000, [&](std::size_t) {
+                        const float a = 0.4f * u(rng), y = 300.0f * u(rng);
+                        return Eigen::Vector3f(2.0e4f + 1500.0f * std::sin(a), y - 9000.0f,
+                                               -5000.0f + 1500.0f * std::cos(a) + noise(rng));
+                      }));
+  clouds.emplace_back("two far clusters", make(30000, [&](std::size_t i) {
+                        const float off = i % 2 ? 5000.0f : 0.0f;
+                        return Eigen::Vector3f(off + 10.0f * u(rng), 10.0f * u(rng), 0.01f * u(rng));
+                      }));
+  clouds.emplace_back("a grid of ties", make(10000, [](std::size_t i) {
+                        return Eigen::Vector3f(0.5f * float(i % 100), 0.5f * float(i / 100), 0.0f);
+                      }));
+  for (const auto& [name, cloud] : clouds)
+    for (std::size_t sample : {std::size_t(1), std::size_t(100), std::size_t(20000), cloud->size()})
+      EXPECT_EQ(filters::meanPointSpacing(*cloud, sample), kdTreeSpacing(*cloud, sample)) << name << ", sample " << sample;
+  // Non-finite points are neither neighbours nor sampled (the k-d tree asserted on them).
+  auto with_nan = awkwardScan(8);
+  (*with_nan)[100].x = std::numeric_limits<float>::quiet_NaN();
+  (*with_nan)[2000].z = std::numeric_limits<float>::infinity();
+  for (std::size_t sample : {std::size_t(100), std::size_t(20000), with_nan->size()})
+    EXPECT_EQ(filters::meanPointSpacing(*with_nan, sample), kdTreeSpacing(*with_nan, sample)) << "sample " << sample;
+  with_nan->resize(3);
+  (*with_nan)[1].y = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(filters::meanPointSpacing(*with_nan), kdTreeSpacing(*with_nan, 20000));
+  (*with_nan)[0].y = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(filters::meanPointSpacing(*with_nan), 0.0) << "one finite point";
 }
 
 TEST(PclEquivalence, MeanPointSpacingIsTheKdTreeNearestNeighbourMean) {
