@@ -1,15 +1,22 @@
 // The two baseline detectors: each finds a clear dent on a small grid and nothing on a flat
 // noisy one, alone and through the classification stages (the same harness as the octree).
 #include <gtest/gtest.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/segmentation/extract_clusters.h>
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <random>
+#include <vector>
 
 #include "dented_grid.h"
 #include "dingdent/baselines/curvature_detector.h"
 #include "dingdent/baselines/residual_detector.h"
 #include "dingdent/baselines/robust_statistics.h"
+#include "dingdent/baselines/vertex_clusters.h"
 #include "dingdent/geometry/vertex_adjacency.h"
 #include "dingdent/pipeline/chain.h"
 #include "dingdent/pipeline/chain_runner.h"
@@ -127,6 +134,66 @@ TEST(ResidualDetector, ASharedAdjacencyGivesTheSameSegments) {
     EXPECT_EQ(own.segments[i].boundary_vertices, shared.segments[i].boundary_vertices);
     EXPECT_EQ(own.segments[i].touches_mesh_border, shared.segments[i].touches_mesh_border);
   }
+}
+
+// clusterVertices as it was: PCL's EuclideanClusterExtraction over a sorted k-d tree.
+std::vector<std::vector<std::uint32_t>> pclClusters(const geometry::TriangleMesh& mesh, const std::vector<std::uint32_t>& flagged,
+                                                    double tolerance, std::size_t min_points) {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  for (std::uint32_t v : flagged) cloud->push_back(pcl::PointXYZ(mesh.vertices[v].x(), mesh.vertices[v].y(), mesh.vertices[v].z()));
+  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
+  tree->setInputCloud(cloud);
+  pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
+  ec.setClusterTolerance(tolerance);
+  ec.setMinClusterSize(static_cast<pcl::uindex_t>(std::max<std::size_t>(1, min_points)));
+  ec.setMaxClusterSize(static_cast<pcl::uindex_t>(flagged.size()));
+  ec.setSearchMethod(tree);
+  ec.setInputCloud(cloud);
+  std::vector<pcl::PointIndices> clusters;
+  ec.extract(clusters);
+  std::vector<std::vector<std::uint32_t>> out;
+  for (const auto& c : clusters) {
+    std::vector<std::uint32_t> m;
+    for (int i : c.indices) m.push_back(flagged[static_cast<std::size_t>(i)]);
+    std::sort(m.begin(), m.end());
+    out.push_back(std::move(m));
+  }
+  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
+    return a.size() != b.size() ? a.size() > b.size() : a.front() < b.front();
+  });
+  return out;
+}
+
+TEST(ClusterVertices, TheGridGivesPclsEuclideanClusters) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  std::normal_distribution<float> noise(0.0f, 0.05f);
+  geometry::TriangleMesh mesh;
+  // Jittered sheet far from the origin, a perfect 0.5 mm grid (pairs at exactly a tolerance
+  // apart), sparse scatter and tight blobs.
+  for (int i = 0; i < 40000; ++i)
+    mesh.vertices.emplace_back(900.0f + 100.0f * u(rng), -400.0f + 100.0f * u(rng), 20.0f + noise(rng));
+  for (int i = 0; i < 2500; ++i) mesh.vertices.emplace_back(0.5f * float(i % 50), 0.5f * float(i / 50), 0.0f);
+  for (int i = 0; i < 3000; ++i) mesh.vertices.emplace_back(300.0f * u(rng), 300.0f * u(rng), 50.0f * u(rng));
+  for (int b = 0; b < 20; ++b)
+    for (int i = 0; i < 50; ++i) mesh.vertices.emplace_back(float(b) * 10.0f + u(rng), -100.0f + u(rng), u(rng));
+  std::vector<std::uint32_t> all(mesh.vertices.size()), some;
+  for (std::uint32_t v = 0; v < all.size(); ++v) {
+    all[v] = v;
+    if (v % 3 != 1) some.push_back(v);
+  }
+  for (double tol : {0.3, 0.5, 1.0, 2.0})
+    for (std::size_t min_points : {std::size_t(1), std::size_t(10)})
+      for (const auto* flagged : {&all, &some})
+        EXPECT_EQ(baselines::clusterVertices(mesh, *flagged, tol, min_points), pclClusters(mesh, *flagged, tol, min_points))
+            << "tolerance " << tol << ", min " << min_points << ", " << flagged->size() << " flagged";
+  // Duplicates (two vertices at one place): PCL's own search order decides, as before.
+  mesh.vertices.push_back(mesh.vertices[7]);
+  mesh.vertices.push_back(mesh.vertices[40010]);
+  all.push_back(static_cast<std::uint32_t>(mesh.vertices.size() - 2));
+  all.push_back(static_cast<std::uint32_t>(mesh.vertices.size() - 1));
+  EXPECT_EQ(baselines::clusterVertices(mesh, all, 0.5, 3), pclClusters(mesh, all, 0.5, 3));
+  EXPECT_TRUE(baselines::clusterVertices(mesh, {}, 0.5, 3).empty());
 }
 
 TEST(BaselineStages, EndInTheSameClassificationAndBounds) {
