@@ -174,6 +174,10 @@ void BlobSegmentation::compute(SegmentSet& result) const {
   std::vector<std::uint8_t> uses(segment_edges.size(), 0);
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) {
+      // A segment's edge joins two of its vertices: an edge with an end outside every
+      // segment is none (most of the mesh; saves the search).
+      const auto& f = mesh.triangles[t];
+      if (!vertex_segment[static_cast<std::size_t>(f[k])] || !vertex_segment[static_cast<std::size_t>(f[(k + 1) % 3])]) continue;
       const long e = indexOf(segment_edges, edgeKey(static_cast<std::uint32_t>(t), k));
       if (e >= 0 && uses[static_cast<std::size_t>(e)] < 2) ++uses[static_cast<std::size_t>(e)];
     }
