@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 #include "dingdent/common/error.h"
@@ -18,22 +19,25 @@ bool hostIsLittleEndian() {
   return b == 1;
 }
 
+// The body, written into place: sized once, each value copied at the cursor (byte-swapped on
+// a big-endian host), no per-value growth of the vector. writeMesh has checked the extras'
+// sizes against the vertices, so the size is exact.
 class Buffer {
 public:
-  explicit Buffer(bool swap) : swap_(swap) {}
+  Buffer(bool swap, std::size_t size) : swap_(swap), bytes_(size), at_(bytes_.data()) {}
   template <typename T>
   void put(T v) {
-    unsigned char b[sizeof(T)];
-    std::memcpy(b, &v, sizeof(T));
+    std::memcpy(at_, &v, sizeof(T));
     if (swap_)
-      for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
-    bytes_.insert(bytes_.end(), b, b + sizeof(T));
+      for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(at_[i], at_[sizeof(T) - 1 - i]);
+    at_ += sizeof(T);
   }
   std::vector<unsigned char>& bytes() { return bytes_; }
 
 private:
   bool swap_;
   std::vector<unsigned char> bytes_;
+  unsigned char* at_;
 };
 
 }  // namespace
@@ -50,9 +54,8 @@ void writePlyMesh(const std::string& path, const geometry::TriangleMesh& mesh, c
   header += "element face " + std::to_string(mesh.triangles.size()) + "\n";
   header += "property list uchar int vertex_indices\nend_header\n";
 
-  Buffer body(!hostIsLittleEndian());
   const std::size_t vertex_bytes = 12 + (normals ? 12 : 0) + (colors ? 3 : 0) + 4 * extras.scalars.size();
-  body.bytes().reserve(mesh.vertices.size() * vertex_bytes + mesh.triangles.size() * 13);
+  Buffer body(!hostIsLittleEndian(), mesh.vertices.size() * vertex_bytes + mesh.triangles.size() * 13);
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     for (int k = 0; k < 3; ++k) body.put<float>(mesh.vertices[i][k]);
     if (normals)
