@@ -16,7 +16,7 @@ struct GreedyProjectionStage {
   Parameters p;
   explicit GreedyProjectionStage(const Parameters& params) : p(params) {}
   void run(RunContext& context) {
-    const Cloud& in = requireCloud(context);
+    requireCloud(context);
     if (!context.data.has_normals)
       throw InputError("surface.greedy_projection", "the cloud has no normals: put filters.normals before this stage");
     surface::GreedyProjection gp3;

@@ -122,7 +122,9 @@ TEST(MovingLeastSquares, ReducesNoiseOnAPlane) {
   };
   EXPECT_LT(rms(*out), 0.5 * rms(*cloud));
   for (const auto& p : *out)
-    if (p.x > 3 && p.y > 3 && p.x < 26 && p.y < 26) EXPECT_GT(p.normal_z, 0.95f) << "normals face the viewpoint above the plane";
+    if (p.x > 3 && p.y > 3 && p.x < 26 && p.y < 26) {
+      EXPECT_GT(p.normal_z, 0.95f) << "normals face the viewpoint above the plane";
+    }
 }
 
 TEST(PointSpacing, MeasuresGridSpacing) {

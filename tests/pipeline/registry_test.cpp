@@ -19,8 +19,9 @@ TEST(StageRegistry, EveryBuiltinStageIsWellFormed) {
     for (const auto& p : info.params) {
       EXPECT_FALSE(p.help.empty()) << type << "." << p.name;
       // The declared default must pass the stage's own checks.
-      if (!std::holds_alternative<std::monostate>(p.default_value))
+      if (!std::holds_alternative<std::monostate>(p.default_value)) {
         EXPECT_NO_THROW(convertParam(p, formatParamValue(p.default_value), type)) << type << "." << p.name;
+      }
     }
   }
 }
@@ -34,7 +35,9 @@ TEST(StageRegistry, DocsStagesMdIsUpToDate) {
 TEST(StageRegistry, BuiltinDefaultAndShippedChainsAreValid) {
   EXPECT_NO_THROW(loadChainText(defaultChainYaml(), "<default>"));
   for (const auto& entry : std::filesystem::directory_iterator(dingdent::test::sourceDir() / "config"))
-    if (entry.path().extension() == ".yaml") EXPECT_NO_THROW(loadChainFile(entry.path().string())) << entry.path();
+    if (entry.path().extension() == ".yaml") {
+      EXPECT_NO_THROW(loadChainFile(entry.path().string())) << entry.path();
+    }
 }
 
 TEST(StageRegistry, DefaultChainIsConfigDefaultYaml) {

@@ -89,8 +89,9 @@ CloudPtr orientNormalsToward(const Cloud& cloud, const Eigen::Vector3f& viewpoin
 
 Eigen::Vector3f heuristicViewpoint(const Cloud& cloud) {
   if (cloud.empty()) return Eigen::Vector3f(0, 0, 1);
-  Eigen::Vector4f centroid;
-  Eigen::Matrix3f covariance;
+  // Zero, not uninitialised, when PCL finds no finite point to average.
+  Eigen::Vector4f centroid = Eigen::Vector4f::Zero();
+  Eigen::Matrix3f covariance = Eigen::Matrix3f::Zero();
   pcl::computeMeanAndCovarianceMatrix(cloud, covariance, centroid);
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> solver(covariance);
   Eigen::Vector3f axis = solver.eigenvectors().col(0);  // smallest eigenvalue first

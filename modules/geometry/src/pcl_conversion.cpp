@@ -7,6 +7,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace dingdent::geometry {
 namespace {
@@ -64,8 +65,9 @@ void toPolygonMesh(const TriangleMesh& mesh, pcl::PolygonMesh& polygon_mesh) {
   polygon_mesh.polygons.resize(mesh.triangles.size());
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     auto& v = polygon_mesh.polygons[t].vertices;
-    v = {static_cast<std::uint32_t>(mesh.triangles[t][0]), static_cast<std::uint32_t>(mesh.triangles[t][1]),
-         static_cast<std::uint32_t>(mesh.triangles[t][2])};
+    using Index = std::decay_t<decltype(v)>::value_type;  // int or uint32_t, as PCL was built
+    v = {static_cast<Index>(mesh.triangles[t][0]), static_cast<Index>(mesh.triangles[t][1]),
+         static_cast<Index>(mesh.triangles[t][2])};
   }
 }
 
