@@ -56,10 +56,12 @@ sweeps:
 
 const char* kSummaryHeader =
     "chain,scan_set,point,x,analysis.octree.cell_fraction,scans,failed,truths,detections,rejected,true_positives,"
-    "false_positives,false_negatives,recall,precision,f1,type_accuracy,mean_localization_mm,seconds";
+    "false_positives,false_negatives,recall,precision,f1,type_accuracy,mean_localization_mm,seconds,target_truths,"
+    "target_true_positives,target_false_positives,target_recall,target_precision,target_type_accuracy";
 const char* kScanHeader =
     "chain,scan_set,point,scan,status,truths,detections,rejected,true_positives,false_positives,false_negatives,recall,"
-    "precision,f1,type_accuracy,mean_localization_mm,certainties,seconds,error";
+    "precision,f1,type_accuracy,mean_localization_mm,certainties,seconds,error,target_truths,target_true_positives,"
+    "target_false_positives";
 }  // namespace
 
 TEST(ExperimentCommand, OneRowPerSweepValueAndOnePerScanAndRerunsNothing) {
@@ -81,8 +83,10 @@ TEST(ExperimentCommand, OneRowPerSweepValueAndOnePerScanAndRerunsNothing) {
   ASSERT_EQ(scans.size(), 5u);
   EXPECT_EQ(scans[0], kScanHeader);
   for (std::size_t i = 1; i < scans.size(); ++i) EXPECT_NE(scans[i].find(",ok,1,"), std::string::npos) << scans[i];
-  // Both small dents are found with the default chain at the default cell fraction.
+  // Both small dents are found with the default chain at the default cell fraction; both are in
+  // the target scope (exact meshes: no noise), so the scope columns say the same.
   EXPECT_NE(summary[1].find(",2,0,2,2,"), std::string::npos) << summary[1];
+  EXPECT_NE(summary[1].find(",2,2,0,1.000,1.000,1.000"), std::string::npos) << summary[1];
 
   const std::string md = readTextFile(dir / "out" / "results.md");
   EXPECT_NE(md.find("## tiny"), std::string::npos);
@@ -119,8 +123,9 @@ TEST(ExperimentCommand, AFailingRunIsRecordedAndTheRestContinue) {
   EXPECT_NE(r.out.find("6 runs: 6 run now, 0 resumed, 2 failed"), std::string::npos) << r.out;
   const auto summary = lines(readTextFile(dir / "out" / "results.csv"));
   ASSERT_EQ(summary.size(), 3u);
-  // 3 scans, 1 failed, 3 truths (the broken scan's one counts as missed), 2 found.
+  // 3 scans, 1 failed, 3 truths (the broken scan's one counts as missed), 2 found; in scope too.
   EXPECT_EQ(summary[1].rfind("default,small,cell_fraction=1.0,1,1.0,3,1,3,", 0), 0u) << summary[1];
+  EXPECT_NE(summary[1].find(",3,2,0,0.667,1.000,1.000"), std::string::npos) << summary[1];
   const auto scans = lines(readTextFile(dir / "out" / "results_scans.csv"));
   ASSERT_EQ(scans.size(), 7u);
   int failed = 0, ok = 0;

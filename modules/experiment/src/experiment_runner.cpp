@@ -115,6 +115,11 @@ ExperimentResult ExperimentRunner::run(const ExperimentSpec& spec, const fs::pat
     try {
       p.truth = evaluation::readGroundTruth(run.scan.truth.string());
       outcome.metrics.truths = p.truth.deformations.size();
+      outcome.target.metrics.truths = 0;
+      for (const auto& d : p.truth.deformations) {
+        if (evaluation::inTargetScope(d, p.truth)) ++outcome.target.metrics.truths;
+        else ++outcome.target.out_of_scope_truths;
+      }
       outcome.certainties.assign(p.truth.deformations.size(), std::numeric_limits<double>::quiet_NaN());
       if (run.scan.scan.empty()) throw InputError(run.scan.truth.string(), "no scan file " + run.scan.name + ".<ply|pcd|obj|stl|xyz> beside it");
       const double min_size = p.truth.min_size_mm > 0 ? p.truth.min_size_mm : 5.0;
@@ -164,6 +169,7 @@ ExperimentResult ExperimentRunner::run(const ExperimentSpec& spec, const fs::pat
     for (const json& s : raw.value("stages", json::array())) outcome.seconds += s.value("ms", 0.0) / 1000.0;
     const evaluation::EvaluationResult eval = matcher.match(prepared[i].truth, report.detections);
     outcome.metrics = eval.metrics;
+    outcome.target = eval.target;
     for (const evaluation::Match& m : eval.matches) outcome.certainties[m.truth] = report.detections[m.detection].certainty;
     if (write) {
       writeText(run.dir / "evaluation.json", evaluation::evaluationToJson(eval, prepared[i].truth, report.detections).dump(2) + "\n");

@@ -45,6 +45,17 @@ std::string scoreCells(const evaluation::EvaluationMetrics& m, bool csv) {
   o << (std::isfinite(loc) ? fixed(loc, 3) : (csv ? "" : "-"));
   return o.str();
 }
+// In-scope truths, recall, precision and type accuracy over the target scope.
+std::string targetCells(const evaluation::TargetScopeMetrics& t, bool csv) {
+  using evaluation::formatRatio;
+  const std::string sep = csv ? "," : " | ";
+  const evaluation::EvaluationMetrics& m = t.metrics;
+  std::ostringstream o;
+  if (csv) o << m.truths << sep << m.true_positives << sep << m.falsePositives() << sep;
+  else o << m.truths << sep;
+  o << formatRatio(m.recall(), csv) << sep << formatRatio(m.precision(), csv) << sep << formatRatio(m.typeAccuracy(), csv);
+  return o.str();
+}
 std::string certaintyList(const std::vector<double>& c) {
   std::string out;
   for (double v : c) out += (out.empty() ? "" : " ") + (std::isfinite(v) ? fixed(v, 3) : std::string("-"));
@@ -85,8 +96,10 @@ std::vector<SummaryRow> summarize(const ExperimentResult& result) {
     if (o.status == RunStatus::Failed) {
       ++row.failed;
       row.metrics.truths += o.metrics.truths;
+      row.target.metrics.truths += o.target.metrics.truths;
     } else {
       row.metrics += o.metrics;
+      row.target += o.target;
       row.rejected += o.rejected;
       row.seconds += o.seconds;
     }
@@ -99,12 +112,13 @@ std::string summaryCsv(const ExperimentResult& result) {
   o << "chain,scan_set,point,x";
   for (const std::string& p : result.plan.parameters) o << "," << csvCell(p);
   o << ",scans,failed,truths,detections,rejected,true_positives,false_positives,false_negatives,recall,precision,f1,"
-       "type_accuracy,mean_localization_mm,seconds\n";
+       "type_accuracy,mean_localization_mm,seconds,target_truths,target_true_positives,target_false_positives,target_recall,"
+       "target_precision,target_type_accuracy\n";
   for (const SummaryRow& r : summarize(result)) {
     o << csvCell(r.chain) << "," << csvCell(r.scan_set) << "," << csvCell(r.point) << "," << (r.x ? shortest(*r.x) : "");
     for (const std::string& v : r.parameter_values) o << "," << csvCell(v);
     o << "," << r.scans << "," << r.failed << "," << r.metrics.truths << "," << r.metrics.detections << "," << r.rejected << ","
-      << scoreCells(r.metrics, true) << "," << fixed(r.seconds, 2) << "\n";
+      << scoreCells(r.metrics, true) << "," << fixed(r.seconds, 2) << "," << targetCells(r.target, true) << "\n";
   }
   return o.str();
 }
@@ -112,7 +126,8 @@ std::string summaryCsv(const ExperimentResult& result) {
 std::string scanCsv(const ExperimentResult& result) {
   std::ostringstream o;
   o << "chain,scan_set,point,scan,status,truths,detections,rejected,true_positives,false_positives,false_negatives,recall,"
-       "precision,f1,type_accuracy,mean_localization_mm,certainties,seconds,error\n";
+       "precision,f1,type_accuracy,mean_localization_mm,certainties,seconds,error,target_truths,target_true_positives,"
+       "target_false_positives\n";
   const RunPlan& plan = result.plan;
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
     const PlannedRun& run = plan.runs[i];
@@ -126,7 +141,10 @@ std::string scanCsv(const ExperimentResult& result) {
         << csvCell(certaintyList(out.certainties)) << "," << fixed(out.seconds, 2) << ",";
     else
       o << ",,,,,,,,,,,,,";
-    o << csvCell(out.error) << "\n";
+    o << csvCell(out.error) << "," << out.target.metrics.truths << ",";
+    if (ok) o << out.target.metrics.true_positives << "," << out.target.metrics.falsePositives();
+    else o << ",";
+    o << "\n";
   }
   return o.str();
 }
@@ -150,16 +168,19 @@ std::string resultsMarkdown(const ExperimentResult& result, const std::string& p
   for (std::size_t s = 0; s < spec.scan_sets.size(); ++s)
     o << (s ? ", " : "") << "`" << spec.scan_sets[s].name << "` (" << plan.scans[s].size() << " scans)";
   o << ". A detection matches a truth within radius + " << shortest(spec.tolerance_mm) << " mm of its centre; counts are summed over "
-    << "a set's scans; a failed run counts its truths as missed.\n\n";
+    << "a set's scans; a failed run counts its truths as missed. The scope columns score the issue's target scope as "
+    << "`dingdent evaluate-suite` does: truths whose diameter lies in the operator's range and whose depth is at least 5x "
+    << "the scanner's noise; a detection of an out-of-scope truth counts neither way.\n\n";
   if (!spec.notes.empty()) o << spec.notes << (spec.notes.back() == '\n' ? "" : "\n") << "\n";
 
   o << "| chain | set |" << (show_point ? " point |" : "")
-    << " scans | truths | detections | rejected | TP | FP | FN | recall | precision | F1 | type acc. | loc. err. (mm) | failed |\n";
-  o << "|---|---|" << (show_point ? "---|" : "") << "---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    << " scans | truths | detections | rejected | TP | FP | FN | recall | precision | F1 | type acc. | loc. err. (mm) | failed |"
+       " in scope | scope recall | scope precision | scope type acc. |\n";
+  o << "|---|---|" << (show_point ? "---|" : "") << "---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const SummaryRow& r : summarize(result)) {
     o << "| " << mdCell(r.chain) << " | " << mdCell(r.scan_set) << " | " << (show_point ? mdCell(r.point) + " | " : "") << r.scans
       << " | " << r.metrics.truths << " | " << r.metrics.detections << " | " << r.rejected << " | " << scoreCells(r.metrics, false)
-      << " | " << r.failed << " |\n";
+      << " | " << r.failed << " | " << targetCells(r.target, false) << " |\n";
   }
   o << "\n" << plot_markdown << "\n\n";
   o << "<details><summary>Per scan (" << plan.runs.size() << " runs: " << result.executed << " run now, " << result.resumed

@@ -28,6 +28,7 @@ struct RunOutcome {
   RunStatus status = RunStatus::Failed;
   std::string error;                     // when failed
   evaluation::EvaluationMetrics metrics;  // a failed run: only its truths (all missed)
+  evaluation::TargetScopeMetrics target;  // the same over the target scope
   std::size_t rejected = 0;              // the report's rejected segments
   double seconds = 0.0;                  // the sum of the report's stage times
   std::vector<double> certainties;       // per truth: the matched detection's certainty, NaN if missed

@@ -17,16 +17,20 @@ struct SummaryRow {
   std::optional<double> x;                     // the point's x, else the set's x
   std::size_t scans = 0, failed = 0, rejected = 0;
   evaluation::EvaluationMetrics metrics;
+  evaluation::TargetScopeMetrics target;  // over the target scope (evaluate-suite's second table)
   double seconds = 0.0;
 };
 
 std::vector<SummaryRow> summarize(const ExperimentResult& result);
 
 // chain,scan_set,point,x,<parameters...>,scans,failed,truths,detections,rejected,true_positives,
-// false_positives,false_negatives,recall,precision,f1,type_accuracy,mean_localization_mm,seconds
+// false_positives,false_negatives,recall,precision,f1,type_accuracy,mean_localization_mm,seconds,
+// target_truths,target_true_positives,target_false_positives,target_recall,target_precision,
+// target_type_accuracy
 std::string summaryCsv(const ExperimentResult& result);
 // chain,scan_set,point,scan,status,truths,detections,rejected,true_positives,false_positives,
-// false_negatives,recall,precision,f1,type_accuracy,mean_localization_mm,certainties,seconds,error
+// false_negatives,recall,precision,f1,type_accuracy,mean_localization_mm,certainties,seconds,error,
+// target_truths,target_true_positives,target_false_positives
 std::string scanCsv(const ExperimentResult& result);
 // "## NAME", description, notes, the summary table, plot_markdown (the plot or why there is
 // none), the per-scan table.
