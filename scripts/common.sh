@@ -4,7 +4,7 @@ set -euo pipefail
 DINGDENT_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 DINGDENT_BUILD="${DINGDENT_BUILD:-$DINGDENT_ROOT/build}"
 DINGDENT_PACKAGES=(build-essential cmake ccache pkg-config libpcl-dev libeigen3-dev libyaml-cpp-dev libgtest-dev
-                   libcli11-dev nlohmann-json3-dev libtbb-dev xvfb xauth)
+                   libcli11-dev nlohmann-json3-dev libtbb-dev zlib1g-dev xvfb xauth)
 
 dingdent_install_deps() {
   local missing=()

@@ -13,6 +13,7 @@ const char* shapeTypeName(ShapeType type) {
     case ShapeType::Cylinder: return "cylinder";
     case ShapeType::Sphere: return "sphere";
     case ShapeType::Saddle: return "saddle";
+    case ShapeType::Model: return "model";
   }
   return "flat";
 }
@@ -22,7 +23,8 @@ ShapeType parseShapeType(const std::string& name) {
   if (name == "cylinder" || name == "cylindrical") return ShapeType::Cylinder;
   if (name == "sphere" || name == "sphere_cap") return ShapeType::Sphere;
   if (name == "saddle") return ShapeType::Saddle;
-  throw std::invalid_argument("unknown panel shape '" + name + "' (flat, cylinder, sphere, saddle)");
+  if (name == "model") return ShapeType::Model;
+  throw std::invalid_argument("unknown panel shape '" + name + "' (flat, cylinder, sphere, saddle, model)");
 }
 
 namespace {
@@ -46,6 +48,7 @@ PanelSurface::PanelSurface(PanelShape shape, PanelOutline outline, std::vector<D
   if (shape_.type == ShapeType::Saddle &&
       (shape_.saddle_radii_mm.x() <= reach || shape_.saddle_radii_mm.y() <= reach))
     throw std::invalid_argument("saddle radii must exceed half the panel's diagonal");
+  if (shape_.type == ShapeType::Model && !shape_.model) throw std::invalid_argument("a model panel needs its model");
 
   for (const Deformation& d : deformations_) {
     if (!(d.diameter_mm > 0.0) || !(d.depth_mm > 0.0) || !(d.ellipticity > 0.0 && d.ellipticity <= 1.0))
@@ -91,6 +94,7 @@ double PanelSurface::edgeDistance(const Eigen::Vector2d& xy) const {
   double d = outlineDistance(xy);
   for (const DesignFeature& f : features_)
     if (f.type == FeatureType::Cutout) d = std::min(d, f.cutoutDistance(xy));
+  if (shape_.type == ShapeType::Model) d = std::min(d, shape_.model->coverageDistance(xy));
   return d;
 }
 
@@ -107,6 +111,7 @@ double PanelSurface::baseHeight(const Eigen::Vector2d& xy) const {
     case ShapeType::Saddle:
       return -xy.x() * xy.x() / (2.0 * shape_.saddle_radii_mm.x()) +
              xy.y() * xy.y() / (2.0 * shape_.saddle_radii_mm.y());
+    case ShapeType::Model: return shape_.model->height(xy);
   }
   return 0.0;
 }

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "dingdent/common/error.h"
+#include "dingdent/synth/model_height_field.h"
 
 namespace dingdent::synth {
 namespace {
@@ -113,7 +114,7 @@ void requirePositive(double v, const std::string& where) {
 }
 
 PanelShape readShape(const Reader& r, PanelOutline& outline) {
-  r.allow({"shape", "radius_mm", "axis", "radii_mm", "size_mm", "corner_radius_mm", "border_roll_mm"});
+  r.allow({"shape", "radius_mm", "axis", "radii_mm", "size_mm", "corner_radius_mm", "border_roll_mm", "model"});
   PanelShape shape;
   try {
     shape.type = parseShapeType(r.text("shape", "flat"));
@@ -130,6 +131,27 @@ PanelShape readShape(const Reader& r, PanelOutline& outline) {
   outline.border_roll_mm = r.number("border_roll_mm", 0.0);
   requirePositive(outline.size_mm.x(), r.where() + ".size_mm");
   requirePositive(outline.size_mm.y(), r.where() + ".size_mm");
+  if (shape.type == ShapeType::Model) {
+    if (!r.has("model")) throw InputError(r.where() + ".model", "shape: model needs model: {file, center_mm, ...}");
+    const Reader m = r.child("model");
+    m.allow({"file", "part", "outside", "up", "center_mm", "grid_mm", "smoothing_mm"});
+    ModelView view;
+    view.file = m.text("file", "");
+    if (view.file.empty()) throw InputError(m.where() + ".file", "missing the model file");
+    if (!m.has("center_mm")) throw InputError(m.where() + ".center_mm", "missing the crop centre [x, y, z] (model frame, mm)");
+    view.part = m.text("part", view.part);
+    view.outside = m.vec3("outside", view.outside);
+    view.up = m.vec3("up", view.up);
+    view.center_mm = m.vec3("center_mm", view.center_mm);
+    view.size_mm = outline.size_mm;
+    view.grid_mm = m.number("grid_mm", view.grid_mm);
+    view.smoothing_mm = m.number("smoothing_mm", view.smoothing_mm);
+    requirePositive(view.grid_mm, m.where() + ".grid_mm");
+    if (view.smoothing_mm < 0.0) throw InputError(m.where() + ".smoothing_mm", "must not be negative");
+    shape.model = loadModelHeightField(view);
+  } else if (r.has("model")) {
+    throw InputError(r.where() + ".model", "only for shape: model");
+  }
   return shape;
 }
 

@@ -11,11 +11,12 @@
 
 #include "dingdent/synth/deformation.h"
 #include "dingdent/synth/design_feature.h"
+#include "dingdent/synth/model_height_field.h"
 
 namespace dingdent::synth {
 
-enum class ShapeType { Flat, Cylinder, Sphere, Saddle };
-const char* shapeTypeName(ShapeType type);         // "flat", "cylinder", "sphere", "saddle"
+enum class ShapeType { Flat, Cylinder, Sphere, Saddle, Model };
+const char* shapeTypeName(ShapeType type);         // "flat", "cylinder", "sphere", "saddle", "model"
 ShapeType parseShapeType(const std::string& name);  // throws std::invalid_argument
 
 struct PanelShape {
@@ -23,6 +24,9 @@ struct PanelShape {
   double radius_mm = 1000.0;  // cylinder and sphere: convex toward +z
   char axis = 'y';            // cylinder: the axis direction ('x' or 'y'); it curves across the other
   Eigen::Vector2d saddle_radii_mm{1000.0, 1000.0};  // saddle: convex along x, concave along y
+  // model: a car model's surface (model_height_field.h); where it has no surface (openings,
+  // the part's edge) is off the sheet, like a cut-out.
+  ModelHeightField::ConstPtr model;
 };
 
 struct PanelOutline {
