@@ -34,7 +34,7 @@ scans:
       model: {file: ferrari_parts.npz, part: body, outside: [0, -1, 0], up: [0, 0, 1], center_mm: [320, -1000, 660]}
 
   - name: ferrari_door_dented
-    description: the same door crop with a dent beside the cut line, a ding under the handle, a hammer dent and a small dent near the shoulder line
+    description: the same door crop with a dent beside the cut line, a ding under the shoulder line, a hammer dent and a small dent near the shoulder line
     panel: *door
     deformations:
       - {type: dent, profile: cosine, position: [170, -80], diameter_mm: 20, depth_mm: 0.5}

@@ -1,0 +1,99 @@
+// Panels of a real car (scans/ferrari.yaml: ../shared/data/ferrari_parts.npz) through the default
+// chain: what docs/results-notes.md reports must keep holding. Skipped, visibly, without the data.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "cli_fixture.h"
+
+namespace {
+using Row = std::map<std::string, std::string>;
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+std::map<std::string, Row> suiteRows(const std::filesystem::path& csv_path) {
+  std::ifstream csv(csv_path);
+  std::string line;
+  std::map<std::string, Row> rows;
+  if (!std::getline(csv, line)) return rows;
+  const auto header = splitCsv(line);
+  while (std::getline(csv, line)) {
+    const auto cells = splitCsv(line);
+    Row row;
+    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+    rows[row["scan"]] = row;
+  }
+  return rows;
+}
+
+std::string withDataDir(const std::filesystem::path& dir) {
+  return "DINGDENT_DATA_DIR=" + dingdent::test::quote(dir) + " ";
+}
+}  // namespace
+
+TEST(FerrariScans, AMissingModelFileIsOneLineNamingIt) {
+  dingdent::test::TempDir dir;
+  dingdent::test::writeTextFile(dir / "spec.yaml", R"(
+name: door
+panel: {shape: model, size_mm: [100, 80], model: {file: no_such_car.npz, center_mm: [0, -1000, 600]}}
+)");
+  auto r = dingdent::test::runCommand(withDataDir(dir.path()) + dingdent::test::quote(dingdent::test::dingdentBinary()) +
+                                      " synth " + dingdent::test::quote(dir / "spec.yaml") + " --output " +
+                                      dingdent::test::quote(dir / "out"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(dingdent::test::lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("dingdent: error: " + (dir / "no_such_car.npz").string() + ": model file does not exist"),
+            std::string::npos)
+      << r.err;
+
+  dingdent::test::writeTextFile(dir / "no_such_car.npz", "PK garbage");
+  r = dingdent::test::runCommand(withDataDir(dir.path()) + dingdent::test::quote(dingdent::test::dingdentBinary()) +
+                                 " synth " + dingdent::test::quote(dir / "spec.yaml") + " --output " +
+                                 dingdent::test::quote(dir / "out"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(dingdent::test::lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("no_such_car.npz: not a zip"), std::string::npos) << r.err;
+}
+
+// The door with its handle pod, lock, shoulder and cut lines, and the bonnet with its side line
+// (scans/ferrari.yaml), as measured on 2026-12-14 (docs/results-notes.md): nothing reported on a
+// design surface; on the bonnet every deformation found; on the door the dent beside the cut
+// line and the hammer dent found, while the 0.4 mm ding under the handle and the 0.35 mm dent
+// on the shoulder line stay below the residual detector's threshold (4 x a panel-wide sigma
+// that the door's design features raise to 0.13 mm). Should they be found one day, raise 2 here.
+TEST(FerrariScans, DesignSurfacesReportNothingAndTheDentsOnThemAreFound) {
+  DINGDENT_REQUIRE_SHARED_DATA("ferrari_parts.npz");
+  dingdent::test::TempDir dir;
+  const auto scans = dir.path() / "scans";
+  const auto spec = dingdent::test::sourceDir() / "scans" / "ferrari.yaml";
+  auto r = dingdent::test::runCommand(withDataDir(dingdent::test::sharedDataDir()) +
+                                      dingdent::test::quote(dingdent::test::dingdentBinary()) + " -q synth " +
+                                      dingdent::test::quote(spec) + " --output " + dingdent::test::quote(scans) +
+                                      " --only ferrari_door_dented ferrari_bonnet_dented");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto out = dir.path() / "suite";
+  r = dingdent::test::runDingdent("-q evaluate-suite " + dingdent::test::quote(scans) + " --output " + dingdent::test::quote(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto rows = suiteRows(out / "suite.csv");
+  ASSERT_EQ(rows.count("ferrari_door_dented"), 1u);
+  ASSERT_EQ(rows.count("ferrari_bonnet_dented"), 1u);
+  for (const char* scan : {"ferrari_door_dented", "ferrari_bonnet_dented"}) {
+    Row& row = rows[scan];
+    EXPECT_EQ(row["status"], "ok") << scan;
+    EXPECT_EQ(row["target_truths"], "4") << scan;
+    EXPECT_EQ(row["target_false_positives"], "0") << scan << ": a design surface reported";
+    EXPECT_EQ(row["type_accuracy"], "1.000") << scan;
+  }
+  EXPECT_EQ(rows["ferrari_bonnet_dented"]["target_true_positives"], "4");
+  EXPECT_GE(std::stoi(rows["ferrari_door_dented"]["target_true_positives"]), 2);
+}
