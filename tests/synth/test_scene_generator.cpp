@@ -211,7 +211,9 @@ TEST(SceneGenerator, EveryOutputFormatReadsBack) {
       EXPECT_EQ(read.cloud->size(), scene.cloud->size());
     }
     EXPECT_EQ(static_cast<bool>(read.mesh), s.output.mesh);
-    if (read.mesh) EXPECT_EQ(read.mesh->triangleCount(), scene.mesh->triangleCount());
+    if (read.mesh) {
+      EXPECT_EQ(read.mesh->triangleCount(), scene.mesh->triangleCount());
+    }
     if (std::string(format) == "pcd") {
       ASSERT_TRUE(read.viewpoint.has_value());
       EXPECT_NEAR((read.viewpoint->cast<double>() - scene.viewpoint).norm(), 0.0, 1e-3);
