@@ -10,8 +10,30 @@
 #include "dingdent/common/log.h"
 #include "dingdent/pipeline/version.h"
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
+namespace {
+// The chain allocates and frees arrays of tens of MB stage after stage (clouds, meshes,
+// grids). glibc serves every block above its mmap threshold (at most 32 MB) with a fresh
+// mmap and unmaps it on free, so each new array is faulted in and zeroed page by page again:
+// on the 1 M-point bench scan about 110 000 extra page faults, ~0.3 s of system time and
+// ~0.2 s of user time (cache misses on fresh pages). Here large blocks come from the heap
+// like small ones and freed memory stays for reuse (peak RSS unchanged: the peak is touched
+// anyway). Threads' arenas still fall back to mmap for blocks larger than their heaps, and
+// the main heap falls back to mmap when it cannot grow. Placement only, no result changes.
+void keepFreedMemoryForReuse() {
+#ifdef __GLIBC__
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace dingdent;
+  keepFreedMemoryForReuse();
   CLI::App app{"dingdent " + std::string(pipeline::kVersion) +
                ": finds dings and dents on automotive body panels in 3D scans, without a CAD model."};
   app.require_subcommand(1);
