@@ -13,6 +13,9 @@
 #include <sstream>
 #include <string>
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
@@ -344,11 +347,7 @@ private:
     const float mf[3] = {float(m.x()), float(m.y()), float(m.z())};
     const float uf[3] = {float(u.x()), float(u.y()), float(u.z())};
     const float reach2f = float(reach2 * (1.0 + 1e-4)) + 1e-6f, r2f = float(r2 * (1.0 + 1e-4)) + 1e-6f;
-    p_->grid->forEachInBox(m - half, m + half, [&](std::uint32_t k, const float* q) {
-      const float dx = q[0] - mf[0], dy = q[1] - mf[1], dz = q[2] - mf[2];
-      if (dx * dx + dy * dy + dz * dz > reach2f) return;
-      const float al = dx * uf[0] + dy * uf[1] + dz * uf[2];
-      if (al * al > r2f) return;
+    auto consider = [&](std::uint32_t k, const float* q) {
       if (k == a || k == b || k == o) return;
       const bool local = inRange(k);
       if (local && isInner(k)) return;
@@ -383,6 +382,41 @@ private:
       if (angle < best) {
         best = angle;
         best_k = k;
+      }
+    };
+    // The float tests, four points at a time where SSE2 is there (the same float operations
+    // lane by lane as the scalar loop, so the same points pass), the rest in order.
+    const SpatialGrid& grid = *p_->grid;
+    const std::uint32_t* ids = grid.ids();
+    const float *xs = grid.xs(), *ys = grid.ys(), *zs = grid.zs();
+#ifdef __SSE2__
+    const __m128 mx = _mm_set1_ps(mf[0]), my = _mm_set1_ps(mf[1]), mz = _mm_set1_ps(mf[2]);
+    const __m128 ux = _mm_set1_ps(uf[0]), uy = _mm_set1_ps(uf[1]), uz = _mm_set1_ps(uf[2]);
+    const __m128 reach2v = _mm_set1_ps(reach2f), r2v = _mm_set1_ps(r2f);
+#endif
+    grid.forEachRunInBox(m - half, m + half, [&](std::uint32_t s, std::uint32_t end) {
+#ifdef __SSE2__
+      for (; s + 4 <= end; s += 4) {
+        const __m128 dx = _mm_sub_ps(_mm_loadu_ps(xs + s), mx);
+        const __m128 dy = _mm_sub_ps(_mm_loadu_ps(ys + s), my);
+        const __m128 dz = _mm_sub_ps(_mm_loadu_ps(zs + s), mz);
+        const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+        const __m128 al = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, ux), _mm_mul_ps(dy, uy)), _mm_mul_ps(dz, uz));
+        const __m128 out = _mm_or_ps(_mm_cmpgt_ps(d2, reach2v), _mm_cmpgt_ps(_mm_mul_ps(al, al), r2v));
+        unsigned keep = ~static_cast<unsigned>(_mm_movemask_ps(out)) & 0xfu;
+        while (keep) {
+          const unsigned j = static_cast<unsigned>(__builtin_ctz(keep));
+          keep &= keep - 1;
+          consider(ids[s + j], grid.point(s + j));
+        }
+      }
+#endif
+      for (; s < end; ++s) {
+        const float dx = xs[s] - mf[0], dy = ys[s] - mf[1], dz = zs[s] - mf[2];
+        if (dx * dx + dy * dy + dz * dz > reach2f) continue;
+        const float al = dx * uf[0] + dy * uf[1] + dz * uf[2];
+        if (al * al > r2f) continue;
+        consider(ids[s], grid.point(s));
       }
     });
     return best_k;

@@ -62,6 +62,41 @@ public:
     }
   }
 
+  // The same points in the same order as forEachInBox, as runs of consecutive slots: f(begin,
+  // end) once per row of cells (the row's cells overlapping the box hold consecutive points).
+  // Slot s holds point ids()[s] at xs()[s], ys()[s], zs()[s] (and at point(s), as xyz).
+  template <class F>
+  void forEachRunInBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, F&& f) const {
+    std::int64_t a[3], b[3];
+    for (int k = 0; k < 3; ++k) {
+      const int ax = axis_[k];
+      a[k] = clampCoord(static_cast<std::int64_t>((lo[ax] - origin_[ax]) * inv_));
+      b[k] = clampCoord(static_cast<std::int64_t>((hi[ax] - origin_[ax]) * inv_));
+    }
+    if (b[0] >= static_cast<std::int64_t>(col_first_row_.size()) - 1)
+      b[0] = static_cast<std::int64_t>(col_first_row_.size()) - 2;
+    const auto a1 = static_cast<std::uint32_t>(a[1]), b1 = static_cast<std::uint32_t>(b[1]);
+    const auto a2 = static_cast<std::uint32_t>(a[2]), b2 = static_cast<std::uint32_t>(b[2]);
+    for (std::int64_t i0 = a[0]; i0 <= b[0]; ++i0) {
+      const std::uint32_t* rows_begin = row_i1_.data() + col_first_row_[i0];
+      const std::uint32_t* rows_end = row_i1_.data() + col_first_row_[i0 + 1];
+      for (const std::uint32_t* r = lowerBound(rows_begin, rows_end, a1); r != rows_end && *r <= b1; ++r) {
+        const std::size_t row = static_cast<std::size_t>(r - row_i1_.data());
+        const std::uint32_t cend = row_first_cell_[row + 1];
+        std::uint32_t c = row_first_cell_[row];
+        while (c < cend && cell_i2_[c] < a2) ++c;
+        std::uint32_t d = c;
+        while (d < cend && cell_i2_[d] <= b2) ++d;
+        if (c < d) f(cell_start_[c], cell_start_[d]);
+      }
+    }
+  }
+  const std::uint32_t* ids() const { return ids_.data(); }
+  const float* xs() const { return cx_.data(); }
+  const float* ys() const { return cy_.data(); }
+  const float* zs() const { return cz_.data(); }
+  const float* point(std::uint32_t slot) const { return &cpos_[3 * std::size_t(slot)]; }
+
 private:
   static std::int64_t clampCoord(std::int64_t c) { return c < 0 ? 0 : (c > kMaxCoord ? kMaxCoord : c); }
   static std::uint64_t makeKey(std::int64_t i0, std::int64_t i1, std::int64_t i2) {
@@ -95,6 +130,7 @@ private:
   std::vector<std::uint32_t> cell_start_;      // per cell, first point; size cells + 1
   std::vector<std::uint32_t> ids_;
   std::vector<float> cpos_;
+  std::vector<float> cx_, cy_, cz_;  // the same coordinates by axis, for scans of four at a time
   std::vector<std::uint32_t> col_start_;
 };
 

@@ -1,0 +1,60 @@
+// The ball-pivoting grid's run scan (forEachRunInBox, which findCandidate filters four points
+// at a time) against its point scan (forEachInBox): the same points in the same order, and the
+// by-axis coordinates equal to the interleaved ones.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "spatial_grid.h"
+
+namespace {
+using dingdent::surface::detail::Parallel;
+using dingdent::surface::detail::SpatialGrid;
+
+TEST(SpatialGrid, RunsHoldTheBoxsPointsInTheSameOrder) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-20.0f, 20.0f), h(-0.5f, 0.5f);
+  for (int shape = 0; shape < 3; ++shape) {
+    std::vector<float> pos;
+    for (int i = 0; i < 20000; ++i) {
+      const float x = u(rng), y = u(rng);
+      const float z = shape == 0 ? h(rng) : shape == 1 ? 0.02f * x * x + h(rng) : u(rng);  // plane, curve, volume
+      pos.insert(pos.end(), {x, y, z});
+    }
+    for (int i = 0; i < 200; ++i) pos.insert(pos.end(), {1.0f, 2.0f, 0.0f});  // duplicates in one cell
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e30), hi = Eigen::Vector3d::Constant(-1e30);
+    for (std::size_t i = 0; i < pos.size(); i += 3)
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], double(pos[i + k]));
+        hi[k] = std::max(hi[k], double(pos[i + k]));
+      }
+    for (double cell : {0.3, 1.0, 3.0}) {
+      SpatialGrid grid;
+      grid.build(pos, cell, lo, hi, Parallel(1));
+      for (std::size_t s = 0; s < pos.size() / 3; ++s) {
+        const auto slot = static_cast<std::uint32_t>(s);
+        ASSERT_EQ(grid.xs()[s], grid.point(slot)[0]);
+        ASSERT_EQ(grid.ys()[s], grid.point(slot)[1]);
+        ASSERT_EQ(grid.zs()[s], grid.point(slot)[2]);
+        const std::uint32_t id = grid.ids()[s];
+        ASSERT_EQ(grid.point(slot)[0], pos[3 * id]);
+        ASSERT_EQ(grid.point(slot)[2], pos[3 * id + 2]);
+      }
+      std::uniform_real_distribution<double> c(-25.0, 25.0), e(0.0, 4.0 * cell);
+      for (int q = 0; q < 300; ++q) {
+        const Eigen::Vector3d m(c(rng), c(rng), shape == 2 ? c(rng) : 0.0);
+        const Eigen::Vector3d half(e(rng), e(rng), e(rng));
+        std::vector<std::pair<std::uint32_t, const float*>> by_point, by_run;
+        grid.forEachInBox(m - half, m + half, [&](std::uint32_t id, const float* p) { by_point.emplace_back(id, p); });
+        grid.forEachRunInBox(m - half, m + half, [&](std::uint32_t b, std::uint32_t end) {
+          ASSERT_LT(b, end);
+          for (std::uint32_t s = b; s < end; ++s) by_run.emplace_back(grid.ids()[s], grid.point(s));
+        });
+        ASSERT_EQ(by_point, by_run) << "shape " << shape << ", cell " << cell << ", query " << q;
+      }
+    }
+  }
+}
+}  // namespace
