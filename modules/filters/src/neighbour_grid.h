@@ -149,13 +149,19 @@ void NeighbourGrid::radiusForAll(float r2, int threads, F&& f) const {
     block(static_cast<std::size_t>(c), ring, runs);
     for (std::uint32_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
       const float* q = &pos_[3 * std::size_t(s)];
-      keys.clear();
+      std::size_t total = 0;
+      for (const auto& [b, e] : runs) total += e - b;
+      keys.resize(total);
+      std::size_t found = 0;
       for (const auto& [b, e] : runs)
         for (std::uint32_t t = b; t < e; ++t) {
           const float d2 = dist2(q, &pos_[3 * std::size_t(t)]);
-          // d2 >= +0, so its bits order as its value: (d2, index) as one integer.
-          if (d2 < r2) keys.push_back((std::uint64_t(floatBits(d2)) << 32) | static_cast<std::uint32_t>(ids_[t]));
+          // d2 >= +0, so its bits order as its value: (d2, index) as one integer. Written
+          // always, kept when within the radius (no branch to mispredict).
+          keys[found] = (std::uint64_t(floatBits(d2)) << 32) | static_cast<std::uint32_t>(ids_[t]);
+          found += d2 < r2 ? 1 : 0;
         }
+      keys.resize(found);
       std::sort(keys.begin(), keys.end());
       out.resize(keys.size());
       for (std::size_t k = 0; k < keys.size(); ++k)
@@ -173,20 +179,42 @@ void NeighbourGrid::nearestKDistancesForAll(int k, int threads, F&& f) const {
     thread_local std::vector<std::pair<std::uint32_t, std::uint32_t>> runs;
     thread_local std::vector<float> d;
     thread_local std::vector<std::pair<float, int>> far;
+    thread_local std::vector<float> all;
     block(static_cast<std::size_t>(c), 1, runs);
+    std::size_t total = 0;
+    for (const auto& [b, e] : runs) total += e - b;
+    // The previous point's k-th distance in this cell, as a guess: the candidates within 1.5
+    // times it (in d2) usually hold the k nearest, a fraction of all of them to select from.
+    float guess = -1.0f;
     for (std::uint32_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
       const float* q = &pos_[3 * std::size_t(s)];
-      std::size_t total = 0;
-      for (const auto& [b, e] : runs) total += e - b;
-      d.resize(total);
-      float* out = d.data();
+      all.resize(total);
+      float* out = all.data();
       for (const auto& [b, e] : runs)
         for (std::uint32_t t = b; t < e; ++t) *out++ = dist2(q, &pos_[3 * std::size_t(t)]);
+      // The k smallest values, ascending: from the candidates below the guess when at least k
+      // are (then they include the k smallest), else from all (the same values either way).
+      bool done = false;
+      if (guess > 0.0f && total > want) {
+        const float limit = guess * 1.5f;
+        d.resize(total);
+        std::size_t below = 0;
+        for (std::size_t t = 0; t < total; ++t) {
+          d[below] = all[t];
+          below += all[t] <= limit ? 1 : 0;
+        }
+        if (below >= want) {
+          d.resize(below);
+          done = true;
+        }
+      }
+      if (!done) d.assign(all.begin(), all.end());
       if (d.size() > want) {
         std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(want - 1), d.end());
         d.resize(want);
       }
       std::sort(d.begin(), d.end());
+      if (d.size() == want) guess = d.back();
       // Rarely (a sparse spot), the k-th nearest may lie beyond the 3 x 3 x 3 cells: search
       // outward from the point instead.
       if (d.size() < want || !blockHolds(static_cast<std::size_t>(c), 1, q, d.back())) {
