@@ -1,8 +1,9 @@
 // The ball-pivoting grid's run scan (forEachRunInBox, which findCandidate filters four points
 // at a time) against its point scan (forEachInBox): the same points in the same order, and the
-// by-axis coordinates equal to the interleaved ones.
+// by-axis coordinates those of the input points.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -34,23 +35,23 @@ TEST(SpatialGrid, RunsHoldTheBoxsPointsInTheSameOrder) {
       SpatialGrid grid;
       grid.build(pos, cell, lo, hi, Parallel(1));
       for (std::size_t s = 0; s < pos.size() / 3; ++s) {
-        const auto slot = static_cast<std::uint32_t>(s);
-        ASSERT_EQ(grid.xs()[s], grid.point(slot)[0]);
-        ASSERT_EQ(grid.ys()[s], grid.point(slot)[1]);
-        ASSERT_EQ(grid.zs()[s], grid.point(slot)[2]);
         const std::uint32_t id = grid.ids()[s];
-        ASSERT_EQ(grid.point(slot)[0], pos[3 * id]);
-        ASSERT_EQ(grid.point(slot)[2], pos[3 * id + 2]);
+        ASSERT_EQ(grid.xs()[s], pos[3 * id]);
+        ASSERT_EQ(grid.ys()[s], pos[3 * id + 1]);
+        ASSERT_EQ(grid.zs()[s], pos[3 * id + 2]);
       }
       std::uniform_real_distribution<double> c(-25.0, 25.0), e(0.0, 4.0 * cell);
       for (int q = 0; q < 300; ++q) {
         const Eigen::Vector3d m(c(rng), c(rng), shape == 2 ? c(rng) : 0.0);
         const Eigen::Vector3d half(e(rng), e(rng), e(rng));
-        std::vector<std::pair<std::uint32_t, const float*>> by_point, by_run;
-        grid.forEachInBox(m - half, m + half, [&](std::uint32_t id, const float* p) { by_point.emplace_back(id, p); });
+        using Seen = std::pair<std::uint32_t, std::array<float, 3>>;
+        std::vector<Seen> by_point, by_run;
+        grid.forEachInBox(m - half, m + half, [&](std::uint32_t id, const float* p) {
+          by_point.push_back({id, {p[0], p[1], p[2]}});
+        });
         grid.forEachRunInBox(m - half, m + half, [&](std::uint32_t b, std::uint32_t end) {
           ASSERT_LT(b, end);
-          for (std::uint32_t s = b; s < end; ++s) by_run.emplace_back(grid.ids()[s], grid.point(s));
+          for (std::uint32_t s = b; s < end; ++s) by_run.push_back({grid.ids()[s], {grid.xs()[s], grid.ys()[s], grid.zs()[s]}});
         });
         ASSERT_EQ(by_point, by_run) << "shape " << shape << ", cell " << cell << ", query " << q;
       }

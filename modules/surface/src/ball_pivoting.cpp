@@ -407,7 +407,8 @@ private:
         while (keep) {
           const unsigned j = static_cast<unsigned>(__builtin_ctz(keep));
           keep &= keep - 1;
-          consider(ids[s + j], grid.point(s + j));
+          const float q[3] = {xs[s + j], ys[s + j], zs[s + j]};
+          consider(ids[s + j], q);
         }
       }
 #endif
@@ -416,7 +417,8 @@ private:
         if (dx * dx + dy * dy + dz * dz > reach2f) continue;
         const float al = dx * uf[0] + dy * uf[1] + dz * uf[2];
         if (al * al > r2f) continue;
-        consider(ids[s], grid.point(s));
+        const float q[3] = {xs[s], ys[s], zs[s]};
+        consider(ids[s], q);
       }
     });
     return best_k;

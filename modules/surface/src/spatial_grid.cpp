@@ -56,16 +56,15 @@ void SpatialGrid::build(const std::vector<float>& pos, double cell, const Eigen:
     for (std::size_t c = 0; c < ncol; ++c) std::sort(sorted.begin() + col_start_[c], sorted.begin() + col_start_[c + 1]);
 
   ids_.resize(n);
-  cpos_.resize(3 * n);
   cx_.resize(n);
   cy_.resize(n);
   cz_.resize(n);
   par.forEach(static_cast<std::int64_t>(n), 8192, [&](std::int64_t s) {
     const std::uint32_t id = sorted[s].second;
     ids_[s] = id;
-    cpos_[3 * s] = cx_[s] = pos[3 * id];
-    cpos_[3 * s + 1] = cy_[s] = pos[3 * id + 1];
-    cpos_[3 * s + 2] = cz_[s] = pos[3 * id + 2];
+    cx_[s] = pos[3 * id];
+    cy_[s] = pos[3 * id + 1];
+    cz_[s] = pos[3 * id + 2];
   });
   // Cells are the runs of equal keys; rows the runs of equal (i0, i1).
   cell_start_.clear();

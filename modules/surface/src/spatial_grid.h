@@ -1,7 +1,7 @@
 #pragma once
 // A uniform hash grid over a point set: points sorted by cell (the longest bounding-box axis
 // most significant), a hash table from cell key to its run of points, and the points' float
-// coordinates copied in cell order so a neighbourhood scan reads contiguous memory.
+// coordinates copied in cell order (by axis) so a neighbourhood scan reads contiguous memory.
 // Internal to the surface module.
 #include <Eigen/Core>
 
@@ -56,7 +56,10 @@ public:
           if (i2 < a2) continue;
           if (i2 > b2) break;
           const std::uint32_t end = cell_start_[c + 1];
-          for (std::uint32_t s = cell_start_[c]; s < end; ++s) f(ids_[s], &cpos_[3 * std::size_t(s)]);
+          for (std::uint32_t s = cell_start_[c]; s < end; ++s) {
+            const float q[3] = {cx_[s], cy_[s], cz_[s]};
+            f(ids_[s], static_cast<const float*>(q));
+          }
         }
       }
     }
@@ -64,7 +67,7 @@ public:
 
   // The same points in the same order as forEachInBox, as runs of consecutive slots: f(begin,
   // end) once per row of cells (the row's cells overlapping the box hold consecutive points).
-  // Slot s holds point ids()[s] at xs()[s], ys()[s], zs()[s] (and at point(s), as xyz).
+  // Slot s holds point ids()[s] at xs()[s], ys()[s], zs()[s].
   template <class F>
   void forEachRunInBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, F&& f) const {
     std::int64_t a[3], b[3];
@@ -95,7 +98,6 @@ public:
   const float* xs() const { return cx_.data(); }
   const float* ys() const { return cy_.data(); }
   const float* zs() const { return cz_.data(); }
-  const float* point(std::uint32_t slot) const { return &cpos_[3 * std::size_t(slot)]; }
 
 private:
   static std::int64_t clampCoord(std::int64_t c) { return c < 0 ? 0 : (c > kMaxCoord ? kMaxCoord : c); }
@@ -129,8 +131,7 @@ private:
   std::vector<std::uint32_t> cell_i2_;         // per cell, its i2 (sorted within a row)
   std::vector<std::uint32_t> cell_start_;      // per cell, first point; size cells + 1
   std::vector<std::uint32_t> ids_;
-  std::vector<float> cpos_;
-  std::vector<float> cx_, cy_, cz_;  // the same coordinates by axis, for scans of four at a time
+  std::vector<float> cx_, cy_, cz_;  // coordinates in cell order, by axis (scans four at a time)
   std::vector<std::uint32_t> col_start_;
 };
 
