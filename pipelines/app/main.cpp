@@ -59,11 +59,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
-    return app.exit(e);  // --help, --version
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return app.exit(e);  // --help, --help-all, --version (CLI11's CallForHelp is a Success)
   } catch (const CLI::ParseError& e) {
     std::cerr << "dingdent: error: " << e.what() << " (see dingdent --help)\n";
     return 2;
