@@ -1,6 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <iostream>
+#include <string>
+
 #include "dingdent/common/error.h"
+#include "dingdent/synth/npz_model.h"
 #include "dingdent/synth/scene_spec_loader.h"
 #include "test_support.h"
 
@@ -70,6 +75,9 @@ TEST(SceneSpecLoader, MistakesAreInputErrorsThatSayWhere) {
   EXPECT_THROW(loadSceneSpecs("/nonexistent/spec.yaml"), dingdent::InputError);
 }
 
+// Every committed spec loads. One built on a car model (scans/ferrari.yaml) needs the model
+// file beside the checkout (../shared/data), which a user's clone does not have: there it must
+// fail with the one line naming the file, and the test says it checked only that.
 TEST(SceneSpecLoader, CommittedSpecsAllLoad) {
   const auto dir = dingdent::test::sourceDir() / "scans";
   std::size_t files = 0, scans = 0;
@@ -77,6 +85,18 @@ TEST(SceneSpecLoader, CommittedSpecsAllLoad) {
     if (entry.path().extension() != ".yaml") continue;
     ++files;
     SCOPED_TRACE(entry.path().filename().string());
+    const std::string text = dingdent::test::readTextFile(entry.path());
+    if (text.find("shape: model") != std::string::npos && !std::filesystem::exists(dingdent::synth::resolveDataFile("ferrari_parts.npz"))) {
+      try {
+        loadSceneSpecs(entry.path().string());
+        ADD_FAILURE() << "loaded although its model file is absent";
+      } catch (const dingdent::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("model file does not exist"), std::string::npos) << e.what();
+      }
+      std::cout << "[   NOTE   ] " << entry.path().filename().string()
+                << ": its model data (../shared/data) is absent; checked only that loading it fails with one clear line\n";
+      continue;
+    }
     EXPECT_NO_THROW(scans += loadSceneSpecs(entry.path().string()).size());
   }
   EXPECT_GE(files, 2u);
