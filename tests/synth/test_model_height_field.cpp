@@ -43,8 +43,16 @@ ModelView leftDoor(double smoothing_mm = 1.5) {
   return v;
 }
 
+// What a malformed zip's central directory may claim instead of the truth (0: the truth).
+struct CentralLies {
+  unsigned method = 0, compressed = 0, uncompressed = 0, offset = 0;
+  bool lie = false;
+  std::string extra;  // the central header's extra field
+};
+
 // A zip of stored (uncompressed) entries; the reader does not check CRCs.
-void writeStoredZip(const fs::path& path, const std::vector<std::pair<std::string, std::string>>& entries) {
+void writeStoredZip(const fs::path& path, const std::vector<std::pair<std::string, std::string>>& entries,
+                    const CentralLies& lies = {}) {
   std::string out, central;
   auto le16 = [](std::string& s, unsigned v) { s += char(v & 255); s += char((v >> 8) & 255); };
   auto le32 = [&](std::string& s, unsigned v) { le16(s, v & 0xffff); le16(s, v >> 16); };
@@ -54,12 +62,15 @@ void writeStoredZip(const fs::path& path, const std::vector<std::pair<std::strin
     le32(out, 0); le32(out, static_cast<unsigned>(data.size())); le32(out, static_cast<unsigned>(data.size()));
     le16(out, static_cast<unsigned>(name.size())); le16(out, 0);
     out += name + data;
-    le32(central, 0x02014b50); le16(central, 20); le16(central, 20); le16(central, 0); le16(central, 0);
+    le32(central, 0x02014b50); le16(central, 20); le16(central, 20); le16(central, 0);
+    le16(central, lies.lie ? lies.method : 0);
     le16(central, 0); le16(central, 0); le32(central, 0);
-    le32(central, static_cast<unsigned>(data.size())); le32(central, static_cast<unsigned>(data.size()));
-    le16(central, static_cast<unsigned>(name.size())); le16(central, 0); le16(central, 0); le16(central, 0);
-    le16(central, 0); le32(central, 0); le32(central, offset);
-    central += name;
+    le32(central, lies.lie ? lies.compressed : static_cast<unsigned>(data.size()));
+    le32(central, lies.lie ? lies.uncompressed : static_cast<unsigned>(data.size()));
+    le16(central, static_cast<unsigned>(name.size())); le16(central, static_cast<unsigned>(lies.extra.size()));
+    le16(central, 0); le16(central, 0);
+    le16(central, 0); le32(central, 0); le32(central, lies.lie ? lies.offset : offset);
+    central += name + lies.extra;
   }
   const unsigned cd = static_cast<unsigned>(out.size());
   out += central;
@@ -147,6 +158,54 @@ TEST(NpzModel, MissingOrGarbledFilesAreInputErrorsNamingTheFile) {
     std::ofstream(dir / "half.npz", std::ios::binary) << head;
     EXPECT_NE(errorOf([&] { readNpzModel((dir / "half.npz").string()); }).find("not a zip"), std::string::npos);
   }
+}
+
+// Files made to break a reader (found by review with ASan): each is one InputError naming the
+// file, never a crash, a read past the buffer or an allocation of what the header claims.
+TEST(NpzModel, HostileHeadersAreInputErrorsNotCrashes) {
+  dingdent::test::TempDir dir;
+  auto expectError = [&](const std::string& file, const std::string& what) {
+    const std::string path = (dir / file).string();
+    const std::string e = errorOf([&] { readNpzModel(path); });
+    EXPECT_EQ(e.rfind(path, 0), 0u) << e;
+    EXPECT_NE(e.find(what), std::string::npos) << e;
+  };
+  // A shape whose byte count wraps 64 bits to the 0 bytes it holds.
+  auto wraps = tinyModel();
+  wraps[0].second = npy("<i4", "(4611686018427387904, 3)", "");
+  writeStoredZip(dir / "wraps.npz", wraps);
+  expectError("wraps.npz", "too large to be real");
+  auto names = tinyModel();
+  names[5].second = npy("<U4", "(4611686018427387904,)", "");
+  writeStoredZip(dir / "names.npz", names);
+  expectError("names.npz", "too large to be real");
+  // A header that ends after 'fortran_order':.
+  auto header = tinyModel();
+  {
+    const std::string h = "{'descr': '<i4', 'shape': (3, 3), 'fortran_order':";
+    header[0].second = std::string("\x93NUMPY\x01\x00", 8) + char(h.size()) + char(0) + h + std::string(36, '\0');
+  }
+  writeStoredZip(dir / "header.npz", header);
+  expectError("header.npz", "malformed .npy header");
+  // A deflate entry of a few bytes that claims 4 GB.
+  CentralLies huge;
+  huge.lie = true;
+  huge.method = 8;
+  huge.compressed = 16;
+  huge.uncompressed = 0xF0000000u;
+  writeStoredZip(dir / "huge.npz", {tinyModel()[0]}, huge);
+  expectError("huge.npz", "sizes do not fit");
+  // Zip64 fields that point past the extra block, and a local header offset near 2^64.
+  CentralLies overrun;
+  overrun.lie = true;
+  overrun.compressed = overrun.uncompressed = overrun.offset = 0xffffffffu;
+  overrun.extra = bytesOf<std::uint16_t>({1, 24});
+  writeStoredZip(dir / "overrun.npz", {tinyModel()[0]}, overrun);
+  expectError("overrun.npz", "corrupt zip extra field");
+  CentralLies far = overrun;
+  far.extra = bytesOf<std::uint16_t>({1, 24}) + bytesOf<std::uint64_t>({60, 60, 0xFFFFFFFFFFFFFFF0ull});
+  writeStoredZip(dir / "far.npz", {tinyModel()[0]}, far);
+  expectError("far.npz", "corrupt zip entry");
 }
 
 TEST(NpzModel, ReadsTheFerrari) {

@@ -63,11 +63,13 @@ ModelHeightField::ModelHeightField(const TriangleModel& model, const ModelView& 
   const double g = view.grid_mm;
   const double margin = 3.0 * view.smoothing_mm + 3.0 * g + 2.0;
   const Eigen::Vector2d half = 0.5 * view.size_mm + Eigen::Vector2d::Constant(margin);
-  nx_ = static_cast<int>(std::ceil(2.0 * half.x() / g)) + 1;
-  ny_ = static_cast<int>(std::ceil(2.0 * half.y() / g)) + 1;
-  if (static_cast<double>(nx_) * ny_ > 4.0e7)
-    throw InputError(where, "model crop of " + std::to_string(nx_) + " x " + std::to_string(ny_) +
+  // Counted in double first: a tiny grid_mm must be refused, not overflow an int.
+  const double gx = std::ceil(2.0 * half.x() / g) + 1.0, gy = std::ceil(2.0 * half.y() / g) + 1.0;
+  if (!(g > 0.0) || !std::isfinite(gx) || !std::isfinite(gy) || gx * gy > 4.0e7)
+    throw InputError(where, "model crop of " + std::to_string(gx) + " x " + std::to_string(gy) +
                                 " grid nodes is too large (raise grid_mm or shrink size_mm)");
+  nx_ = static_cast<int>(gx);
+  ny_ = static_cast<int>(gy);
   corner_ = -0.5 * Eigen::Vector2d((nx_ - 1) * g, (ny_ - 1) * g);
   z_.assign(static_cast<std::size_t>(nx_) * ny_, kEmpty);
 

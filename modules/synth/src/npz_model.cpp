@@ -2,7 +2,9 @@
 
 #include <zlib.h>
 
+#include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -23,9 +25,14 @@ std::uint32_t u32(const std::uint8_t* p) {
 }
 std::uint64_t u64(const std::uint8_t* p) { return u32(p) | (static_cast<std::uint64_t>(u32(p + 4)) << 32); }
 
-std::vector<std::uint8_t> inflateRaw(const std::uint8_t* in, std::size_t in_size, std::size_t out_size,
+std::vector<std::uint8_t> inflateRaw(const std::uint8_t* in, std::size_t in_size, std::uint64_t out_size,
                                      const std::string& where) {
-  std::vector<std::uint8_t> out(out_size);
+  // Deflate expands at most 1032:1, and zlib counts in 32-bit words: a header claiming more is
+  // corrupt, and must not make us allocate what it claims.
+  if (out_size > 1032ull * in_size + 1024 || out_size > std::numeric_limits<uInt>::max() ||
+      in_size > std::numeric_limits<uInt>::max())
+    throw InputError(where, "corrupt zip entry (its sizes do not fit its data)");
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(out_size));
   z_stream zs;
   std::memset(&zs, 0, sizeof(zs));
   if (inflateInit2(&zs, -MAX_WBITS) != Z_OK) throw InputError(where, "cannot start zlib's inflate");
@@ -36,8 +43,9 @@ std::vector<std::uint8_t> inflateRaw(const std::uint8_t* in, std::size_t in_size
   const int rc = inflate(&zs, Z_FINISH);
   const std::size_t produced = zs.total_out;
   inflateEnd(&zs);
-  if (rc != Z_STREAM_END || produced != out_size)
-    throw InputError(where, "corrupt deflate data (zlib: " + std::string(zs.msg ? zs.msg : std::to_string(rc)) + ")");
+  if (rc != Z_STREAM_END) throw InputError(where, "corrupt deflate data (zlib: " + std::string(zs.msg ? zs.msg : std::to_string(rc)) + ")");
+  if (produced != out_size)
+    throw InputError(where, "deflate data ends after " + std::to_string(produced) + " of " + std::to_string(out_size) + " bytes");
   return out;
 }
 
@@ -74,8 +82,9 @@ NpyArray parseNpy(const std::vector<std::uint8_t>& bytes, const std::string& whe
     a.dtype = header.substr(p + 1, q - p - 1);
   }
   {
-    const std::size_t p = value("fortran_order");
-    if (header.compare(header.find_first_not_of(' ', p), 4, "True") == 0)
+    const std::size_t p = header.find_first_not_of(' ', value("fortran_order"));
+    if (p == std::string::npos) throw InputError(where, "malformed .npy header");
+    if (header.compare(p, 4, "True") == 0)
       throw InputError(where, "Fortran-ordered arrays are not supported");
   }
   {
@@ -96,13 +105,16 @@ NpyArray parseNpy(const std::vector<std::uint8_t>& bytes, const std::string& whe
   std::size_t item_size = 0;
   if (a.dtype.size() >= 3 && (a.dtype[0] == '<' || a.dtype[0] == '|')) {
     const std::size_t n = std::strtoul(a.dtype.c_str() + 2, nullptr, 10);
-    item_size = a.dtype[1] == 'U' ? 4 * n : n;
+    if (n <= (1u << 20)) item_size = a.dtype[1] == 'U' ? 4 * n : n;  // else unsupported, below
   }
   if (item_size == 0) throw InputError(where, "dtype '" + a.dtype + "' is not supported (little-endian only)");
   const std::size_t data_offset = offset + header_len;
-  if (bytes.size() - data_offset != a.count() * item_size)
+  std::size_t expected = item_size;
+  for (std::size_t d : a.shape)
+    if (__builtin_mul_overflow(expected, d, &expected)) throw InputError(where, "its .npy shape is too large to be real");
+  if (bytes.size() - data_offset != expected)
     throw InputError(where, "holds " + std::to_string(bytes.size() - data_offset) + " data bytes, its header says " +
-                                std::to_string(a.count() * item_size));
+                                std::to_string(expected));
   a.data.assign(bytes.begin() + static_cast<std::ptrdiff_t>(data_offset), bytes.end());
   return a;
 }
@@ -162,21 +174,24 @@ std::map<std::string, NpyArray> readNpz(const std::string& path) {
     if (cd + 46 + name_len + extra_len > size) throw InputError(path, "corrupt zip central directory");
     std::string name(reinterpret_cast<const char*>(&file[cd + 46]), name_len);
     // Zip64: the sizes and offset that overflowed 32 bits are in extra field 0x0001, in order.
-    for (std::size_t x = cd + 46 + name_len; x + 4 <= cd + 46 + name_len + extra_len;) {
+    const std::size_t extra_end = cd + 46 + name_len + extra_len;
+    for (std::size_t x = cd + 46 + name_len; x + 4 <= extra_end;) {
       const std::uint16_t id = u16(&file[x]), len = u16(&file[x + 2]);
+      const std::size_t field_end = x + 4 + len;
+      if (field_end > extra_end) throw InputError(path, "corrupt zip extra field");
       std::size_t f = x + 4;
       if (id == 0x0001) {
-        if (usize == 0xffffffffu && f + 8 <= x + 4 + len) usize = u64(&file[f]), f += 8;
-        if (csize == 0xffffffffu && f + 8 <= x + 4 + len) csize = u64(&file[f]), f += 8;
-        if (local == 0xffffffffu && f + 8 <= x + 4 + len) local = u64(&file[f]);
+        if (usize == 0xffffffffu && f + 8 <= field_end) usize = u64(&file[f]), f += 8;
+        if (csize == 0xffffffffu && f + 8 <= field_end) csize = u64(&file[f]), f += 8;
+        if (local == 0xffffffffu && f + 8 <= field_end) local = u64(&file[f]);
       }
-      x += 4 + len;
+      x = field_end;
     }
     cd += 46 + name_len + extra_len + comment_len;
     const std::string where = path + ": " + name;
-    if (local + 30 > size || u32(&file[local]) != 0x04034b50u) throw InputError(where, "corrupt zip entry");
+    if (size < 30 || local > size - 30 || u32(&file[local]) != 0x04034b50u) throw InputError(where, "corrupt zip entry");
     const std::size_t data = local + 30 + u16(&file[local + 26]) + u16(&file[local + 28]);
-    if (data + csize > size) throw InputError(where, "truncated zip entry");
+    if (data > size || csize > size - data) throw InputError(where, "truncated zip entry");
     std::vector<std::uint8_t> bytes;
     if (method == 0) {
       if (csize != usize) throw InputError(where, "corrupt stored zip entry");
@@ -214,7 +229,7 @@ TriangleModel readNpzModel(const std::string& path) {
   if (arrays.count("step")) {
     const NpyArray& s = need(arrays, "step", "<f8", 0, 0, path);
     step = at<double>(s, 0);
-    if (!(step > 0.0)) throw InputError(path, "array 'step' must be positive");
+    if (!(step > 0.0) || !std::isfinite(step)) throw InputError(path, "array 'step' must be a positive number");
   }
   if (nq.shape[0] != vq.shape[0]) throw InputError(path, "'normals' and 'vq' differ in length");
   if (fp.shape[0] != fq.shape[0]) throw InputError(path, "'face_part' and 'faces' differ in length");
