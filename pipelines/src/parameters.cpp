@@ -69,6 +69,12 @@ ParamSpec ParamSpec::realAuto(std::string name, std::string help, std::optional<
   s.allow_auto = true;
   return s;
 }
+ParamSpec ParamSpec::integerAuto(std::string name, std::string help, std::optional<double> min, std::optional<double> max) {
+  ParamSpec s = integer(std::move(name), 0, std::move(help), min, max);
+  s.default_value = std::monostate{};
+  s.allow_auto = true;
+  return s;
+}
 ParamSpec ParamSpec::text(std::string name, std::string def, std::string help) {
   ParamSpec s;
   s.name = std::move(name); s.type = ParamType::String; s.default_value = std::move(def); s.help = std::move(help);

@@ -41,7 +41,7 @@ std::shared_ptr<const geometry::VertexAdjacency> RunContext::vertexAdjacency() {
     for (const auto& f : data.mesh->triangles)
       for (int k = 0; k < 3; ++k)
         if (f[k] < 0 || static_cast<std::size_t>(f[k]) >= n)
-          throw InputError("mesh", "a triangle uses vertex " + std::to_string(f[k]) + " of " + std::to_string(n));
+          throw InputError("", "a triangle uses vertex " + std::to_string(f[k]) + " of " + std::to_string(n));
     data.adjacency = std::make_shared<const geometry::VertexAdjacency>(geometry::buildVertexAdjacency(*data.mesh));
     data.adjacency_of = data.mesh;
   }

@@ -18,7 +18,14 @@ namespace {
 double minSizeSamples(const RunContext& context) {
   const auto& mesh = context.data.mesh;
   if (!mesh || mesh->vertices.empty()) return 0.0;
-  const double vertex_area = geometry::totalArea(*mesh) / static_cast<double>(mesh->vertices.size());
+  // Per vertex the triangles use: points left out of the mesh sample nothing.
+  std::vector<std::uint8_t> used(mesh->vertices.size(), 0);
+  for (const auto& t : mesh->triangles)
+    for (int k = 0; k < 3; ++k)
+      if (t[k] >= 0 && static_cast<std::size_t>(t[k]) < used.size()) used[static_cast<std::size_t>(t[k])] = 1;
+  const auto meshed = static_cast<double>(std::count(used.begin(), used.end(), std::uint8_t{1}));
+  if (meshed == 0.0) return 0.0;
+  const double vertex_area = geometry::totalArea(*mesh) / meshed;
   return vertex_area > 0.0 ? M_PI / 16.0 * context.min_size_mm * context.min_size_mm / vertex_area : 0.0;
 }
 
@@ -45,7 +52,8 @@ struct Bounds {
     b.min_surround_coverage = p.getDouble("min_surround_coverage");
     b.min_footprint_fill = p.getDouble("min_footprint_fill");
     const double samples = minSizeSamples(context);
-    b.min_footprint_points = static_cast<std::size_t>(p.getDoubleOr("min_footprint_points", autoFootprintPoints(samples)));
+    b.min_footprint_points = static_cast<std::size_t>(p.isAuto("min_footprint_points") ? autoFootprintPoints(samples)
+                                                                                       : static_cast<double>(p.getInt("min_footprint_points")));
     context.stageReport()["min_size_upper_half_samples"] = samples;
     if (samples > 0.0 && samples < 1.0) {
       // The operator should know: at this spacing the smallest deformation asked for is one
@@ -128,7 +136,7 @@ void registerClassificationBounds(StageRegistry& registry) {
        ParamSpec::real("min_compactness", 0.3, "smallest ratio of footprint height to width (lines are thin)", 0, 1),
        ParamSpec::real("min_surround_coverage", 0.9,
                        "share of the 12 directions around a segment that must hold scanned surface (0 keeps segments on the scan's border)", 0, 1),
-       ParamSpec::realAuto("min_footprint_points",
+       ParamSpec::integerAuto("min_footprint_points",
                            "fewest mesh points above half the depth (classification.weighted); auto: 2, or 1 where a "
                            "--min-size bell's half-depth disc holds fewer than 2 of the mesh's points",
                            0, 1000000),

@@ -58,7 +58,7 @@ void registerSurfaceLaplacian(StageRegistry& registry) {
   registry.add(makeStageInfo<LaplacianStage>(
       "surface.laplacian",
       "Smooths the mesh's noise with the umbrella Laplacian, by default Taubin's lambda/mu form that does not shrink "
-      "the panel; border vertices stay, the iterations stop before a --min-size deformation loses more than "
+      "the panel; border vertices stay, the iterations stop before a --min-size deformation would keep less than "
       "min_size_gain of its height, and max_displacement caps how far a vertex moves.",
       {ParamSpec::choice("method", "taubin", {"taubin", "laplacian"}, "taubin: lambda then mu per iteration (no "
                                                                      "shrinking); laplacian: lambda only"),

@@ -230,7 +230,7 @@ void describeRegion(const LocalSurface& s, const Region& region, const std::vect
     std::partial_sort(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(take), nearest.end());
     double lift = 0.0, lift_weight = 0.0;
     for (std::size_t j = 0; j < take; ++j) {
-      const double wgt = 1.0 / (nearest[j].first + 1e-6 * s.mean_edge * s.mean_edge);
+      const double wgt = 1.0 / (nearest[j].first + 1e-6 * s.mean_edge * s.mean_edge + 1e-12);
       lift += wgt * (s.p[footprint[nearest[j].second]] - m.centroid).dot(m.plane.normal);
       lift_weight += wgt;
     }

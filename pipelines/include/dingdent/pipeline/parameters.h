@@ -39,6 +39,8 @@ struct ParamSpec {
                         std::optional<double> min = {}, std::optional<double> max = {});
   static ParamSpec realAuto(std::string name, std::string help,
                             std::optional<double> min = {}, std::optional<double> max = {});
+  static ParamSpec integerAuto(std::string name, std::string help,
+                               std::optional<double> min = {}, std::optional<double> max = {});
   static ParamSpec text(std::string name, std::string def, std::string help);
   static ParamSpec choice(std::string name, std::string def, std::vector<std::string> choices, std::string help);
   static ParamSpec vector3(std::string name, std::vector<double> def, std::string help);
