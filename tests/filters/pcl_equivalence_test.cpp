@@ -76,6 +76,33 @@ TEST(PclEquivalence, StatisticalOutlierRemovalKeepsTheSamePointsAsPcl) {
   }
 }
 
+// Scans that walked the grid's empty rings for minutes (review): stray reflections metres
+// from the panel, and points with no width at all (a line). The same points kept as PCL.
+TEST(PclEquivalence, StatisticalOutlierRemovalOnFarStraysAndALineAsPcl) {
+  auto strays = awkwardScan(4);
+  for (float far : {10000.0f, -250000.0f, 1.0e6f}) {
+    pcl::PointNormal p{};
+    p.x = 1500.0f + far; p.y = -800.0f; p.z = 300.0f + 0.5f * far;
+    strays->push_back(p);
+  }
+  auto line = std::make_shared<Cloud>();
+  for (int i = 0; i < 20000; ++i) {
+    pcl::PointNormal p{};
+    p.x = 0.5f * static_cast<float>(i);
+    line->push_back(p);
+  }
+  for (const auto& cloud : {strays, line}) {
+    const auto ours = filters::statisticalOutlierRemoval(*cloud, 16, 3.0);
+    Cloud reference;
+    pcl::StatisticalOutlierRemoval<pcl::PointNormal> sor;
+    sor.setInputCloud(cloud);
+    sor.setMeanK(16);
+    sor.setStddevMulThresh(3.0);
+    sor.filter(reference);
+    EXPECT_TRUE(samePoints(*ours, reference)) << ours->size() << " kept against PCL's " << reference.size();
+  }
+}
+
 TEST(PclEquivalence, StatisticalOutlierRemovalSkipsNonFinitePointsAsPclDoes) {
   auto cloud = awkwardScan(3);
   for (std::size_t i = 0; i < cloud->size(); i += 997) (*cloud)[i].y = std::numeric_limits<float>::quiet_NaN();

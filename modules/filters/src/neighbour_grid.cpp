@@ -45,8 +45,11 @@ double NeighbourGrid::cellForK(const Cloud& cloud, int k) {
   std::sort(e.data(), e.data() + 3);
   const double area = std::max(e[1] * e[2], 1e-12);
   // The radius of a disc holding k points: the 3 x 3 x 3 cells around a point's cell then
-  // mostly hold its k nearest (larger cells cost more in candidates than they save).
-  return std::sqrt(std::max(1, k) * area / (M_PI * static_cast<double>(cloud.size())));
+  // mostly hold its k nearest (larger cells cost more in candidates than they save). A cloud
+  // with no width (points on a line) has no area: then the length holding k/2 points, or each
+  // point would sit alone in a cell far too small and the searches would walk empty rings.
+  const double n = static_cast<double>(cloud.size());
+  return std::max(std::sqrt(std::max(1, k) * area / (M_PI * n)), 0.5 * std::max(1, k) * e[2] / n);
 }
 
 NeighbourGrid::NeighbourGrid(const Cloud& cloud, double cell) {
@@ -171,7 +174,17 @@ void NeighbourGrid::nearestK(const float* q, int k, std::vector<std::pair<float,
   std::int64_t c[3];
   for (int a = 0; a < 3; ++a) c[a] = std::min(coord(a, q[a]), dims_[a] - 1);
   const std::int64_t last_ring = std::max({dims_[0], dims_[1], dims_[2]});
+  // Rings cost their cells whether occupied or not: for a point far from the rest (a stray
+  // reflection metres away) walking outward would visit more cells than the whole grid holds.
+  // Past that cost, rank the occupied cells by their distance instead.
+  const double ring_budget = 2.0 * static_cast<double>(cell_key_.size()) + 64.0;
+  double walked = 0.0;
   for (std::int64_t r = 0;; ++r) {
+    walked += r == 0 ? 1.0 : std::pow(2.0 * r + 1.0, 3) - std::pow(2.0 * r - 1.0, 3);
+    if (walked > ring_budget) {
+      nearestKByCells(q, want, out);
+      return;
+    }
     for (std::int64_t i = c[0] - r; i <= c[0] + r; ++i)
       for (std::int64_t j = c[1] - r; j <= c[1] + r; ++j)
         for (std::int64_t l = c[2] - r; l <= c[2] + r; ++l) {
@@ -204,6 +217,32 @@ void NeighbourGrid::nearestK(const float* q, int k, std::vector<std::pair<float,
       }
       if (bound > 0.0 && static_cast<double>(out.back().first) < bound * bound * (1.0 - 1e-6)) return;
     }
+  }
+}
+
+void NeighbourGrid::nearestKByCells(const float* q, std::size_t want, std::vector<std::pair<float, int>>& out) const {
+  // Each occupied cell's least possible d2 to q (its box grown by the slack), nearest first;
+  // a cell whose bound exceeds the k-th found cannot hold a nearer point. The same k distances
+  // as the ring walk (out holds those already found; inserting a point twice is avoided by
+  // starting over).
+  out.clear();
+  std::vector<std::pair<double, std::uint32_t>> order(cell_key_.size());
+  for (std::size_t c = 0; c < cell_key_.size(); ++c) {
+    const std::uint64_t key = cell_key_[c];
+    const std::int64_t idx[3] = {static_cast<std::int64_t>(key >> (2 * kBits)), static_cast<std::int64_t>((key >> kBits) & kMaxCoord),
+                                 static_cast<std::int64_t>(key & kMaxCoord)};
+    double m2 = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      const double lo = origin_[a] + static_cast<double>(idx[a]) * cell_ - slack_, hi = lo + cell_ + 2 * slack_;
+      const double d = q[a] < lo ? lo - q[a] : (q[a] > hi ? q[a] - hi : 0.0);
+      m2 += d * d;
+    }
+    order[c] = {m2, static_cast<std::uint32_t>(c)};
+  }
+  std::sort(order.begin(), order.end());
+  for (const auto& [m2, c] : order) {
+    if (out.size() == want && m2 * (1.0 - 1e-6) > out.back().first) break;
+    for (std::uint32_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s) insertK(out, want, dist2(q, &pos_[3 * std::size_t(s)]), ids_[s]);
   }
 }
 

@@ -107,6 +107,8 @@ private:
     return r;
   }
   std::int64_t coord(int axis, double v) const;
+  // nearestK over the occupied cells ranked by distance: for a query far from every point.
+  void nearestKByCells(const float* q, std::size_t want, std::vector<std::pair<float, int>>& out) const;
   // The non-empty runs of points in the cells within `ring` cells of cell c (a cube).
   void block(std::size_t c, std::int64_t ring, std::vector<std::pair<std::uint32_t, std::uint32_t>>& runs) const;
   // Whether every point outside block(c, ring) is farther than sqrt(d2) from q.
