@@ -21,7 +21,9 @@ protected:
     const auto last_line = r.err.rfind('\n', r.err.size() >= 2 ? r.err.size() - 2 : 0);
     const std::string last = last_line == std::string::npos ? r.err : r.err.substr(last_line + 1);
     EXPECT_EQ(last.rfind("dingdent: error: ", 0), 0u) << r.err;
-    if (before_work) EXPECT_EQ(lineCount(r.err), 1) << r.err;
+    if (before_work) {
+      EXPECT_EQ(lineCount(r.err), 1) << r.err;
+    }
     EXPECT_NE(r.err.find(names), std::string::npos) << "should name '" << names << "': " << r.err;
     EXPECT_FALSE(fs::exists(dir / "out")) << "nothing half-written";
     for (const auto& e : fs::directory_iterator(dir.path()))

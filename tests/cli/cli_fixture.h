@@ -3,8 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
 #include <random>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "test_support.h"
 
@@ -43,6 +48,33 @@ inline int lineCount(const std::string& text) {
   int n = 0;
   for (char c : text) n += c == '\n' ? 1 : 0;
   return n;
+}
+
+// One line of a CSV without quoted cells (evaluate-suite's suite.csv), a trailing empty cell kept.
+inline std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+// evaluate-suite's suite.csv by scan name ("total" too), each row by column name.
+using SuiteRow = std::map<std::string, std::string>;
+inline std::map<std::string, SuiteRow> readSuiteCsv(const std::filesystem::path& csv_path) {
+  std::ifstream csv(csv_path);
+  std::string line;
+  std::map<std::string, SuiteRow> rows;
+  if (!std::getline(csv, line)) return rows;
+  const auto header = splitCsv(line);
+  while (std::getline(csv, line)) {
+    const auto cells = splitCsv(line);
+    SuiteRow row;
+    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+    rows[row["scan"]] = row;
+  }
+  return rows;
 }
 
 }  // namespace dingdent::test

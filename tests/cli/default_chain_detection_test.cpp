@@ -11,33 +11,7 @@
 
 #include "cli_fixture.h"
 
-namespace {
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-using Row = std::map<std::string, std::string>;
-
-// suite.csv of an evaluate-suite run, one map per scan (the total row left out).
-std::vector<Row> suiteRows(const std::filesystem::path& csv_path) {
-  std::ifstream csv(csv_path);
-  std::string line;
-  std::vector<Row> rows;
-  if (!std::getline(csv, line)) return rows;
-  const auto header = splitCsv(line);
-  while (std::getline(csv, line)) {
-    const auto cells = splitCsv(line);
-    Row row;
-    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
-    if (row["scan"] != "total") rows.push_back(row);
-  }
-  return rows;
-}
-}  // namespace
+using dingdent::test::splitCsv;
 
 // The chapter's car door (10 mm dings at ~4 mm spacing: a ding is 2.5 samples across, its apex
 // often one sample): the smoothing must not flatten them, one sample above half the depth must
@@ -56,16 +30,19 @@ TEST(DefaultChainDetection, ChapterCarDoorDings) {
   const auto out = dir.path() / "suite";
   r = dingdent::test::runDingdent("-q evaluate-suite " + dingdent::test::quote(scans) + " --output " + dingdent::test::quote(out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto rows = suiteRows(out / "suite.csv");
+  auto rows = dingdent::test::readSuiteCsv(out / "suite.csv");
+  rows.erase("total");  // the sum of the rows checked here
   ASSERT_EQ(rows.size(), 2u);
-  for (auto row : rows) {
-    const std::string scan = row["scan"];
+  for (auto [scan, row] : rows) {
     EXPECT_EQ(row["status"], "ok") << scan;
     EXPECT_EQ(row["target_truths"], "3") << scan;
     EXPECT_EQ(row["target_false_positives"], "0") << scan << ": a false detection";
     EXPECT_EQ(row["type_accuracy"], "1.000") << scan;
-    if (scan == "car_door_smoothed") EXPECT_EQ(row["target_true_positives"], "3") << "a ding of the filtered door missed";
-    else EXPECT_GE(std::stoi(row["target_true_positives"]), 2) << scan;
+    if (scan == "car_door_smoothed") {
+      EXPECT_EQ(row["target_true_positives"], "3") << "a ding of the filtered door missed";
+    } else {
+      EXPECT_GE(std::stoi(row["target_true_positives"]), 2) << scan;
+    }
   }
 }
 
@@ -98,8 +75,12 @@ TEST(DefaultChainDetection, HardSweepScansAreFoundExactlyWithTheirTypes) {
     truths += std::stoi(row[col["target_truths"]]);
     EXPECT_EQ(row[col["target_true_positives"]], row[col["target_truths"]]) << scan << ": an in-scope deformation missed";
     EXPECT_EQ(row[col["target_false_positives"]], "0") << scan << ": a false detection";
-    if (scan == "clean_features") EXPECT_EQ(row[col["detections"]], "0") << "the emblem, handle pocket or step reported";
-    if (!row[col["type_accuracy"]].empty()) EXPECT_EQ(row[col["type_accuracy"]], "1.000") << scan;
+    if (scan == "clean_features") {
+      EXPECT_EQ(row[col["detections"]], "0") << "the emblem, handle pocket or step reported";
+    }
+    if (!row[col["type_accuracy"]].empty()) {
+      EXPECT_EQ(row[col["type_accuracy"]], "1.000") << scan;
+    }
   }
   EXPECT_EQ(rows, 5);
   EXPECT_EQ(truths, 9) << "1 + 4 + 3 + 1 + 0 in-scope truths";

@@ -10,31 +10,8 @@
 #include "cli_fixture.h"
 
 namespace {
-using Row = std::map<std::string, std::string>;
-
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-
-std::map<std::string, Row> suiteRows(const std::filesystem::path& csv_path) {
-  std::ifstream csv(csv_path);
-  std::string line;
-  std::map<std::string, Row> rows;
-  if (!std::getline(csv, line)) return rows;
-  const auto header = splitCsv(line);
-  while (std::getline(csv, line)) {
-    const auto cells = splitCsv(line);
-    Row row;
-    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
-    rows[row["scan"]] = row;
-  }
-  return rows;
-}
+using Row = dingdent::test::SuiteRow;
+using dingdent::test::readSuiteCsv;
 
 std::string withDataDir(const std::filesystem::path& dir) {
   return "DINGDENT_DATA_DIR=" + dingdent::test::quote(dir) + " ";
@@ -84,7 +61,7 @@ TEST(FerrariScans, DesignSurfacesReportNothingAndTheDentsOnThemAreFound) {
   const auto out = dir.path() / "suite";
   r = dingdent::test::runDingdent("-q evaluate-suite " + dingdent::test::quote(scans) + " --output " + dingdent::test::quote(out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  auto rows = suiteRows(out / "suite.csv");
+  auto rows = readSuiteCsv(out / "suite.csv");
   ASSERT_EQ(rows.count("ferrari_door_dented"), 1u);
   ASSERT_EQ(rows.count("ferrari_bonnet_dented"), 1u);
   for (const char* scan : {"ferrari_door_dented", "ferrari_bonnet_dented"}) {

@@ -35,12 +35,16 @@ protected:
     EXPECT_EQ(r.exit_code, 2) << r.err;
     const auto last_start = r.err.rfind('\n', r.err.size() >= 2 ? r.err.size() - 2 : 0);
     const std::string last = last_start == std::string::npos ? r.err : r.err.substr(last_start + 1);
-    if (before_work) EXPECT_EQ(lineCount(r.err), 1) << r.err;
+    if (before_work) {
+      EXPECT_EQ(lineCount(r.err), 1) << r.err;
+    }
     EXPECT_EQ(last.rfind("dingdent: error: ", 0), 0u) << r.err;
     EXPECT_EQ(lineCount(last), 1) << r.err;
     EXPECT_NE(r.err.find(names), std::string::npos) << "should name '" << names << "': " << r.err;
     EXPECT_NE(last.find(names), std::string::npos) << "the error line should name '" << names << "': " << r.err;
-    if (!problem.empty()) EXPECT_NE(last.find(problem), std::string::npos) << "should say '" << problem << "': " << r.err;
+    if (!problem.empty()) {
+      EXPECT_NE(last.find(problem), std::string::npos) << "should say '" << problem << "': " << r.err;
+    }
     EXPECT_FALSE(fs::exists(dir / "out")) << "nothing half-written";
     for (const auto& e : fs::directory_iterator(dir.path()))
       EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
