@@ -214,6 +214,12 @@ TEST(PclEquivalence, MeanPointSpacingEqualsTheKdTreesOnAwkwardClouds) {
                         const float off = i % 2 ? 5000.0f : 0.0f;
                         return Eigen::Vector3f(off + 10.0f * u(rng), 10.0f * u(rng), 0.01f * u(rng));
                       }));
+  clouds.emplace_back("a panel with stray points metres and a kilometre away", make(40003, [&](std::size_t i) {
+                        if (i == 40000) return Eigen::Vector3f(1.0e5f, 20.0f, 3.0f);
+                        if (i == 40001) return Eigen::Vector3f(-3.0f, -1.0e6f, 0.0f);
+                        if (i == 40002) return Eigen::Vector3f(50.0f, 50.0f, 4.0e5f);
+                        return Eigen::Vector3f(100.0f * u(rng), 100.0f * u(rng), noise(rng));
+                      }));
   clouds.emplace_back("a grid of ties", make(10000, [](std::size_t i) {
                         return Eigen::Vector3f(0.5f * float(i % 100), 0.5f * float(i / 100), 0.0f);
                       }));

@@ -52,6 +52,34 @@ double meanPointSpacing(const Cloud& cloud, std::size_t sample) {
     ++valid;
   }
   if (valid < 2) return 0.0;
+  // The grid spans the box of the bulk of the points (0.5 % cut off at each end of each axis,
+  // read on up to 65 536 of them), not of all: a few stray reflections metres away would
+  // otherwise stretch it until the whole panel fell into a handful of columns. Points outside
+  // are clamped into the edge columns, which only moves them inward, so the rings' bound on
+  // what is left unseen still holds: the same two nearest, as exactly.
+  {
+    const std::size_t step = std::max<std::size_t>(1, size / 65536);
+    std::array<std::vector<double>, 3> coords;
+    for (std::size_t i = 0; i < size; i += step) {
+      const auto& p = cloud[i];
+      if (!finite(p)) continue;
+      coords[0].push_back(p.x);
+      coords[1].push_back(p.y);
+      coords[2].push_back(p.z);
+    }
+    if (coords[0].size() >= 200) {
+      for (int a = 0; a < 3; ++a) {
+        auto& c = coords[a];
+        const std::size_t k = c.size() / 200;
+        std::nth_element(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(k), c.end());
+        const double low = c[k];
+        std::nth_element(c.begin(), c.end() - 1 - static_cast<std::ptrdiff_t>(k), c.end());
+        const double high = c[c.size() - 1 - k];
+        lo[a] = std::max(lo[a], low);
+        hi[a] = std::min(hi[a], high);
+      }
+    }
+  }
   const Eigen::Vector3d ext = hi - lo;
   // Column axes a0, a1: the two largest extents; the columns run along the third.
   std::array<int, 3> axes = {0, 1, 2};
