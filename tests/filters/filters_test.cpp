@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include <tuple>
+
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -90,6 +94,30 @@ TEST(VoxelGrid, FiltersABoxWithMoreLeavesThanPclCanIndex) {
   out = filters::voxelGrid(cloud, 0.01);
   EXPECT_GE(out->size(), 201u);
   EXPECT_LE(out->size(), 209u);
+}
+
+// Strays a kilometre off a panel make the box too large for PCL's index: the result is the
+// panel's own grid plus one leaf per stray, as if each had been filtered alone.
+TEST(VoxelGrid, StraysFarOffThePanelAreCutAwayNotHalvedTowards) {
+  auto panel = test::makeNoisyPlane(150, 0.2f, 0.01f);
+  Cloud with = *panel;
+  for (float far : {1.0e6f, -7.0e5f}) {
+    pcl::PointNormal p{};
+    p.x = far; p.y = 3.0f; p.z = 0.3f * far;
+    p.normal_z = 1.0f;
+    with.push_back(p);
+  }
+  auto alone = filters::voxelGrid(*panel, 0.5);
+  auto out = filters::voxelGrid(with, 0.5);
+  ASSERT_EQ(out->size(), alone->size() + 2);
+  auto key = [](const pcl::PointNormal& p) { return std::make_tuple(p.x, p.y, p.z); };
+  std::vector<std::tuple<float, float, float>> a, b;
+  for (const auto& p : *alone) a.push_back(key(p));
+  for (const auto& p : *out)
+    if (std::abs(p.x) < 1.0e4f) b.push_back(key(p));
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  EXPECT_EQ(a, b);
 }
 
 TEST(CropBox, KeepsInsideOrOutside) {

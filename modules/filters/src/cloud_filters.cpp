@@ -125,7 +125,26 @@ CloudPtr voxelGrid(const Cloud& cloud, double leaf_size) {
                           (std::floor(extent.z() / leaf_size) + 1);
     int axis = 0;
     extent.maxCoeff(&axis);
-    const double cut = std::floor(0.5 * (lo.getVector3fMap()[axis] + hi.getVector3fMap()[axis]) / leaf_size) * leaf_size;
+    const double lo_a = lo.getVector3fMap()[axis], hi_a = hi.getVector3fMap()[axis];
+    double cut = std::floor(0.5 * (lo_a + hi_a) / leaf_size) * leaf_size;
+    if (leaves > max_leaves && part.size() >= 200) {
+      // Stray points far off the bulk (a reflection a kilometre away) are cut away first, at a
+      // leaf boundary just outside the bulk (0.5 % of the points cut off at either end): halving
+      // the box would copy the whole panel some twenty times before the strays were apart.
+      std::vector<float> v;
+      const std::size_t step = std::max<std::size_t>(1, part.size() / 65536);
+      for (std::size_t i = 0; i < part.size(); i += step) v.push_back(part[i].getVector3fMap()[axis]);
+      const std::size_t k = v.size() / 200;
+      std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+      const double bulk_lo = v[k];
+      std::nth_element(v.begin(), v.end() - 1 - static_cast<std::ptrdiff_t>(k), v.end());
+      const double bulk_hi = v[v.size() - 1 - k];
+      const double span = hi_a - lo_a;
+      double strays_cut = std::numeric_limits<double>::quiet_NaN();
+      if (hi_a - bulk_hi > 0.25 * span) strays_cut = (std::floor(bulk_hi / leaf_size) + 1.0) * leaf_size;
+      else if (bulk_lo - lo_a > 0.25 * span) strays_cut = std::floor(bulk_lo / leaf_size) * leaf_size;
+      if (strays_cut > lo_a && strays_cut < hi_a) cut = strays_cut;
+    }
     if (leaves <= max_leaves || part.size() < 2 || !(cut > lo.getVector3fMap()[axis])) {
       pcl::VoxelGrid<pcl::PointNormal> filter;
       filter.setInputCloud(share(part));
