@@ -11,24 +11,14 @@
 #include "dingdent/geometry/vertex_adjacency.h"
 #include "dingdent/pipeline/chain.h"
 #include "dingdent/pipeline/chain_runner.h"
+#include "test_support.h"
 
 using namespace dingdent;
 using namespace dingdent::pipeline;
 
 namespace {
 
-geometry::TriangleMesh gridMesh(int n) {
-  geometry::TriangleMesh m;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) m.vertices.emplace_back(float(i), float(j), 0.0f);
-  for (int j = 0; j + 1 < n; ++j)
-    for (int i = 0; i + 1 < n; ++i) {
-      const int a = j * n + i, b = a + 1, c = a + n, d = c + 1;
-      m.triangles.emplace_back(a, b, d);
-      m.triangles.emplace_back(a, d, c);
-    }
-  return m;
-}
+geometry::TriangleMesh gridMesh(int n) { return test::makeGridMesh(n, 1.0f); }
 
 bool sameAdjacency(const geometry::VertexAdjacency& a, const geometry::VertexAdjacency& b) {
   return a.start == b.start && a.nbr == b.nbr && a.boundary == b.boundary;

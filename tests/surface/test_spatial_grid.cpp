@@ -1,6 +1,7 @@
-// The ball-pivoting grid's run scan (forEachRunInBox, which findCandidate filters four points
-// at a time) against its point scan (forEachInBox): the same points in the same order, and the
-// by-axis coordinates those of the input points.
+// The ball-pivoting grid's box scans (forEachRunInBox, which findCandidate filters four points
+// at a time, and forEachInBox over the same runs) against every point: each point inside the
+// box reported once, nothing from beyond the cells around it, in slot order, and the by-axis
+// coordinates those of the input points.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -14,7 +15,7 @@ namespace {
 using dingdent::surface::detail::Parallel;
 using dingdent::surface::detail::SpatialGrid;
 
-TEST(SpatialGrid, RunsHoldTheBoxsPointsInTheSameOrder) {
+TEST(SpatialGrid, BoxScansHoldEveryPointOfTheBoxOnceInSlotOrder) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> u(-20.0f, 20.0f), h(-0.5f, 0.5f);
   for (int shape = 0; shape < 3; ++shape) {
@@ -46,13 +47,34 @@ TEST(SpatialGrid, RunsHoldTheBoxsPointsInTheSameOrder) {
         const Eigen::Vector3d half(e(rng), e(rng), e(rng));
         using Seen = std::pair<std::uint32_t, std::array<float, 3>>;
         std::vector<Seen> by_point, by_run;
+        std::vector<std::uint32_t> slots;
         grid.forEachInBox(m - half, m + half, [&](std::uint32_t id, const float* p) {
           by_point.push_back({id, {p[0], p[1], p[2]}});
         });
         grid.forEachRunInBox(m - half, m + half, [&](std::uint32_t b, std::uint32_t end) {
           ASSERT_LT(b, end);
-          for (std::uint32_t s = b; s < end; ++s) by_run.push_back({grid.ids()[s], {grid.xs()[s], grid.ys()[s], grid.zs()[s]}});
+          for (std::uint32_t s = b; s < end; ++s) {
+            slots.push_back(s);
+            by_run.push_back({grid.ids()[s], {grid.xs()[s], grid.ys()[s], grid.zs()[s]}});
+          }
         });
+        for (std::size_t k = 1; k < slots.size(); ++k) ASSERT_LT(slots[k - 1], slots[k]) << "slot order, each once";
+        std::vector<char> reported(pos.size() / 3, 0);
+        for (const auto& [id, xyz] : by_run) reported[id] = 1;
+        for (std::size_t id = 0; id < reported.size(); ++id) {
+          bool inside = true, near = true;
+          for (int k = 0; k < 3; ++k) {
+            const double v = pos[3 * id + k];
+            inside = inside && v >= m[k] - half[k] && v <= m[k] + half[k];
+            near = near && v >= m[k] - half[k] - cell - 1e-6 && v <= m[k] + half[k] + cell + 1e-6;
+          }
+          if (inside) {
+            ASSERT_TRUE(reported[id]) << "point " << id << " inside the box not reported";
+          }
+          if (!near) {
+            ASSERT_FALSE(reported[id]) << "point " << id << " beyond the box's cells reported";
+          }
+        }
         ASSERT_EQ(by_point, by_run) << "shape " << shape << ", cell " << cell << ", query " << q;
       }
     }

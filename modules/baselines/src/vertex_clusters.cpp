@@ -1,6 +1,7 @@
 #include "dingdent/baselines/vertex_clusters.h"
 
 #include "dingdent/geometry/vertex_adjacency.h"
+#include "dingdent/segmentation/disjoint_sets.h"
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -34,21 +35,7 @@ inline float flannDist2(const Eigen::Vector3f& q, const Eigen::Vector3f& p) {
   return r;
 }
 
-struct DisjointSets {
-  std::vector<std::uint32_t> parent;
-  explicit DisjointSets(std::size_t n) : parent(n) {
-    for (std::size_t i = 0; i < n; ++i) parent[i] = static_cast<std::uint32_t>(i);
-  }
-  std::uint32_t find(std::uint32_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  }
-  void unite(std::uint32_t a, std::uint32_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
+using segmentation::DisjointSets;
 
 // What pcl::EuclideanClusterExtraction (sorted k-d tree) makes of the points, as sets: each
 // radius search's first result is skipped as the query point itself, so when every point is

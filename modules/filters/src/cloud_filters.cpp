@@ -14,8 +14,10 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "dingdent/filters/normal_estimation.h"
+#include "bulk_range.h"
 #include "neighbour_grid.h"
 
 namespace dingdent::filters {
@@ -127,18 +129,14 @@ CloudPtr voxelGrid(const Cloud& cloud, double leaf_size) {
     extent.maxCoeff(&axis);
     const double lo_a = lo.getVector3fMap()[axis], hi_a = hi.getVector3fMap()[axis];
     double cut = std::floor(0.5 * (lo_a + hi_a) / leaf_size) * leaf_size;
-    if (leaves > max_leaves && part.size() >= 200) {
+    if (leaves > max_leaves) {
       // Stray points far off the bulk (a reflection a kilometre away) are cut away first, at a
       // leaf boundary just outside the bulk (0.5 % of the points cut off at either end): halving
       // the box would copy the whole panel some twenty times before the strays were apart.
-      std::vector<float> v;
-      const std::size_t step = std::max<std::size_t>(1, part.size() / 65536);
-      for (std::size_t i = 0; i < part.size(); i += step) v.push_back(part[i].getVector3fMap()[axis]);
-      const std::size_t k = v.size() / 200;
-      std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-      const double bulk_lo = v[k];
-      std::nth_element(v.begin(), v.end() - 1 - static_cast<std::ptrdiff_t>(k), v.end());
-      const double bulk_hi = v[v.size() - 1 - k];
+      const auto bulk = detail::bulkRange(part.size(), [&](std::size_t i) -> std::optional<double> {
+        return static_cast<double>(part[i].getVector3fMap()[axis]);
+      });
+      const double bulk_lo = bulk ? bulk->first : lo_a, bulk_hi = bulk ? bulk->second : hi_a;
       const double span = hi_a - lo_a;
       double strays_cut = std::numeric_limits<double>::quiet_NaN();
       if (hi_a - bulk_hi > 0.25 * span) strays_cut = (std::floor(bulk_hi / leaf_size) + 1.0) * leaf_size;

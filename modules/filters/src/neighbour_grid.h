@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "dingdent/geometry/cloud_fwd.h"
+#include "flann_distance.h"
 
 #ifdef DINGDENT_HAVE_TBB
 #include <tbb/blocked_range.h>
@@ -99,13 +100,7 @@ private:
     std::memcpy(&v, &u, sizeof v);
     return v;
   }
-  static float dist2(const float* q, const float* p) {
-    const float dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
-    float r = dx * dx;
-    r += dy * dy;
-    r += dz * dz;
-    return r;
-  }
+  static float dist2(const float* q, const float* p) { return flannDist2(q, p); }
   std::int64_t coord(int axis, double v) const;
   // nearestK over the occupied cells ranked by distance: for a query far from every point.
   void nearestKByCells(const float* q, std::size_t want, std::vector<std::pair<float, int>>& out) const;

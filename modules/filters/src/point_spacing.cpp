@@ -10,22 +10,18 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <vector>
+
+#include "bulk_range.h"
+#include "flann_distance.h"
 
 namespace dingdent::filters {
 namespace {
+using detail::flannDist2;
 
 std::size_t strideFor(std::size_t size, std::size_t sample) {
   return std::max<std::size_t>(1, size / std::max<std::size_t>(1, sample));
-}
-
-// FLANN's L2_Simple in float, in its order: ((dx dx) + dy dy) + dz dz.
-inline float dist2(const float* q, const float* p) {
-  const float dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
-  float r = dx * dx;
-  r += dy * dy;
-  r += dz * dz;
-  return r;
 }
 
 }  // namespace
@@ -57,27 +53,14 @@ double meanPointSpacing(const Cloud& cloud, std::size_t sample) {
   // otherwise stretch it until the whole panel fell into a handful of columns. Points outside
   // are clamped into the edge columns, which only moves them inward, so the rings' bound on
   // what is left unseen still holds: the same two nearest, as exactly.
-  {
-    const std::size_t step = std::max<std::size_t>(1, size / 65536);
-    std::array<std::vector<double>, 3> coords;
-    for (std::size_t i = 0; i < size; i += step) {
-      const auto& p = cloud[i];
-      if (!finite(p)) continue;
-      coords[0].push_back(p.x);
-      coords[1].push_back(p.y);
-      coords[2].push_back(p.z);
-    }
-    if (coords[0].size() >= 200) {
-      for (int a = 0; a < 3; ++a) {
-        auto& c = coords[a];
-        const std::size_t k = c.size() / 200;
-        std::nth_element(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(k), c.end());
-        const double low = c[k];
-        std::nth_element(c.begin(), c.end() - 1 - static_cast<std::ptrdiff_t>(k), c.end());
-        const double high = c[c.size() - 1 - k];
-        lo[a] = std::max(lo[a], low);
-        hi[a] = std::min(hi[a], high);
-      }
+  for (int a = 0; a < 3; ++a) {
+    const auto bulk = detail::bulkRange(size, [&](std::size_t i) -> std::optional<double> {
+      if (!finite(cloud[i])) return std::nullopt;
+      return static_cast<double>(cloud[i].getVector3fMap()[a]);
+    });
+    if (bulk) {
+      lo[a] = std::max(lo[a], bulk->first);
+      hi[a] = std::min(hi[a], bulk->second);
     }
   }
   const Eigen::Vector3d ext = hi - lo;
@@ -148,7 +131,7 @@ double meanPointSpacing(const Cloud& cloud, std::size_t sample) {
           if (w < 0 || w >= n1) continue;
           const std::size_t c = static_cast<std::size_t>(u * n1 + w);
           for (std::uint32_t s = start[c]; s < start[c + 1]; ++s) {
-            const float d2 = dist2(q, &pos[3 * std::size_t(s)]);
+            const float d2 = flannDist2(q, &pos[3 * std::size_t(s)]);
             ++seen;
             if (d2 < best[1]) {
               if (d2 < best[0]) {

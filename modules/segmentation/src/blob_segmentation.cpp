@@ -5,27 +5,10 @@
 
 #include "dingdent/analysis/morton.h"
 #include "dingdent/common/error.h"
+#include "dingdent/segmentation/disjoint_sets.h"
 
 namespace dingdent::segmentation {
 namespace {
-
-// Union-find over voxel indices, with path halving; roots are the smallest index so that
-// segment numbering follows key order.
-struct DisjointSets {
-  std::vector<std::uint32_t> parent;
-  explicit DisjointSets(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
-  std::uint32_t find(std::uint32_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  }
-  void unite(std::uint32_t a, std::uint32_t b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) return;
-    if (a < b) parent[b] = a;
-    else parent[a] = b;
-  }
-};
 
 long indexOf(const std::vector<std::uint64_t>& sorted, std::uint64_t key) {
   const auto it = std::lower_bound(sorted.begin(), sorted.end(), key);

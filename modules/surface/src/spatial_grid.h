@@ -35,38 +35,17 @@ public:
   // box [lo, hi]. Order is deterministic (cell order, then point order).
   template <class F>
   void forEachInBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, F&& f) const {
-    std::int64_t a[3], b[3];
-    for (int k = 0; k < 3; ++k) {
-      const int ax = axis_[k];
-      a[k] = clampCoord(static_cast<std::int64_t>((lo[ax] - origin_[ax]) * inv_));
-      b[k] = clampCoord(static_cast<std::int64_t>((hi[ax] - origin_[ax]) * inv_));
-    }
-    if (b[0] >= static_cast<std::int64_t>(col_first_row_.size()) - 1)
-      b[0] = static_cast<std::int64_t>(col_first_row_.size()) - 2;
-    const auto a1 = static_cast<std::uint32_t>(a[1]), b1 = static_cast<std::uint32_t>(b[1]);
-    const auto a2 = static_cast<std::uint32_t>(a[2]), b2 = static_cast<std::uint32_t>(b[2]);
-    for (std::int64_t i0 = a[0]; i0 <= b[0]; ++i0) {
-      const std::uint32_t* rows_begin = row_i1_.data() + col_first_row_[i0];
-      const std::uint32_t* rows_end = row_i1_.data() + col_first_row_[i0 + 1];
-      for (const std::uint32_t* r = lowerBound(rows_begin, rows_end, a1); r != rows_end && *r <= b1; ++r) {
-        const std::size_t row = static_cast<std::size_t>(r - row_i1_.data());
-        const std::uint32_t cend = row_first_cell_[row + 1];
-        for (std::uint32_t c = row_first_cell_[row]; c < cend; ++c) {
-          const std::uint32_t i2 = cell_i2_[c];
-          if (i2 < a2) continue;
-          if (i2 > b2) break;
-          const std::uint32_t end = cell_start_[c + 1];
-          for (std::uint32_t s = cell_start_[c]; s < end; ++s) {
-            const float q[3] = {cx_[s], cy_[s], cz_[s]};
-            f(ids_[s], static_cast<const float*>(q));
-          }
-        }
+    forEachRunInBox(lo, hi, [&](std::uint32_t begin, std::uint32_t end) {
+      for (std::uint32_t s = begin; s < end; ++s) {
+        const float q[3] = {cx_[s], cy_[s], cz_[s]};
+        f(ids_[s], static_cast<const float*>(q));
       }
-    }
+    });
   }
 
-  // The same points in the same order as forEachInBox, as runs of consecutive slots: f(begin,
-  // end) once per row of cells (the row's cells overlapping the box hold consecutive points).
+  // The points of the cells overlapping the box as runs of consecutive slots, in slot order:
+  // f(begin, end) once per row of cells (the row's cells overlapping the box hold consecutive
+  // points). forEachInBox walks these runs.
   // Slot s holds point ids()[s] at xs()[s], ys()[s], zs()[s].
   template <class F>
   void forEachRunInBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, F&& f) const {
