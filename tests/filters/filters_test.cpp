@@ -97,8 +97,9 @@ TEST(VoxelGrid, FiltersABoxWithMoreLeavesThanPclCanIndex) {
 }
 
 // Strays a kilometre off a panel make the box too large for PCL's index: the result is the
-// panel's own grid plus one leaf per stray, as if each had been filtered alone.
-TEST(VoxelGrid, StraysFarOffThePanelAreCutAwayNotHalvedTowards) {
+// panel's own grid plus one leaf per stray, as if each had been filtered alone (the split that
+// cuts the strays away first is checked for its result here; its speed is in the commit, measured).
+TEST(VoxelGrid, StraysFarOffThePanelGiveThePanelsOwnGridAndALeafEach) {
   auto panel = test::makeNoisyPlane(150, 0.2f, 0.01f);
   Cloud with = *panel;
   for (float far : {1.0e6f, -7.0e5f}) {
