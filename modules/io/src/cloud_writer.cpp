@@ -12,7 +12,7 @@
 #include "dingdent/common/error.h"
 #include "dingdent/io/scan_writer.h"
 #include "file_checks.h"
-#include "quiet_libraries.h"
+#include "dingdent/io/quiet_libraries.h"
 #include "write_support.h"
 
 namespace dingdent::io {
@@ -55,7 +55,7 @@ void writeCloud(const std::string& path, const Cloud& cloud, bool with_normals) 
   }
   int status = -1;
   try {
-    detail::QuietLibraries quiet;
+    QuietLibraries quiet;
     if (with_normals) {
       status = writeWithPcl(path, cloud, ply);
     } else {

@@ -11,7 +11,7 @@
 #include "dingdent/io/scan_writer.h"
 #include "file_checks.h"
 #include "ply_mesh_writer.h"
-#include "quiet_libraries.h"
+#include "dingdent/io/quiet_libraries.h"
 #include "write_support.h"
 
 namespace dingdent::io {
@@ -72,7 +72,7 @@ void writeMesh(const std::string& path, const geometry::TriangleMesh& mesh, cons
   geometry::toPolygonMesh(mesh, polygon_mesh);
   bool ok = false;
   try {
-    detail::QuietLibraries quiet;
+    QuietLibraries quiet;
     if (ext == ".obj")
       ok = pcl::io::saveOBJFile(path, polygon_mesh, 9) == 0;  // 9 digits: floats round-trip exactly
     else

@@ -8,7 +8,7 @@
 #include "dingdent/common/error.h"
 #include "format_readers.h"
 #include "pcd_header.h"
-#include "quiet_libraries.h"
+#include "dingdent/io/quiet_libraries.h"
 
 namespace dingdent::io::detail {
 

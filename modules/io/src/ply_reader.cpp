@@ -10,7 +10,7 @@
 #include "format_readers.h"
 #include "ply_header.h"
 #include "polygon_faces.h"
-#include "quiet_libraries.h"
+#include "dingdent/io/quiet_libraries.h"
 
 namespace dingdent::io::detail {
 

@@ -14,7 +14,7 @@
 #include "file_checks.h"
 #include "format_readers.h"
 #include "polygon_faces.h"
-#include "quiet_libraries.h"
+#include "dingdent/io/quiet_libraries.h"
 #include "scan_limits.h"
 #include "text_tokens.h"
 

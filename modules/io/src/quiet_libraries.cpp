@@ -1,11 +1,11 @@
-#include "quiet_libraries.h"
+#include "dingdent/io/quiet_libraries.h"
 
 #include <pcl/console/print.h>
 #include <vtkObject.h>
 
 #include <mutex>
 
-namespace dingdent::io::detail {
+namespace dingdent::io {
 namespace {
 // The settings are process-wide: with readers on several threads, the first one in saves
 // them and the last one out restores them.
@@ -33,4 +33,4 @@ QuietLibraries::~QuietLibraries() {
   }
 }
 
-}  // namespace dingdent::io::detail
+}  // namespace dingdent::io
