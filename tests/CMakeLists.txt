@@ -13,6 +13,13 @@ target_compile_definitions(dingdent_test_support PUBLIC
   DINGDENT_SHARED_DATA="${DINGDENT_SHARED_DATA}"
   DINGDENT_BINARY="$<TARGET_FILE_DIR:dingdent_app>/dingdent")
 
+# For tests that render (tests/viz, the experiment's plots): a display and PNG pixels.
+if(TARGET dingdent::viz)
+  add_library(dingdent_test_display STATIC support/display_support.cpp)
+  target_include_directories(dingdent_test_display PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(dingdent_test_display PUBLIC GTest::gtest PRIVATE dingdent::viz dingdent_pcl)
+endif()
+
 # dingdent_test(NAME <name> SOURCES ... LIBS ...): one gtest executable, its tests
 # discovered when ctest runs (not at build time, which would slow the build).
 function(dingdent_test)

@@ -8,5 +8,7 @@ dingdent_module(NAME experiment SOURCES
   src/process_pool.cpp
   src/experiment_runner.cpp
   src/result_table.cpp
+  src/chart_png.cpp
   src/sweep_plot.cpp
+  src/reliability_plot.cpp
   DEPENDS dingdent::evaluation dingdent::common dingdent::viz nlohmann_json::nlohmann_json yaml-cpp PCL)

@@ -19,17 +19,8 @@ namespace {
 // How many pixels in a (2r+1)^2 window around (col, row) are within tol of the colour.
 int matching(const Png& png, Eigen::Vector2d at, const viz::Rgb& color, int r = 2, int tol = 40) {
   const auto want = viz::toBytes(color);
-  int n = 0;
-  for (int dr = -r; dr <= r; ++dr)
-    for (int dc = -r; dc <= r; ++dc) {
-      const int c = static_cast<int>(std::lround(at.x())) + dc, w = static_cast<int>(std::lround(at.y())) + dr;
-      if (c < 0 || w < 0 || c >= png.width || w >= png.height) continue;
-      const auto got = png.at(c, w);
-      bool ok = true;
-      for (int k = 0; k < 3; ++k) ok = ok && std::abs(got[k] - want[k]) <= tol;
-      n += ok ? 1 : 0;
-    }
-  return n;
+  const int col = static_cast<int>(std::lround(at.x())), row = static_cast<int>(std::lround(at.y()));
+  return png.countNear({want[0], want[1], want[2]}, tol, col - r, row - r, col + r, row + r);
 }
 
 TEST(KnownRun, HasOneDentAndOneDingAndAMeshWithS) {

@@ -1,17 +1,8 @@
 #include "viz_test_support.h"
 
-#include <vtkImageData.h>
-#include <vtkPNGReader.h>
-#include <vtkSmartPointer.h>
-
-#include <cstdlib>
-#include <fstream>
-
 #include "dented_grid.h"
 #include "dingdent/io/scan_writer.h"
 #include "dingdent/pipeline/scan_run.h"
-#include "dingdent/viz/display.h"
-#include "dingdent/viz/virtual_display.h"
 
 namespace dingdent::test {
 namespace fs = std::filesystem;
@@ -54,54 +45,6 @@ const fs::path& knownRunDir() { return known().run_dir; }
 
 std::shared_ptr<viz::RunFolder> knownRun() {
   return std::make_shared<viz::RunFolder>(viz::loadRunFolder(knownRunDir()));
-}
-
-bool ensureDisplay(std::string* why) {
-  static viz::VirtualDisplay* xvfb = nullptr;  // lives until the program ends
-  if (viz::probeDisplay().usable) return true;
-  if (!xvfb) {
-    xvfb = new viz::VirtualDisplay();
-    if (!xvfb->start()) {
-      *why = xvfb->problem();
-      return false;
-    }
-    std::atexit([] { xvfb->stop(); });
-  }
-  const auto status = viz::probeDisplay();
-  if (!status.usable) *why = status.problem;
-  return status.usable;
-}
-
-std::array<int, 3> Png::at(int col, int row) const {
-  const std::size_t i = (static_cast<std::size_t>(row) * width + col) * 3;
-  return {rgb[i], rgb[i + 1], rgb[i + 2]};
-}
-
-Png readPng(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return decodePng(std::string(std::istreambuf_iterator<char>(in), {}));
-}
-
-Png decodePng(const std::string& bytes) {
-  Png png;
-  if (bytes.size() < 8) return png;
-  auto reader = vtkSmartPointer<vtkPNGReader>::New();
-  reader->SetMemoryBuffer(bytes.data());
-  reader->SetMemoryBufferLength(bytes.size());
-  reader->Update();
-  vtkImageData* image = reader->GetOutput();
-  int dims[3];
-  image->GetDimensions(dims);
-  png.width = dims[0];
-  png.height = dims[1];
-  const int comps = image->GetNumberOfScalarComponents();
-  png.rgb.resize(static_cast<std::size_t>(png.width) * png.height * 3);
-  for (int row = 0; row < png.height; ++row)
-    for (int col = 0; col < png.width; ++col)
-      for (int k = 0; k < 3; ++k)
-        png.rgb[(static_cast<std::size_t>(row) * png.width + col) * 3 + k] = static_cast<unsigned char>(
-            image->GetScalarComponentAsDouble(col, png.height - 1 - row, 0, std::min(k, comps - 1)));
-  return png;
 }
 
 }  // namespace dingdent::test

@@ -1,32 +1,20 @@
 #include "dingdent/experiment/sweep_plot.h"
 
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <vtkAxis.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>
-#include <vtkContextScene.h>
-#include <vtkContextView.h>
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
-#include <vtkRenderWindow.h>
-#include <vtkRenderer.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
-#include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
-#include <chrono>
 #include <map>
-#include <thread>
 
+#include "chart_png.h"
 #include "dingdent/experiment/result_table.h"
-#include "dingdent/viz/display.h"
 
 namespace dingdent::experiment {
 namespace fs = std::filesystem;
@@ -73,20 +61,14 @@ std::string plotXLabel(const ExperimentResult& result) {
   return "scan set x";
 }
 
-void SweepPlot::renderHere(const fs::path& png) const {
-  vtkNew<vtkContextView> view;
-  view->GetRenderWindow()->SetOffScreenRendering(1);
-  view->GetRenderWindow()->SetSize(width_, height_);
-  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
-  vtkNew<vtkChartXY> chart;
-  view->GetScene()->AddItem(chart);
-  chart->SetTitle(title_);
-  chart->GetTitleProperties()->SetFontSize(16);
-  chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(x_label_);
-  chart->GetAxis(vtkAxis::LEFT)->SetTitle("recall (solid), precision (dashed)");
-  chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
-  chart->GetAxis(vtkAxis::LEFT)->SetRange(0.0, 1.05);
-  chart->SetShowLegend(true);
+void SweepPlot::draw(vtkChartXY& chart) const {
+  chart.SetTitle(title_);
+  chart.GetTitleProperties()->SetFontSize(16);
+  chart.GetAxis(vtkAxis::BOTTOM)->SetTitle(x_label_);
+  chart.GetAxis(vtkAxis::LEFT)->SetTitle("recall (solid), precision (dashed)");
+  chart.GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
+  chart.GetAxis(vtkAxis::LEFT)->SetRange(0.0, 1.05);
+  chart.SetShowLegend(true);
   static const unsigned char colors[][3] = {{31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {148, 103, 189},
                                             {255, 127, 14}, {23, 190, 207}, {140, 86, 75}, {127, 127, 127}};
   for (std::size_t i = 0; i < series_.size(); ++i) {
@@ -107,74 +89,18 @@ void SweepPlot::renderHere(const fs::path& png) const {
     }
     const unsigned char* c = colors[i % 8];
     for (int column = 1; column <= 2; ++column) {
-      vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+      vtkPlot* line = chart.AddPlot(vtkChart::LINE);
       line->SetInputData(table, 0, column);
       line->SetColor(c[0], c[1], c[2], 255);
       line->SetWidth(2.5f);
       if (column == 2) line->GetPen()->SetLineType(vtkPen::DASH_LINE);
     }
   }
-  view->GetRenderWindow()->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(view->GetRenderWindow());
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(png.c_str());
-  writer->SetInputConnection(grab->GetOutputPort());
-  writer->Write();
 }
 
 PlotOutcome SweepPlot::render(const fs::path& png) const {
-  PlotOutcome outcome;
-  if (series_.empty()) {
-    outcome.problem = "nothing to plot";
-    return outcome;
-  }
-  const viz::DisplayStatus display = viz::probeDisplay();
-  if (!display.usable) {
-    outcome.problem = "no display for VTK's offscreen rendering (" + display.problem + "); run under `xvfb-run -a` for the plot";
-    return outcome;
-  }
-  std::error_code ec;
-  fs::remove(png, ec);
-  const pid_t pid = fork();
-  if (pid < 0) {
-    outcome.problem = "cannot fork the plotting process";
-    return outcome;
-  }
-  if (pid == 0) {
-    try {
-      renderHere(png);
-    } catch (...) {
-      _exit(1);
-    }
-    _exit(0);
-  }
-  const auto start = std::chrono::steady_clock::now();
-  int status = 0;
-  while (true) {
-    const pid_t done = waitpid(pid, &status, WNOHANG);
-    if (done == pid) break;
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > time_limit_) {
-      kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      outcome.problem = "VTK did not finish rendering within the time limit";
-      return outcome;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    outcome.problem = WIFSIGNALED(status) ? "VTK's renderer crashed (signal " + std::to_string(WTERMSIG(status)) + ")"
-                                          : "VTK's renderer failed";
-    return outcome;
-  }
-  if (!fs::exists(png, ec) || fs::file_size(png, ec) == 0) {
-    outcome.problem = "VTK wrote no image";
-    return outcome;
-  }
-  outcome.written = true;
-  return outcome;
+  if (series_.empty()) return PlotOutcome{false, "nothing to plot"};
+  return renderChartPng(png, width_, height_, time_limit_, [this](vtkChartXY& chart) { draw(chart); });
 }
 
 }  // namespace dingdent::experiment

@@ -8,17 +8,15 @@
 #include <vector>
 
 #include "dingdent/experiment/experiment_runner.h"
+#include "dingdent/experiment/plot_outcome.h"
+
+class vtkChartXY;
 
 namespace dingdent::experiment {
 
 struct PlotSeries {
   std::string name;
   std::vector<double> x, recall, precision;  // sorted by x
-};
-
-struct PlotOutcome {
-  bool written = false;
-  std::string problem;  // why not
 };
 
 // The series of a one-parameter experiment: a single sweep with one numeric parameter
@@ -39,7 +37,7 @@ public:
   PlotOutcome render(const std::filesystem::path& png) const;
 
 private:
-  void renderHere(const std::filesystem::path& png) const;  // in the child
+  void draw(vtkChartXY& chart) const;  // in the rendering child
   std::string title_, x_label_;
   std::vector<PlotSeries> series_;
   int width_ = 900, height_ = 520;
