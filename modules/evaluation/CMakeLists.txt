@@ -1,1 +1,1 @@
-dingdent_module(NAME evaluation SOURCES src/json_file.cpp src/ground_truth.cpp src/detection_report.cpp src/detection_matcher.cpp src/suite_table.cpp src/evaluation_json.cpp src/score_statistics.cpp DEPENDS dingdent::common nlohmann_json::nlohmann_json Eigen3::Eigen)
+dingdent_module(NAME evaluation SOURCES src/json_file.cpp src/ground_truth.cpp src/detection_report.cpp src/detection_matcher.cpp src/suite_table.cpp src/evaluation_json.cpp src/score_statistics.cpp src/corpus_scores.cpp DEPENDS dingdent::common nlohmann_json::nlohmann_json Eigen3::Eigen)

@@ -1,8 +1,12 @@
-// dingdent evaluate-suite DIR [--config FILE.yaml]: runs the chain on every scan in DIR that
-// has a NAME.truth.json (with the truth's operator size range and viewpoint), scores each,
-// and writes OUT/suite.md and OUT/suite.csv (one row per scan and a total row, over all truths
-// and over the target scope), and each scan's matches, misses and false alarms to
-// OUT/runs/NAME/evaluation.json.
+// dingdent evaluate-suite DIR... [--config FILE.yaml] [--jobs N]: runs the chain on every scan
+// in each DIR that has a NAME.truth.json (with the truth's operator size range, viewpoint and
+// units), scores each, and writes per DIR suite.md and suite.csv (one row per scan and a total
+// row, over all truths and over the target scope) and each scan's matches, misses and false
+// alarms to runs/NAME/evaluation.json; with one DIR into OUT itself, with several into
+// OUT/<DIR name>/. Over all DIRs side by side (train | test): OUT/scores.md (the summary with
+// intervals, certainty AUROC and calibration, measurement errors, time and memory, then the
+// per-condition tables), OUT/summary.csv, OUT/conditions.csv, OUT/<set>-detections.csv and
+// the reliability diagram OUT/reliability.png (corpus_scores.h says what each figure means).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -18,9 +22,12 @@
 #include "commands.h"
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
+#include "dingdent/evaluation/corpus_scores.h"
 #include "dingdent/evaluation/detection_matcher.h"
 #include "dingdent/evaluation/evaluation_json.h"
 #include "dingdent/evaluation/suite_table.h"
+#include "dingdent/experiment/process_pool.h"
+#include "dingdent/experiment/reliability_plot.h"
 #include "dingdent/pipeline/scan_run.h"
 
 namespace dingdent::app {
@@ -28,10 +35,12 @@ namespace {
 namespace fs = std::filesystem;
 
 struct SuiteArgs {
-  std::string dir, config, output;
+  std::vector<std::string> dirs;
+  std::string config, output;
   std::vector<std::string> overrides;
   double tolerance_mm = 2.0;
   bool subprocess = false;
+  int jobs = 1;
 };
 
 struct SuiteScan {
@@ -68,100 +77,169 @@ fs::path scanBeside(const SuiteScan& s, const evaluation::GroundTruth& truth) {
   return {};
 }
 
-std::string shellQuote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 std::string formatVector(const Eigen::Vector3d& v) {
   char buffer[96];
   std::snprintf(buffer, sizeof buffer, "%.4f,%.4f,%.4f", v.x(), v.y(), v.z());
   return buffer;
 }
 
-// Runs the chain on one scan; the report lands in run_dir/report.json. Throws on failure.
-void runOne(const SuiteArgs& args, const fs::path& scan, const evaluation::GroundTruth& truth, const fs::path& run_dir) {
-  const double min_size = truth.min_size_mm > 0.0 ? truth.min_size_mm : 5.0;
-  const double max_size = truth.max_size_mm > 0.0 ? truth.max_size_mm : 50.0;
-  if (!args.subprocess) {
-    pipeline::ScanRunOptions options;
-    options.input = scan.string();
-    if (!args.config.empty()) options.config_path = args.config;
-    options.output_dir = run_dir.string();
-    if (truth.viewpoint) options.viewpoint = truth.viewpoint->cast<float>();
-    options.min_size_mm = min_size;
-    options.max_size_mm = max_size;
-    options.overrides = args.overrides;
-    pipeline::runScan(options);
-    return;
+double minSize(const evaluation::GroundTruth& t) { return t.min_size_mm > 0.0 ? t.min_size_mm : 5.0; }
+double maxSize(const evaluation::GroundTruth& t) { return t.max_size_mm > 0.0 ? t.max_size_mm : 50.0; }
+
+// Runs the chain on one scan in this process; the report lands in run_dir/report.json.
+void runInProcess(const SuiteArgs& args, const fs::path& scan, const evaluation::GroundTruth& truth, const fs::path& run_dir) {
+  pipeline::ScanRunOptions options;
+  options.input = scan.string();
+  if (!args.config.empty()) options.config_path = args.config;
+  options.output_dir = run_dir.string();
+  if (truth.viewpoint) options.viewpoint = truth.viewpoint->cast<float>();
+  options.min_size_mm = minSize(truth);
+  options.max_size_mm = maxSize(truth);
+  options.unit_scale = truth.units == "m" ? 1000.0 : 1.0;
+  options.overrides = args.overrides;
+  pipeline::runScan(options);
+}
+
+// The same as a `dingdent run` command line, for a child process: a crash in one scan stays
+// one row, and the child's time and peak memory are its own.
+std::vector<std::string> runCommand(const SuiteArgs& args, const fs::path& self, const fs::path& scan,
+                                    const evaluation::GroundTruth& truth, const fs::path& run_dir) {
+  auto text = [](double v) {
+    std::ostringstream o;
+    o << v;
+    return o.str();
+  };
+  std::vector<std::string> argv{self.string(), "-q", "run", scan.string(), "--output", run_dir.string(),
+                                "--min-size", text(minSize(truth)), "--max-size", text(maxSize(truth)),
+                                "--units", truth.units, "--no-html"};  // as in-process runs: no inspection page
+  if (truth.viewpoint) argv.insert(argv.end(), {"--viewpoint", formatVector(*truth.viewpoint)});
+  if (!args.config.empty()) argv.insert(argv.end(), {"--config", args.config});
+  for (const std::string& o : args.overrides) argv.insert(argv.end(), {"--set", o});
+  return argv;
+}
+
+std::string lastLine(const fs::path& log) {
+  std::ifstream in(log);
+  std::string last, line;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last;
+}
+
+// One scan of a set, from its truth to its score.
+struct PendingScan {
+  SuiteScan scan;
+  evaluation::GroundTruth truth;
+  fs::path scan_path, run_dir;
+  evaluation::SuiteRow row;
+  evaluation::SceneScore score;
+  bool ready = false;  // truth read and scan found: it can run
+};
+
+PendingScan prepare(const SuiteScan& s, const fs::path& runs, const evaluation::DetectionMatcher& matcher) {
+  PendingScan p;
+  p.scan = s;
+  p.row.scan = p.score.scene = s.name;
+  try {
+    p.truth = evaluation::readGroundTruth(s.truth_path.string());
+    p.score.truth = p.truth;
+    p.row.metrics.truths = p.truth.deformations.size();
+    p.score.result = matcher.match(p.truth, {});  // the truth counts, should the run fail
+    p.row.target = p.score.result.target;
+    p.scan_path = scanBeside(s, p.truth);
+    if (p.scan_path.empty()) throw InputError(s.truth_path.string(), "no scan file " + s.name + ".<ply|pcd|obj|stl|xyz> beside it");
+    p.run_dir = runs / s.name;
+    p.ready = true;
+  } catch (const std::exception& e) {
+    p.row.error = p.score.error = e.what();
+    log::warn("evaluate-suite: " + s.name + ": " + p.row.error);
   }
-  // A separate process per scan: a crash in one scan cannot take the suite down.
-  // (Resolved here: inside the shell, /proc/self/exe would be the shell.)
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) throw InputError("--subprocess", "cannot find the dingdent executable (" + ec.message() + ")");
-  std::ostringstream cmd;
-  cmd << shellQuote(self.string()) << " -q run " << shellQuote(scan.string()) << " --output " << shellQuote(run_dir.string())
-      << " --min-size " << min_size << " --max-size " << max_size;
-  if (truth.viewpoint) cmd << " --viewpoint " << formatVector(*truth.viewpoint);
-  if (!args.config.empty()) cmd << " --config " << shellQuote(args.config);
-  for (const std::string& o : args.overrides) cmd << " --set " << shellQuote(o);
-  const fs::path log_path = run_dir.string() + ".log";
-  cmd << " >" << shellQuote(log_path.string()) << " 2>&1";
-  const int status = std::system(cmd.str().c_str());
-  if (status != 0) {
-    std::ifstream in(log_path);
-    std::string last, line;
-    while (std::getline(in, line))
-      if (!line.empty()) last = line;
-    throw InputError(scan.filename().string(), "dingdent run failed (status " + std::to_string(status) + ")" +
-                                                   (last.empty() ? std::string() : ": " + last));
+  return p;
+}
+
+// Reads the run's report and scores it; a missing or bad report makes the row failed.
+void score(PendingScan& p, const evaluation::DetectionMatcher& matcher, const evaluation::GroundTruth& truth) {
+  try {
+    const evaluation::DetectionReport report = evaluation::readDetectionReport((p.run_dir / "report.json").string());
+    const evaluation::EvaluationResult result = matcher.match(truth, report.detections);
+    p.row.metrics = result.metrics;
+    p.row.target = result.target;
+    p.row.ran = p.score.ran = true;
+    p.score.detections = report.detections;
+    p.score.result = result;
+    std::ofstream(p.run_dir / "evaluation.json", std::ios::binary)
+        << evaluation::evaluationToJson(result, truth, report.detections).dump(2) << "\n";
+  } catch (const std::exception& e) {
+    p.row.error = p.score.error = e.what();
+    log::warn("evaluate-suite: " + p.scan.name + ": " + p.row.error);
   }
 }
 
-int runSuite(const SuiteArgs& args) {
-  if (!(args.tolerance_mm >= 0.0) || !std::isfinite(args.tolerance_mm))
-    throw InputError("--tolerance", "must be a non-negative number of mm");
-  const fs::path dir(args.dir);
-  const std::vector<SuiteScan> scans = findScans(dir);
-  const fs::path out = args.output.empty() ? fs::path("out") / ("suite-" + fs::absolute(dir).lexically_normal().filename().string())
-                                           : fs::path(args.output);
-  std::error_code ec;
-  fs::create_directories(out / "runs", ec);
-  if (ec) throw InputError(out.string(), "cannot create the output folder (" + ec.message() + ")");
-
-  evaluation::DetectionMatcher matcher;
-  matcher.setTolerance(args.tolerance_mm);
-  evaluation::SuiteTable table;
-  for (const SuiteScan& s : scans) {
-    evaluation::SuiteRow row;
-    row.scan = s.name;
-    const auto start = std::chrono::steady_clock::now();
-    try {
-      const evaluation::GroundTruth truth = evaluation::readGroundTruth(s.truth_path.string());
-      row.metrics.truths = truth.deformations.size();
-      row.target = matcher.match(truth, {}).target;  // the truth counts, should the run fail
-      const fs::path scan = scanBeside(s, truth);
-      if (scan.empty()) throw InputError(s.truth_path.string(), "no scan file " + s.name + ".<ply|pcd|obj|stl|xyz> beside it");
-      const fs::path run_dir = out / "runs" / s.name;
-      log::info("evaluate-suite: " + s.name);
-      runOne(args, scan, truth, run_dir);
-      const evaluation::DetectionReport report = evaluation::readDetectionReport((run_dir / "report.json").string());
-      const evaluation::EvaluationResult result = matcher.match(truth, report.detections);
-      row.metrics = result.metrics;
-      row.target = result.target;
-      row.ran = true;
-      std::ofstream(run_dir / "evaluation.json", std::ios::binary)
-          << evaluation::evaluationToJson(result, truth, report.detections).dump(2) << "\n";
-    } catch (const std::exception& e) {
-      row.error = e.what();
-      log::warn("evaluate-suite: " + s.name + ": " + row.error);
+void runPending(const SuiteArgs& args, std::vector<PendingScan>& pending, const evaluation::DetectionMatcher& matcher) {
+  if (args.jobs <= 1 && !args.subprocess) {
+    for (PendingScan& p : pending) {
+      if (!p.ready) continue;
+      log::info("evaluate-suite: " + p.scan.name);
+      const auto start = std::chrono::steady_clock::now();
+      try {
+        runInProcess(args, p.scan_path, p.truth, p.run_dir);
+        score(p, matcher, p.truth);
+      } catch (const std::exception& e) {
+        p.row.error = p.score.error = e.what();
+        log::warn("evaluate-suite: " + p.scan.name + ": " + p.row.error);
+      }
+      p.row.seconds = p.score.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }
-    row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    table.add(row);
+    return;
   }
+  // (Resolved here: /proc/self/exe is this dingdent.)
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw InputError("--jobs", "cannot find the dingdent executable (" + ec.message() + ")");
+  std::vector<experiment::ProcessJob> jobs;
+  std::vector<std::size_t> owner;
+  for (std::size_t i = 0; i < pending.size(); ++i) {
+    if (!pending[i].ready) continue;
+    jobs.push_back({runCommand(args, self, pending[i].scan_path, pending[i].truth, pending[i].run_dir),
+                    pending[i].run_dir.string() + ".log"});
+    owner.push_back(i);
+  }
+  experiment::ProcessPool pool;
+  pool.setJobs(std::max(1, args.jobs));
+  pool.setUnsetEnvironment({"DISPLAY"});
+  log::Progress progress("evaluate-suite", jobs.size());
+  std::size_t done = 0;
+  pool.run(jobs, [&](std::size_t j, const experiment::ProcessResult& r) {
+    PendingScan& p = pending[owner[j]];
+    p.row.seconds = p.score.seconds = r.seconds;
+    if (r.max_rss_kb > 0) p.score.peak_mb = r.max_rss_kb / 1024.0;
+    if (r.ok()) {
+      score(p, matcher, p.truth);
+    } else {
+      const std::string last = lastLine(jobs[j].log);
+      p.row.error = p.score.error = p.scan_path.filename().string() + ": dingdent run failed (" +
+                                    (r.signal ? "signal " + std::to_string(r.signal) : !r.error.empty() ? r.error : "exit " + std::to_string(r.exit_code)) +
+                                    ")" + (last.empty() ? std::string() : ": " + last);
+      log::warn("evaluate-suite: " + p.scan.name + ": " + p.row.error);
+    }
+    progress.update(++done);
+  });
+  progress.finish();
+}
 
+void writeText(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    f << text;
+    if (!f) throw InputError(path.string(), "cannot write");
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw InputError(path.string(), "cannot write (" + ec.message() + ")");
+}
+
+std::string suiteMarkdown(const SuiteArgs& args, const fs::path& dir, const evaluation::SuiteTable& table) {
   std::ostringstream md;
   md << "# dingdent evaluate-suite: " << dir.filename().string() << "\n\n"
      << "Chain: " << (args.config.empty() ? std::string("built-in default") : fs::path(args.config).filename().string())
@@ -173,17 +251,92 @@ int runSuite(const SuiteArgs& args) {
      << " x the scanner's noise sigma (from the truth file). A detection matched to an out-of-scope truth counts "
         "neither as a true nor as a false positive; an out-of-scope truth left unfound is not a miss.\n\n"
      << table.targetMarkdown();
-  {
-    std::ofstream f(out / "suite.md", std::ios::binary);
-    f << md.str();
-    if (!f) throw InputError((out / "suite.md").string(), "cannot write");
+  return md.str();
+}
+
+// One set (folder) of scans: run, score, write its suite tables.
+evaluation::CorpusScores runSet(const SuiteArgs& args, const fs::path& dir, const fs::path& out, std::string& markdown) {
+  const std::vector<SuiteScan> scans = findScans(dir);
+  std::error_code ec;
+  fs::create_directories(out / "runs", ec);
+  if (ec) throw InputError(out.string(), "cannot create the output folder (" + ec.message() + ")");
+  evaluation::DetectionMatcher matcher;
+  matcher.setTolerance(args.tolerance_mm);
+  std::vector<PendingScan> pending;
+  for (const SuiteScan& s : scans) pending.push_back(prepare(s, out / "runs", matcher));
+  runPending(args, pending, matcher);
+  evaluation::SuiteTable table;
+  evaluation::CorpusScores scores;
+  for (PendingScan& p : pending) {
+    table.add(p.row);
+    scores.add(p.score);
   }
-  {
-    std::ofstream f(out / "suite.csv", std::ios::binary);
-    f << table.csv();
-    if (!f) throw InputError((out / "suite.csv").string(), "cannot write");
+  markdown = suiteMarkdown(args, dir, table);
+  writeText(out / "suite.md", markdown);
+  writeText(out / "suite.csv", table.csv());
+  return scores;
+}
+
+std::string setName(const fs::path& dir) {
+  const std::string name = fs::absolute(dir).lexically_normal().filename().string();
+  return name.empty() ? std::string("scans") : name;
+}
+
+void writeScores(const SuiteArgs& args, const std::vector<std::string>& names, const std::vector<evaluation::CorpusScores>& sets,
+                 const fs::path& out) {
+  std::vector<evaluation::CorpusSummary> summaries;
+  std::vector<std::vector<evaluation::ConditionRow>> conditions;
+  std::vector<experiment::CalibrationSeries> series;
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    summaries.push_back(sets[i].summary());
+    conditions.push_back(sets[i].conditions());
+    series.push_back({names[i], summaries.back().calibration});
+    writeText(out / (names[i] + "-detections.csv"), evaluation::detectionsCsv(sets[i]));
   }
-  std::printf("%s\ntables: %s, %s\n", md.str().c_str(), (out / "suite.md").string().c_str(), (out / "suite.csv").string().c_str());
+  experiment::ReliabilityPlot plot;
+  plot.setTitle("certainty calibration");
+  plot.setSeries(series);
+  const auto outcome = plot.render(out / "reliability.png");
+  std::ostringstream md;
+  md << "# Scores with their uncertainty\n\n"
+     << "Chain: " << (args.config.empty() ? std::string("built-in default") : fs::path(args.config).filename().string())
+     << ". Detection figures over the target scope (diameter within the operator's range, depth >= "
+     << evaluation::kTargetDepthToNoise << " x the noise sigma); recall and precision with 95% Wilson intervals, F1 with a "
+        "95% bootstrap over scenes; certainty: AUROC of true against false detections and the expected calibration "
+        "error over 10 bins (the reliability diagram: "
+     << (outcome.written ? "`reliability.png`" : "not drawn: " + outcome.problem) << ").\n\n"
+     << evaluation::summaryMarkdown(names, summaries) << "\n## By condition\n\n"
+     << "Scene conditions: recall and precision of the scenes with the label. Deformation conditions: recall of the "
+        "in-scope deformations with the label, and how many of all deformations with it were reported (for the "
+        "`size` labels below and above the range, every one reported is one the operator did not ask for).\n"
+     << evaluation::conditionsMarkdown(names, conditions);
+  writeText(out / "scores.md", md.str());
+  writeText(out / "summary.csv", evaluation::summaryCsv(names, summaries));
+  writeText(out / "conditions.csv", evaluation::conditionsCsv(names, conditions));
+}
+
+int runSuite(const SuiteArgs& args) {
+  if (!(args.tolerance_mm >= 0.0) || !std::isfinite(args.tolerance_mm))
+    throw InputError("--tolerance", "must be a non-negative number of mm");
+  if (args.jobs < 1) throw InputError("--jobs", "must be at least 1");
+  std::vector<std::string> names;
+  for (const std::string& d : args.dirs) {
+    names.push_back(setName(d));
+    for (std::size_t i = 0; i + 1 < names.size(); ++i)
+      if (names[i] == names.back()) throw InputError(d, "two folders named '" + names.back() + "': their tables would collide");
+  }
+  const fs::path out = !args.output.empty() ? fs::path(args.output)
+                       : args.dirs.size() == 1 ? fs::path("out") / ("suite-" + names.front())
+                                               : fs::path("out") / "suite";
+  std::vector<evaluation::CorpusScores> sets;
+  std::string all_markdown;
+  for (std::size_t i = 0; i < args.dirs.size(); ++i) {
+    std::string markdown;
+    sets.push_back(runSet(args, args.dirs[i], args.dirs.size() == 1 ? out : out / names[i], markdown));
+    all_markdown += markdown;
+  }
+  writeScores(args, names, sets, out);
+  std::printf("%s\ntables: %s, %s\n", all_markdown.c_str(), (out / "suite.md").string().c_str(), (out / "scores.md").string().c_str());
   return 0;
 }
 
@@ -193,12 +346,13 @@ void addEvaluateSuiteCommand(CLI::App& app, Action& action) {
   auto args = std::make_shared<SuiteArgs>();
   CLI::App* cmd = app.add_subcommand("evaluate-suite",
                                      "run the chain on every scan in DIR with a NAME.truth.json and tabulate the scores");
-  cmd->add_option("dir", args->dir, "folder of scans and their NAME.truth.json (e.g. from dingdent synth)")->required();
+  cmd->add_option("dir", args->dirs, "folder(s) of scans and their NAME.truth.json (e.g. from dingdent synth); several: side by side")->required();
   cmd->add_option("--config", args->config, "chain YAML (default: the built-in default chain)");
   cmd->add_option("-o,--output", args->output, "where suite.md, suite.csv and runs/NAME/ go (default: out/suite-<DIR name>)");
   cmd->add_option("--set", args->overrides, "override a parameter for every run: stage.key=value; repeatable");
   cmd->add_option("--tolerance", args->tolerance_mm, "match radius beyond each truth's radius, mm")->capture_default_str();
   cmd->add_flag("--subprocess", args->subprocess, "run each scan in its own dingdent process (a crash stays one row)");
+  cmd->add_option("-j,--jobs", args->jobs, "scans run at the same time, each in its own process (measures its memory)")->capture_default_str();
   cmd->callback([args, &action] { action = [args] { return runSuite(*args); }; });
 }
 

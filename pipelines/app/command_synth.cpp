@@ -1,4 +1,9 @@
 // dingdent synth SPEC.yaml --output DIR: synthetic scans with ground truth (modules/synth).
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <memory>
 #include <set>
@@ -18,40 +23,90 @@ struct SynthArgs {
   std::vector<std::string> specs;
   std::string output = "out/synth";
   std::vector<std::string> only;
+  std::vector<std::string> splits;
+  int jobs = 1;
   bool list = false;
 };
 
-int runSynth(const SynthArgs& args) {
-  std::vector<synth::SceneSpec> all;
+std::vector<synth::SceneEntry> chosenEntries(const SynthArgs& args) {
+  for (const std::string& s : args.splits)
+    if (s != "train" && s != "test" && s != "sealed") throw InputError("--split", "'" + s + "' is not train, test or sealed");
+  std::vector<synth::SceneEntry> all;
   for (const std::string& path : args.specs) {
-    auto specs = synth::loadSceneSpecs(path);
-    all.insert(all.end(), specs.begin(), specs.end());
+    auto entries = synth::loadSceneEntries(path, args.splits);
+    all.insert(all.end(), entries.begin(), entries.end());
   }
   std::set<std::string> wanted(args.only.begin(), args.only.end()), seen;
-  std::vector<synth::SceneSpec> chosen;
-  for (const auto& s : all) {
-    if (!seen.insert(s.name).second) throw InputError(s.name, "scan name used twice across the spec files");
-    if (wanted.empty() || wanted.count(s.name)) chosen.push_back(s);
+  std::vector<synth::SceneEntry> chosen;
+  for (const auto& e : all) {
+    if (!seen.insert(e.name).second) throw InputError(e.name, "scan name used twice across the spec files");
+    if (wanted.empty() || wanted.count(e.name)) chosen.push_back(e);
   }
   for (const std::string& name : wanted)
     if (!seen.count(name)) throw InputError("--only", "no scan named '" + name + "' in the spec files");
+  return chosen;
+}
+
+void makeScene(const synth::SceneEntry& entry, const std::string& output) {
+  synth::SceneGenerator generator;
+  generator.setSpec(synth::realiseScene(entry));
+  const synth::GeneratedScene scene = generator.generate();
+  const auto files = generator.write(scene, output);
+  std::printf("%s: %zu points%s, %zu deformation%s -> %s/%s\n", scene.name.c_str(), scene.mesh ? scene.mesh->vertexCount() : scene.grid.validCount() + scene.extra_points.size(),
+              scene.mesh ? (", " + std::to_string(scene.mesh->triangleCount()) + " triangles").c_str() : "",
+              scene.truth.deformations.size(), scene.truth.deformations.size() == 1 ? "" : "s", output.c_str(), files.front().c_str());
+  std::fflush(stdout);
+}
+
+// Scenes i, i + jobs, ... in child process i: scenes are independent and deterministic, so
+// the files are the same whatever the number of jobs. A child stops at its first error,
+// printed as every dingdent error is; the parent then fails too.
+int makeScenesInProcesses(const std::vector<synth::SceneEntry>& chosen, const SynthArgs& args) {
+  std::vector<pid_t> children;
+  for (int j = 0; j < args.jobs; ++j) {
+    const pid_t pid = fork();
+    if (pid < 0) throw InputError("--jobs", "cannot start a process");
+    if (pid == 0) {
+      int status = 0;
+      try {
+        for (std::size_t i = static_cast<std::size_t>(j); i < chosen.size(); i += static_cast<std::size_t>(args.jobs))
+          makeScene(chosen[i], args.output);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "dingdent: error: %s\n", e.what());
+        status = 2;
+      }
+      std::fflush(nullptr);
+      _exit(status);
+    }
+    children.push_back(pid);
+  }
+  int worst = 0;
+  for (pid_t pid : children) {
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 2;
+    worst = std::max(worst, code);
+  }
+  return worst;
+}
+
+int runSynth(const SynthArgs& args) {
+  if (args.jobs < 1) throw InputError("--jobs", "must be at least 1");
+  const std::vector<synth::SceneEntry> chosen = chosenEntries(args);
   if (args.list) {
-    for (const auto& s : chosen)
-      std::printf("%s  (%s, %zu deformation%s)%s%s\n", s.name.c_str(), s.sampling == synth::Sampling::Exact ? "exact" : "scanner",
-                  s.deformations.size(), s.deformations.size() == 1 ? "" : "s", s.description.empty() ? "" : "  ",
-                  s.description.c_str());
+    for (const auto& e : chosen) {
+      const synth::SceneSpec s = synth::realiseScene(e);
+      std::printf("%s  (%s%s, %zu deformation%s)%s%s\n", s.name.c_str(), s.real_scan ? "real scan" : s.sampling == synth::Sampling::Exact ? "exact" : "scanner",
+                  s.split.empty() ? "" : (", " + s.split).c_str(), s.deformations.size(), s.deformations.size() == 1 ? "" : "s",
+                  s.description.empty() ? "" : "  ", s.description.c_str());
+    }
     return 0;
   }
+  if (args.jobs > 1 && chosen.size() > 1) return makeScenesInProcesses(chosen, args);
   log::Progress progress("synth", chosen.size());
   for (std::size_t i = 0; i < chosen.size(); ++i) {
-    synth::SceneGenerator generator;
-    generator.setSpec(chosen[i]);
-    const synth::GeneratedScene scene = generator.generate();
-    const auto files = generator.write(scene, args.output);
-    std::printf("%s: %zu points%s, %zu deformation%s -> %s/%s\n", scene.name.c_str(), scene.mesh ? scene.mesh->vertexCount() : scene.grid.validCount(),
-                scene.mesh ? (", " + std::to_string(scene.mesh->triangleCount()) + " triangles").c_str() : "",
-                scene.truth.deformations.size(), scene.truth.deformations.size() == 1 ? "" : "s", args.output.c_str(),
-                files.front().c_str());
+    makeScene(chosen[i], args.output);
     progress.update(i + 1);
   }
   progress.finish();
@@ -66,6 +121,8 @@ void addSynthCommand(CLI::App& app, Action& action) {
   cmd->add_option("spec", args->specs, "scan spec YAML file(s), see docs/scans.md")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", args->output, "output folder")->capture_default_str();
   cmd->add_option("--only", args->only, "make only the scans with these names; repeatable");
+  cmd->add_option("--split", args->splits, "corpus specs: make only the scenes of this split (train, test, sealed); repeatable");
+  cmd->add_option("-j,--jobs", args->jobs, "scenes made at the same time, each in its own process")->capture_default_str();
   cmd->add_flag("--list", args->list, "list the scans the specs describe and exit");
   cmd->callback([args, &action] { action = [args] { return runSynth(*args); }; });
 }

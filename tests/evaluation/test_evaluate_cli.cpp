@@ -154,3 +154,47 @@ TEST(EvaluateSuiteCommand, AScanThatFailsIsARowNotAnAbort) {
   EXPECT_NE(csv.find("\norphan,failed: "), std::string::npos) << csv;
   EXPECT_NE(csv.find("\ntotal,ok,1,0,0,0,1,0.000,"), std::string::npos) << csv;
 }
+
+// The corpus end to end, small: two splits drawn by `synth --split --jobs`, scored side by side
+// by `evaluate-suite --jobs` (each scene in its own process, so its memory is measured).
+TEST(EvaluateSuiteCommand, CorpusSplitsSideBySideWithIntervalsAndConditions) {
+  if (!haveBinary()) GTEST_SKIP() << "skipped: the dingdent binary is not built";
+  dingdent::test::TempDir dir;
+  writeTextFile(dir / "corpus.yaml", R"(
+distributions:
+  seed: 77
+  scenes: 6
+  split: {train: [1, 3], test: [4, 6], sealed: [7, 7]}
+  points_budget: 15000
+  model_share: 0
+  real_share: 0
+  spacing_mm: [1.5, 3]
+  crop_mm: [150, 200]
+)");
+  for (const char* split : {"train", "test"}) {
+    const auto r = runCommand(bin() + " -q synth " + (dir / "corpus.yaml").string() + " --split " + split + " --jobs 2 --output " +
+                              (dir / split).string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  std::size_t truths = 0;
+  for (const auto& e : fs::directory_iterator(dir / "train")) truths += e.path().string().find(".truth.json") != std::string::npos;
+  EXPECT_EQ(truths, 3u) << "scenes 1-3 are the train split";
+  const auto r = runCommand(bin() + " -q evaluate-suite " + (dir / "train").string() + " " + (dir / "test").string() +
+                            " --jobs 2 --output " + (dir / "scores").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = dingdent::test::readTextFile(dir / "scores" / "scores.md");
+  for (const char* s : {"| | train | test |", "recall [95% Wilson]", "F1 [95% bootstrap over scenes]", "certainty AUROC",
+                        "**spacing**", "**deformation profile**", "peak memory per scene"})
+    EXPECT_NE(md.find(s), std::string::npos) << s << "\n" << md;
+  const std::string summary = dingdent::test::readTextFile(dir / "scores" / "summary.csv");
+  EXPECT_EQ(summary.rfind("set,scenes,failed,truths,", 0), 0u) << summary;
+  EXPECT_NE(summary.find("\ntrain,3,0,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\ntest,3,0,"), std::string::npos) << summary;
+  // Peak memory was measured (the last two columns are not empty).
+  EXPECT_EQ(summary.find(",\n"), std::string::npos) << summary;
+  EXPECT_TRUE(fs::exists(dir / "scores" / "train" / "suite.csv"));
+  EXPECT_TRUE(fs::exists(dir / "scores" / "test" / "runs"));
+  EXPECT_TRUE(fs::exists(dir / "scores" / "train-detections.csv"));
+  const std::string conditions = dingdent::test::readTextFile(dir / "scores" / "conditions.csv");
+  EXPECT_NE(conditions.find("train,units,"), std::string::npos) << conditions;
+}

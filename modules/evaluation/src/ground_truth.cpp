@@ -11,6 +11,22 @@ namespace dingdent::evaluation {
 
 using nlohmann::json;
 
+namespace {
+
+std::map<std::string, std::string> readLabels(const json& parent, const std::string& where) {
+  std::map<std::string, std::string> labels;
+  if (!parent.contains("conditions") || parent.at("conditions").is_null()) return labels;
+  const json& c = parent.at("conditions");
+  if (!c.is_object()) throw InputError(where, "\"conditions\" is not an object of labels");
+  for (const auto& [key, value] : c.items()) {
+    if (!value.is_string()) throw InputError(where + ".conditions." + key, "a condition label must be a string");
+    labels[key] = value.get<std::string>();
+  }
+  return labels;
+}
+
+}  // namespace
+
 GroundTruth readGroundTruth(const std::string& path) {
   const json doc = detail::readJsonFile(path, "truth");
   if (!doc.is_object()) throw InputError(path, "truth file is not a JSON object");
@@ -35,6 +51,7 @@ GroundTruth readGroundTruth(const std::string& path) {
     if (d.contains("minor_radius_mm") && d.at("minor_radius_mm").is_number()) t.minor_radius_mm = d.at("minor_radius_mm").get<double>();
     if (d.contains("orientation_deg") && d.at("orientation_deg").is_number()) t.orientation_deg = d.at("orientation_deg").get<double>();
     if (d.contains("normal")) t.normal = detail::readVector3(d.at("normal"), where + ".normal");
+    t.conditions = readLabels(d, where);
     truth.deformations.push_back(t);
   }
   if (doc.contains("operator")) {
@@ -52,6 +69,13 @@ GroundTruth readGroundTruth(const std::string& path) {
     if (!(truth.noise_sigma_mm >= 0.0) || !std::isfinite(truth.noise_sigma_mm))
       throw InputError(path, "\"noise_sigma_mm\" must be a non-negative number");
   }
+  if (doc.contains("split") && doc.at("split").is_string()) truth.split = doc.at("split").get<std::string>();
+  if (doc.contains("units") && doc.at("units").is_string()) {
+    truth.units = doc.at("units").get<std::string>();
+    if (truth.units != "mm" && truth.units != "m") throw InputError(path, "\"units\" must be \"mm\" or \"m\", not '" + truth.units + "'");
+  }
+  truth.conditions = readLabels(doc, path);
+  if (doc.contains("drawn") && !doc.at("drawn").is_null()) truth.drawn_json = doc.at("drawn").dump();
   return truth;
 }
 
@@ -99,12 +123,17 @@ void writeGroundTruth(const std::string& path, const GroundTruth& truth) {
     if (t.minor_radius_mm > 0.0) d["minor_radius_mm"] = t.minor_radius_mm;
     d["orientation_deg"] = t.orientation_deg;
     if (t.normal.squaredNorm() > 0.0) d["normal"] = vec(t.normal);
+    if (!t.conditions.empty()) d["conditions"] = t.conditions;
     doc["deformations"].push_back(d);
   }
   doc["operator"] = {{"min_size_mm", truth.min_size_mm}, {"max_size_mm", truth.max_size_mm}};
   doc["viewpoint"] = truth.viewpoint ? vec(*truth.viewpoint) : json(nullptr);
   if (!truth.scan.empty()) doc["scan"] = truth.scan;
   doc["noise_sigma_mm"] = truth.noise_sigma_mm;
+  if (!truth.split.empty()) doc["split"] = truth.split;
+  if (truth.units != "mm") doc["units"] = truth.units;
+  if (!truth.conditions.empty()) doc["conditions"] = truth.conditions;
+  if (!truth.drawn_json.empty()) doc["drawn"] = json::parse(truth.drawn_json);
   std::ofstream out(path, std::ios::binary);
   if (!out) throw InputError(path, "cannot write the truth file");
   out << doc.dump(2) << "\n";

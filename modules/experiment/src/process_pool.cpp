@@ -2,11 +2,13 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
+#include <chrono>
 #include <map>
 
 extern char** environ;
@@ -50,19 +52,24 @@ void ProcessPool::run(const std::vector<ProcessJob>& jobs,
     if (keep) envp.push_back(*e);
   }
   envp.push_back(nullptr);
-  std::map<pid_t, std::size_t> running;
+  struct Running {
+    std::size_t index;
+    std::chrono::steady_clock::time_point start;
+  };
+  std::map<pid_t, Running> running;
   std::size_t next = 0;
   while (next < jobs.size() || !running.empty()) {
     while (next < jobs.size() && static_cast<int>(running.size()) < jobs_) {
       ProcessResult result;
       const pid_t pid = start(jobs[next], envp.data(), result);
       if (pid < 0) on_done(next, result);
-      else running[pid] = next;
+      else running[pid] = {next, std::chrono::steady_clock::now()};
       ++next;
     }
     if (running.empty()) continue;
     int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
+    struct rusage usage {};
+    const pid_t pid = wait4(-1, &status, 0, &usage);
     if (pid < 0) {
       if (errno == EINTR) continue;
       break;  // no children left that we know of (should not happen)
@@ -72,7 +79,9 @@ void ProcessPool::run(const std::vector<ProcessJob>& jobs,
     ProcessResult result;
     if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
     else if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
-    const std::size_t index = it->second;
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - it->second.start).count();
+    result.max_rss_kb = static_cast<long>(usage.ru_maxrss);  // Linux: kilobytes
+    const std::size_t index = it->second.index;
     running.erase(it);
     on_done(index, result);
   }

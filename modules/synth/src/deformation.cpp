@@ -12,6 +12,8 @@ const char* deformationProfileName(DeformationProfile profile) {
     case DeformationProfile::CosineBell: return "cosine";
     case DeformationProfile::Gaussian: return "gaussian";
     case DeformationProfile::HammerBlow: return "hammer";
+    case DeformationProfile::FlatBottom: return "flat";
+    case DeformationProfile::Creased: return "creased";
   }
   return "cosine";
 }
@@ -26,7 +28,9 @@ DeformationProfile parseDeformationProfile(const std::string& name) {
   if (name == "cosine" || name == "cosine_bell") return DeformationProfile::CosineBell;
   if (name == "gaussian") return DeformationProfile::Gaussian;
   if (name == "hammer" || name == "hammer_blow") return DeformationProfile::HammerBlow;
-  throw std::invalid_argument("unknown deformation profile '" + name + "' (cosine, gaussian, hammer)");
+  if (name == "flat" || name == "flat_bottom") return DeformationProfile::FlatBottom;
+  if (name == "creased") return DeformationProfile::Creased;
+  throw std::invalid_argument("unknown deformation profile '" + name + "' (cosine, gaussian, hammer, flat, creased)");
 }
 
 double profileValue(DeformationProfile profile, double r, double rim) {
@@ -34,7 +38,12 @@ double profileValue(DeformationProfile profile, double r, double rim) {
   if (r >= 1.0) return 0.0;
   switch (profile) {
     case DeformationProfile::CosineBell:
+    case DeformationProfile::Creased:
       return 0.5 * (1.0 + std::cos(M_PI * r));
+    case DeformationProfile::FlatBottom: {
+      const double r4 = r * r * r * r;
+      return (1.0 - r4) * (1.0 - r4);
+    }
     case DeformationProfile::Gaussian: {
       const double s = 1.0 / 3.0;
       const double tail = std::exp(-0.5 / (s * s));
@@ -59,7 +68,9 @@ double Deformation::displacementLocal(double a, double b) const {
   if (ra <= 0.0 || rb <= 0.0) return 0.0;
   const double r = std::sqrt((a / ra) * (a / ra) + (b / rb) * (b / rb));
   const double sign = type == DeformationType::Ding ? 1.0 : -1.0;
-  return sign * depth_mm * profileValue(profile, r, rim);
+  double p = profileValue(profile, r, rim);
+  if (profile == DeformationProfile::Creased) p *= 0.5 + 0.5 * std::exp(-4.0 * std::abs(b) / rb);
+  return sign * depth_mm * p;
 }
 
 double Deformation::displacement(const Eigen::Vector2d& d) const {

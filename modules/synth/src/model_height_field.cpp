@@ -307,7 +307,22 @@ ModelHeightField::ConstPtr loadModelHeightField(const ModelView& view_in) {
     if (it == cache.end()) it = cache.emplace(path, std::make_shared<const TriangleModel>(readNpzModel(path))).first;
     model = it->second;
   }
+  // The corpus checks a crop, then realises the scene with the same crop: keep the last field.
+  static ModelHeightField::ConstPtr last;
+  auto sameView = [&view](const ModelView& v) {
+    return v.file == view.file && v.part == view.part && v.outside == view.outside && v.up == view.up &&
+           v.center_mm == view.center_mm && v.size_mm == view.size_mm && v.grid_mm == view.grid_mm &&
+           v.smoothing_mm == view.smoothing_mm;
+  };
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (last && sameView(last->view())) return last;
+  }
   auto field = std::make_shared<const ModelHeightField>(*model, view);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    last = field;
+  }
   const ModelHeightStats& s = field->stats();
   std::ostringstream m;
   m.precision(3);

@@ -13,6 +13,7 @@ const char* shapeTypeName(ShapeType type) {
     case ShapeType::Cylinder: return "cylinder";
     case ShapeType::Sphere: return "sphere";
     case ShapeType::Saddle: return "saddle";
+    case ShapeType::Doubly: return "doubly";
     case ShapeType::Model: return "model";
   }
   return "flat";
@@ -23,8 +24,9 @@ ShapeType parseShapeType(const std::string& name) {
   if (name == "cylinder" || name == "cylindrical") return ShapeType::Cylinder;
   if (name == "sphere" || name == "sphere_cap") return ShapeType::Sphere;
   if (name == "saddle") return ShapeType::Saddle;
+  if (name == "doubly" || name == "doubly_curved") return ShapeType::Doubly;
   if (name == "model") return ShapeType::Model;
-  throw std::invalid_argument("unknown panel shape '" + name + "' (flat, cylinder, sphere, saddle, model)");
+  throw std::invalid_argument("unknown panel shape '" + name + "' (flat, cylinder, sphere, saddle, doubly, model)");
 }
 
 namespace {
@@ -45,9 +47,11 @@ PanelSurface::PanelSurface(PanelShape shape, PanelOutline outline, std::vector<D
   const double reach = half.norm();
   if ((shape_.type == ShapeType::Cylinder || shape_.type == ShapeType::Sphere) && shape_.radius_mm <= reach)
     throw std::invalid_argument("panel radius_mm must exceed half the panel's diagonal");
-  if (shape_.type == ShapeType::Saddle &&
+  if ((shape_.type == ShapeType::Saddle || shape_.type == ShapeType::Doubly) &&
       (shape_.saddle_radii_mm.x() <= reach || shape_.saddle_radii_mm.y() <= reach))
-    throw std::invalid_argument("saddle radii must exceed half the panel's diagonal");
+    throw std::invalid_argument("saddle and doubly radii must exceed half the panel's diagonal");
+  if (shape_.waviness_amplitude_mm != 0.0 && !(shape_.waviness_wavelength_mm > 0.0))
+    throw std::invalid_argument("waviness needs a positive wavelength");
   if (shape_.type == ShapeType::Model && !shape_.model) throw std::invalid_argument("a model panel needs its model");
 
   for (const Deformation& d : deformations_) {
@@ -101,6 +105,16 @@ double PanelSurface::edgeDistance(const Eigen::Vector2d& xy) const {
 bool PanelSurface::contains(const Eigen::Vector2d& xy) const { return edgeDistance(xy) >= 0.0; }
 
 double PanelSurface::baseHeight(const Eigen::Vector2d& xy) const {
+  double wave = 0.0;
+  if (shape_.waviness_amplitude_mm != 0.0) {
+    const double a = shape_.waviness_direction_deg * M_PI / 180.0;
+    const double u = std::cos(a) * xy.x() + std::sin(a) * xy.y();
+    wave = shape_.waviness_amplitude_mm * std::sin(2.0 * M_PI * u / shape_.waviness_wavelength_mm);
+  }
+  return wave + designedShapeHeight(xy);
+}
+
+double PanelSurface::designedShapeHeight(const Eigen::Vector2d& xy) const {
   switch (shape_.type) {
     case ShapeType::Flat: return 0.0;
     case ShapeType::Cylinder: {
@@ -111,6 +125,8 @@ double PanelSurface::baseHeight(const Eigen::Vector2d& xy) const {
     case ShapeType::Saddle:
       return -xy.x() * xy.x() / (2.0 * shape_.saddle_radii_mm.x()) +
              xy.y() * xy.y() / (2.0 * shape_.saddle_radii_mm.y());
+    case ShapeType::Doubly:
+      return circleSag(shape_.saddle_radii_mm.x(), xy.x() * xy.x()) + circleSag(shape_.saddle_radii_mm.y(), xy.y() * xy.y());
     case ShapeType::Model: return shape_.model->height(xy);
   }
   return 0.0;

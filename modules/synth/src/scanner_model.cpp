@@ -135,6 +135,7 @@ RangeGrid ScannerModel::scanWithSpacing(const PanelSurface& surface, std::uint64
   }
   for (int k = 0; k < p.density_patches; ++k)
     patches.push_back({randomOnSheet(surface, layout), layout.uniform(p.patch_radius_min_mm, p.patch_radius_max_mm)});
+  for (const RangeGrid::Region& r : p.sparse_patches_at) patches.push_back({r.center, r.radius});
   const WaveField roughness(layout, p.border_roughness_mm > 0.0 ? 7 : 0, 4.0, 40.0);
   const double ripple_angle = p.ripple_direction_deg * M_PI / 180.0;
   const Eigen::Vector2d ripple_k = Eigen::Vector2d(std::cos(ripple_angle), std::sin(ripple_angle)) *

@@ -1,13 +1,16 @@
 #include "dingdent/synth/scene_spec_loader.h"
 
+#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
+#include "corpus_sampler.h"
 #include "dingdent/common/error.h"
 #include "dingdent/synth/model_height_field.h"
 
@@ -109,12 +112,39 @@ private:
   std::string where_;
 };
 
+// A YAML tree as JSON text: scalars become numbers or booleans where they read as such.
+nlohmann::json yamlToJson(const YAML::Node& node) {
+  if (node.IsMap()) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& kv : node) out[kv.first.as<std::string>()] = yamlToJson(kv.second);
+    return out;
+  }
+  if (node.IsSequence()) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& item : node) out.push_back(yamlToJson(item));
+    return out;
+  }
+  if (!node.IsScalar()) return nullptr;
+  const std::string text = node.Scalar();
+  if (node.Tag() != "!") {  // quoted scalars stay strings
+    long long i = 0;
+    double d = 0.0;
+    bool b = false;
+    if (YAML::convert<long long>::decode(node, i)) return i;
+    if (YAML::convert<double>::decode(node, d)) return d;
+    if (YAML::convert<bool>::decode(node, b)) return b;
+  }
+  return text;
+}
+
+std::string yamlToJsonText(const YAML::Node& node) { return yamlToJson(node).dump(); }
+
 void requirePositive(double v, const std::string& where) {
   if (!(v > 0.0)) throw InputError(where, "must be positive");
 }
 
 PanelShape readShape(const Reader& r, PanelOutline& outline) {
-  r.allow({"shape", "radius_mm", "axis", "radii_mm", "size_mm", "corner_radius_mm", "border_roll_mm", "model"});
+  r.allow({"shape", "radius_mm", "axis", "radii_mm", "size_mm", "corner_radius_mm", "border_roll_mm", "model", "waviness"});
   PanelShape shape;
   try {
     shape.type = parseShapeType(r.text("shape", "flat"));
@@ -126,6 +156,14 @@ PanelShape readShape(const Reader& r, PanelOutline& outline) {
   if (axis != "x" && axis != "y") throw InputError(r.where() + ".axis", "expected x or y");
   shape.axis = axis[0];
   shape.saddle_radii_mm = r.vec2("radii_mm", shape.saddle_radii_mm);
+  if (r.has("waviness")) {
+    const Reader w = r.child("waviness");
+    w.allow({"amplitude_mm", "wavelength_mm", "direction_deg"});
+    shape.waviness_amplitude_mm = w.number("amplitude_mm", 0.0);
+    shape.waviness_wavelength_mm = w.number("wavelength_mm", shape.waviness_wavelength_mm);
+    shape.waviness_direction_deg = w.number("direction_deg", 0.0);
+    requirePositive(shape.waviness_wavelength_mm, w.where() + ".wavelength_mm");
+  }
   outline.size_mm = r.vec2("size_mm", outline.size_mm);
   outline.corner_radius_mm = r.number("corner_radius_mm", 0.0);
   outline.border_roll_mm = r.number("border_roll_mm", 0.0);
@@ -202,8 +240,13 @@ DesignFeature readFeature(const Reader& r) {
 }
 
 Deformation readDeformation(const Reader& r) {
-  r.allow({"type", "profile", "position", "diameter_mm", "depth_mm", "ellipticity", "orientation_deg", "rim"});
+  r.allow({"type", "profile", "position", "diameter_mm", "depth_mm", "ellipticity", "orientation_deg", "rim", "conditions"});
   Deformation d;
+  if (r.has("conditions")) {
+    const YAML::Node c = r.node()["conditions"];
+    if (!c.IsMap()) throw InputError(r.where() + ".conditions", "expected a map of labels");
+    for (const auto& kv : c) d.conditions[kv.first.as<std::string>()] = kv.second.as<std::string>();
+  }
   try {
     d.type = parseDeformationType(r.text("type", ""));
     d.profile = parseDeformationProfile(r.text("profile", "cosine"));
@@ -271,8 +314,19 @@ ScannerParams readScanner(const Reader& r) {
   }
   if (r.has("density_patches")) {
     const Reader d = r.child("density_patches");
-    d.allow({"count", "radius_mm", "keep_fraction"});
+    d.allow({"count", "radius_mm", "keep_fraction", "at"});
     p.density_patches = d.integer("count", 0);
+    if (d.has("at")) {
+      const YAML::Node list = d.node()["at"];
+      if (!list.IsSequence()) throw InputError(d.where() + ".at", "expected a list of {center: [x, y], radius_mm: r}");
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        const Reader a(list[i], d.where() + ".at[" + std::to_string(i) + "]");
+        a.allow({"center", "radius_mm"});
+        RangeGrid::Region region{a.vec2("center", Eigen::Vector2d::Zero()), a.number("radius_mm", 0.0)};
+        requirePositive(region.radius, a.where() + ".radius_mm");
+        p.sparse_patches_at.push_back(region);
+      }
+    }
     d.range("radius_mm", p.patch_radius_min_mm, p.patch_radius_max_mm);
     p.patch_keep_fraction = d.number("keep_fraction", p.patch_keep_fraction);
   }
@@ -287,9 +341,58 @@ ScannerParams readScanner(const Reader& r) {
   return p;
 }
 
+void readPassesAndBackground(const Reader& r, SceneSpec& s) {
+  if (r.has("passes")) {
+    const Reader p = r.child("passes");
+    p.allow({"count", "viewpoint_offset_mm", "misregistration_mm", "misregistration_deg"});
+    s.passes.count = p.integer("count", 1);
+    if (s.passes.count < 1 || s.passes.count > 2) throw InputError(p.where() + ".count", "expected 1 or 2");
+    s.passes.viewpoint_offset_mm = p.vec3("viewpoint_offset_mm", s.passes.viewpoint_offset_mm);
+    s.passes.misregistration_mm = p.number("misregistration_mm", 0.0);
+    s.passes.misregistration_deg = p.number("misregistration_deg", 0.0);
+  }
+  if (r.has("background")) {
+    const Reader b = r.child("background");
+    b.allow({"wall_mm", "wall_margin", "neighbour"});
+    s.background.wall_distance_mm = b.number("wall_mm", 0.0);
+    s.background.wall_margin = b.number("wall_margin", s.background.wall_margin);
+    if (s.background.wall_distance_mm < 0.0) throw InputError(b.where() + ".wall_mm", "must not be negative");
+    if (b.has("neighbour")) {
+      const Reader n = b.child("neighbour");
+      n.allow({"side", "gap_mm", "width_mm", "step_mm"});
+      s.background.neighbour = true;
+      const std::string side = n.text("side", "+x");
+      if (side != "+x" && side != "-x" && side != "+y" && side != "-y") throw InputError(n.where() + ".side", "expected +x, -x, +y or -y");
+      s.background.neighbour_side = side;
+      s.background.neighbour_gap_mm = n.number("gap_mm", s.background.neighbour_gap_mm);
+      s.background.neighbour_width_mm = n.number("width_mm", s.background.neighbour_width_mm);
+      s.background.neighbour_step_mm = n.number("step_mm", 0.0);
+      requirePositive(s.background.neighbour_gap_mm, n.where() + ".gap_mm");
+      requirePositive(s.background.neighbour_width_mm, n.where() + ".width_mm");
+    }
+  }
+  if ((s.passes.count > 1 || s.background.any()) && (s.writesMesh() || s.output.organised))
+    throw InputError(r.where(), "two passes or a background are written as points (no mesh, smoothing or organised grid)");
+}
+
+// The corpus's bookkeeping: which split the scene is in, its condition labels, and every
+// parameter it drew (carried into the truth file).
+void readCorpusLabels(const Reader& r, SceneSpec& s) {
+  s.split = r.text("split", "");
+  if (!s.split.empty() && s.split != "train" && s.split != "test" && s.split != "sealed")
+    throw InputError(r.where() + ".split", "expected train, test or sealed");
+  if (r.has("conditions")) {
+    const YAML::Node c = r.node()["conditions"];
+    if (!c.IsMap()) throw InputError(r.where() + ".conditions", "expected a map of labels");
+    for (const auto& kv : c) s.conditions[kv.first.as<std::string>()] = kv.second.as<std::string>();
+  }
+  if (r.has("drawn")) s.drawn_json = yamlToJsonText(r.node()["drawn"]);
+}
+
 SceneSpec readScene(const Reader& r) {
   r.allow({"name", "seed", "description", "panel", "features", "deformations", "sampling", "scanner", "exact",
-           "smoothing", "output", "operator", "pose"});
+           "smoothing", "output", "operator", "pose", "passes", "background", "split", "conditions", "drawn",
+           "real_scan"});
   SceneSpec s;
   s.name = r.text("name", "");
   if (s.name.empty()) throw InputError(r.where(), "missing name");
@@ -336,10 +439,15 @@ SceneSpec readScene(const Reader& r) {
   }
   if (r.has("output")) {
     const Reader o = r.child("output");
-    o.allow({"format", "mesh", "normals"});
+    o.allow({"format", "mesh", "normals", "units", "shuffle", "organised"});
     s.output.format = o.text("format", "ply");
     s.output.mesh = o.boolean("mesh", false);
     s.output.normals = o.boolean("normals", false);
+    s.output.units = o.text("units", "mm");
+    if (s.output.units != "mm" && s.output.units != "m") throw InputError(o.where() + ".units", "expected mm or m");
+    s.output.shuffle = o.boolean("shuffle", false);
+    s.output.organised = o.boolean("organised", false);
+    if (s.output.organised && s.output.format != "pcd") throw InputError(o.where() + ".organised", "an organised grid needs format: pcd");
     const std::set<std::string> formats{"ply", "pcd", "xyz", "obj", "stl"};
     if (!formats.count(s.output.format)) throw InputError(o.where() + ".format", "expected ply, pcd, xyz, obj or stl");
     if (s.writesMesh() && (s.output.format == "pcd" || s.output.format == "xyz"))
@@ -353,6 +461,21 @@ SceneSpec readScene(const Reader& r) {
   }
   if (!(s.min_size_mm > 0.0 && s.max_size_mm >= s.min_size_mm))
     throw InputError(r.where() + ".operator", "needs 0 < min_size_mm <= max_size_mm");
+  readPassesAndBackground(r, s);
+  readCorpusLabels(r, s);
+  if (r.has("real_scan")) {
+    const Reader q = r.child("real_scan");
+    q.allow({"file", "count", "organised", "units"});
+    RealScanSpec real;
+    real.file = q.text("file", "");
+    if (real.file.empty()) throw InputError(q.where() + ".file", "missing the scan file");
+    real.count = q.integer("count", real.count);
+    if (real.count < 1) throw InputError(q.where() + ".count", "must be at least 1");
+    real.organised = q.boolean("organised", real.organised);
+    real.units = q.text("units", real.units);
+    if (real.units != "mm" && real.units != "m") throw InputError(q.where() + ".units", "expected mm or m");
+    s.real_scan = real;
+  }
   if (r.has("pose")) {
     const Reader p = r.child("pose");
     p.allow({"rotate_deg", "translate_mm"});
@@ -460,51 +583,83 @@ std::vector<YAML::Node> expandVariations(const YAML::Node& scan, const std::stri
 
 }  // namespace
 
-std::vector<SceneSpec> parseSceneSpecs(const std::string& yaml_text, const std::string& where) {
+std::vector<SceneEntry> parseSceneEntries(const std::string& yaml_text, const std::string& where,
+                                          const std::vector<std::string>& splits) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
     throw InputError(where, std::string("not valid YAML (") + e.what() + ")");
   }
-  if (!root || !root.IsMap()) throw InputError(where, "expected a YAML map (one scan, or defaults + scans)");
+  if (!root || !root.IsMap()) throw InputError(where, "expected a YAML map (one scan, defaults + scans, or distributions)");
   root = resolveMergeKeys(root);
-  std::vector<YAML::Node> scans;
-  std::vector<std::string> wheres;
+  std::vector<SceneEntry> entries;
+  auto add = [&entries](const YAML::Node& n, const std::string& w) {
+    YAML::Emitter out;
+    out << n;
+    SceneEntry e;
+    e.name = n["name"] ? n["name"].as<std::string>() : std::string();
+    e.split = n["split"] ? n["split"].as<std::string>() : std::string();
+    e.where = w;
+    e.yaml = out.c_str();
+    entries.push_back(std::move(e));
+  };
+  if (root["distributions"]) {
+    Reader(root, where).allow({"distributions", "description"});
+    for (const CorpusScene& c : drawCorpus(root["distributions"], where, splits)) add(c.node, where + ": scene " + c.name);
+    return entries;
+  }
   if (root["scans"]) {
     Reader(root, where).allow({"defaults", "scans", "description"});
     const YAML::Node list = root["scans"];
     if (!list.IsSequence() || list.size() == 0) throw InputError(where + ": scans", "expected a non-empty list");
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string w = where + ": scans[" + std::to_string(i) + "]";
-      for (const YAML::Node& n : expandVariations(merge(root["defaults"], list[i]), w)) {
-        scans.push_back(n);
-        wheres.push_back(w);
-      }
+      for (const YAML::Node& n : expandVariations(merge(root["defaults"], list[i]), w)) add(n, w);
     }
   } else {
-    for (const YAML::Node& n : expandVariations(root, where)) {
-      scans.push_back(n);
-      wheres.push_back(where);
-    }
+    for (const YAML::Node& n : expandVariations(root, where)) add(n, where);
   }
-  std::vector<SceneSpec> specs;
   std::set<std::string> names;
-  for (std::size_t i = 0; i < scans.size(); ++i) {
-    specs.push_back(readScene(Reader(scans[i], wheres[i])));
-    if (!names.insert(specs.back().name).second) throw InputError(wheres[i], "duplicate scan name '" + specs.back().name + "'");
+  for (const SceneEntry& e : entries)
+    if (!e.name.empty() && !names.insert(e.name).second) throw InputError(e.where, "duplicate scan name '" + e.name + "'");
+  if (!splits.empty())
+    entries.erase(std::remove_if(entries.begin(), entries.end(),
+                                 [&splits](const SceneEntry& e) { return std::find(splits.begin(), splits.end(), e.split) == splits.end(); }),
+                  entries.end());
+  return entries;
+}
+
+SceneSpec realiseScene(const SceneEntry& entry) {
+  YAML::Node node;
+  try {
+    node = YAML::Load(entry.yaml);
+  } catch (const YAML::Exception& e) {
+    throw InputError(entry.where, std::string("not valid YAML (") + e.what() + ")");
   }
+  return readScene(Reader(node, entry.where));
+}
+
+std::vector<SceneSpec> parseSceneSpecs(const std::string& yaml_text, const std::string& where) {
+  std::vector<SceneSpec> specs;
+  for (const SceneEntry& e : parseSceneEntries(yaml_text, where)) specs.push_back(realiseScene(e));
   return specs;
 }
 
-std::vector<SceneSpec> loadSceneSpecs(const std::string& path) {
+std::vector<SceneEntry> loadSceneEntries(const std::string& path, const std::vector<std::string>& splits) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "scan spec file does not exist");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "cannot open the scan spec file");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  return parseSceneSpecs(buffer.str(), path);
+  return parseSceneEntries(buffer.str(), path, splits);
+}
+
+std::vector<SceneSpec> loadSceneSpecs(const std::string& path) {
+  std::vector<SceneSpec> specs;
+  for (const SceneEntry& e : loadSceneEntries(path)) specs.push_back(realiseScene(e));
+  return specs;
 }
 
 }  // namespace dingdent::synth

@@ -6,8 +6,14 @@
 // (the major semi-axis for elliptical ones), depth positive. Extra keys are kept for people
 // (profile, minor radius, orientation) and ignored by the evaluator. noise_sigma_mm is the
 // scanner's nominal range noise (scanner.noise_sigma_mm; 0 for exact samples); optional.
+// Corpus scenes (scans/corpus.yaml) add, all optional: "split" (train, test or sealed),
+// "units" ("m" when the scan file is in metres; the truth itself is always in mm),
+// "conditions" (the scene's labels for per-condition tables: spacing band, noise band, ...),
+// each deformation's own "conditions" (profile, distance to the nearest design feature, ...),
+// and "drawn" (every parameter the corpus drew for the scene, for people and for rebuilding it).
 #include <Eigen/Core>
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +30,7 @@ struct TruthDeformation {
   double minor_radius_mm = 0.0;
   double orientation_deg = 0.0;
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // outward surface normal at the centre; zero if unknown
+  std::map<std::string, std::string> conditions;     // per-deformation labels (corpus scenes)
 };
 
 struct GroundTruth {
@@ -33,6 +40,10 @@ struct GroundTruth {
   std::optional<Eigen::Vector3d> viewpoint;
   std::string scan;  // the scan file's name beside it, when the synthesizer wrote one
   double noise_sigma_mm = 0.0;  // the scanner's noise sigma; 0: unknown (absent) or noiseless
+  std::string split;            // corpus scenes: "train", "test" or "sealed"; empty otherwise
+  std::string units = "mm";     // the scan file's units: "mm" or "m" (run it with --units m)
+  std::map<std::string, std::string> conditions;  // the scene's labels (corpus scenes)
+  std::string drawn_json;       // the corpus's drawn parameters, as a JSON text ("" when none)
 };
 
 // The detection target (recall, precision >= 0.95, type accuracy >= 0.98) is stated

@@ -18,6 +18,8 @@ struct ProcessResult {
   int exit_code = -1;  // -1 when killed by a signal or not started
   int signal = 0;
   std::string error;   // why it could not be started
+  double seconds = 0.0;  // wall time from start to exit
+  long max_rss_kb = 0;   // the child's peak resident memory (wait4's ru_maxrss)
   bool ok() const { return exit_code == 0; }
 };
 

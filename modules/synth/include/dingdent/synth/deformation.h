@@ -3,15 +3,16 @@
 // or out of (ding) the panel along the surface normal at its centre.
 #include <Eigen/Core>
 
+#include <map>
 #include <string>
 
 namespace dingdent::synth {
 
 enum class DeformationType { Ding, Dent };
-enum class DeformationProfile { CosineBell, Gaussian, HammerBlow };
+enum class DeformationProfile { CosineBell, Gaussian, HammerBlow, FlatBottom, Creased };
 
 const char* deformationTypeName(DeformationType type);          // "ding", "dent"
-const char* deformationProfileName(DeformationProfile profile);  // "cosine", "gaussian", "hammer"
+const char* deformationProfileName(DeformationProfile profile);  // "cosine", "gaussian", "hammer", "flat", "creased"
 // Throw std::invalid_argument for unknown names.
 DeformationType parseDeformationType(const std::string& name);
 DeformationProfile parseDeformationProfile(const std::string& name);
@@ -24,6 +25,10 @@ DeformationProfile parseDeformationProfile(const std::string& name);
 //  - hammer:   (1 - (r/0.85)^4)^2 (flat bottom, steep wall, ending at r = 0.85) with a
 //              rim of `rim` x depth pushed the other way between r = 0.7 and 1 (peak at
 //              0.85), as a hammer blow leaves
+//  - flat:     (1 - r^4)^2: a flat bottom and a steep wall, no rim (a dent pressed by a
+//              blunt, wide object)
+//  - creased:  the cosine bell; Deformation::displacementLocal adds the crease, a sharp
+//              V line along the major axis (see there)
 double profileValue(DeformationProfile profile, double r, double rim = 0.08);
 
 struct Deformation {
@@ -35,11 +40,15 @@ struct Deformation {
   double orientation_deg = 0.0; // major axis direction in the panel's x-y plane
   double depth_mm = 1.0;        // positive; the direction comes from the type
   double rim = 0.08;            // hammer profile only: rim height as a fraction of depth
+  std::map<std::string, std::string> conditions;  // corpus labels, copied into the truth
 
   double majorRadius() const { return 0.5 * diameter_mm; }
   double minorRadius() const { return 0.5 * diameter_mm * ellipticity; }
   // Signed displacement along the outward normal (+ for a ding) at in-plane offsets (a, b)
-  // measured along the major and minor axes of the footprint, mm.
+  // measured along the major and minor axes of the footprint, mm. A creased dent is the
+  // cosine bell times (0.5 + 0.5 exp(-4 |b| / minor radius)): half its depth is a sharp
+  // line along the major axis (continuous, with a slope discontinuity across b = 0), as a
+  // dent from an edge leaves.
   double displacementLocal(double a, double b) const;
   // The same at an offset d = (dx, dy) from the centre in panel coordinates.
   double displacement(const Eigen::Vector2d& d) const;

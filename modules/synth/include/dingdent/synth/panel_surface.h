@@ -15,15 +15,21 @@
 
 namespace dingdent::synth {
 
-enum class ShapeType { Flat, Cylinder, Sphere, Saddle, Model };
-const char* shapeTypeName(ShapeType type);         // "flat", "cylinder", "sphere", "saddle", "model"
+enum class ShapeType { Flat, Cylinder, Sphere, Saddle, Doubly, Model };
+const char* shapeTypeName(ShapeType type);         // "flat", "cylinder", "sphere", "saddle", "doubly", "model"
 ShapeType parseShapeType(const std::string& name);  // throws std::invalid_argument
 
 struct PanelShape {
   ShapeType type = ShapeType::Flat;
   double radius_mm = 1000.0;  // cylinder and sphere: convex toward +z
   char axis = 'y';            // cylinder: the axis direction ('x' or 'y'); it curves across the other
-  Eigen::Vector2d saddle_radii_mm{1000.0, 1000.0};  // saddle: convex along x, concave along y
+  Eigen::Vector2d saddle_radii_mm{1000.0, 1000.0};  // saddle: convex along x, concave along y;
+                                                    // doubly: convex along both, these radii
+  // Long-wave waviness of the sheet as designed and pressed (not a defect): a sinusoid of
+  // this amplitude and wavelength across direction_deg, added to any shape.
+  double waviness_amplitude_mm = 0.0;
+  double waviness_wavelength_mm = 300.0;
+  double waviness_direction_deg = 0.0;
   // model: a car model's surface (model_height_field.h); where it has no surface (openings,
   // the part's edge) is off the sheet, like a cut-out.
   ModelHeightField::ConstPtr model;
@@ -61,6 +67,9 @@ public:
   // Distance to the outline only (positive inside).
   double outlineDistance(const Eigen::Vector2d& xy) const;
 
+  // The base shape and its waviness alone (no hem, no features): what a neighbouring panel
+  // of the same surface continues.
+  double shapeHeight(const Eigen::Vector2d& xy) const { return baseHeight(xy); }
   // Base shape, hem and design features: the panel as designed.
   double undeformedHeight(const Eigen::Vector2d& xy) const;
   // ... plus every deformation.
@@ -80,7 +89,8 @@ public:
   double maxHeight() const { return z_max_; }
 
 private:
-  double baseHeight(const Eigen::Vector2d& xy) const;
+  double baseHeight(const Eigen::Vector2d& xy) const;           // shape + waviness
+  double designedShapeHeight(const Eigen::Vector2d& xy) const;  // the shape alone
   struct DeformationFrame {
     Eigen::Vector3d center;  // on the undeformed surface
     Eigen::Vector3d normal;

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include <optional>
+#include <vector>
 
 #include "dingdent/synth/panel_surface.h"
 #include "dingdent/synth/random.h"
@@ -44,6 +45,9 @@ struct ScannerParams {
   int density_patches = 0;               // circular patches where only keep_fraction of the points survive
   double patch_radius_min_mm = 15.0, patch_radius_max_mm = 40.0;
   double patch_keep_fraction = 0.4;
+  // Sparse patches at given places (panel x-y centre, radius; mm), besides the random ones:
+  // the corpus puts them over a defect.
+  std::vector<RangeGrid::Region> sparse_patches_at;
 
   double ripple_amplitude_mm = 0.0;      // sinusoidal range error across the image (fringe systems)
   double ripple_wavelength_mm = 25.0;

@@ -18,6 +18,8 @@
 //       vary:                 # optional: one scan per combination, named name_<label><value>
 //         - {key: scanner.noise_sigma_mm, label: n, values: [0.02, 0.05, 0.1, 0.2]}
 //         (lists or maps as values: give `names: [...]`, one per value, for the suffixes)
+// or a corpus drawn from distributions (corpus_sampler.h, scans/corpus.yaml):
+//   distributions: {seed: 1400, scenes: 200, split: {train: [1, 100], test: [101, 170], sealed: [171, 200]}, ...}
 // Unknown keys are errors (a typo must not silently fall back to a default). docs/scans.md
 // lists every key.
 #include <string>
@@ -26,6 +28,23 @@
 #include "dingdent/synth/scene_spec.h"
 
 namespace dingdent::synth {
+
+// One scene as concrete YAML (defaults merged, variations expanded, corpus draws made),
+// not yet realised: realising a scene loads its model, so a corpus of hundreds of scenes is
+// realised one at a time.
+struct SceneEntry {
+  std::string name;
+  std::string split;  // corpus scenes: train, test or sealed; empty otherwise
+  std::string where;  // for messages: "<path>: scans[3]", "<path>: scene c0042"
+  std::string yaml;
+};
+
+// The scenes of a spec file; with `splits` non-empty, only the scenes of those splits.
+// Throws dingdent::InputError("<path>[: ...]", ...).
+std::vector<SceneEntry> loadSceneEntries(const std::string& path, const std::vector<std::string>& splits = {});
+std::vector<SceneEntry> parseSceneEntries(const std::string& yaml_text, const std::string& where,
+                                          const std::vector<std::string>& splits = {});
+SceneSpec realiseScene(const SceneEntry& entry);
 
 // Throws dingdent::InputError("<path>[: scans[i].key]", ...).
 std::vector<SceneSpec> loadSceneSpecs(const std::string& path);

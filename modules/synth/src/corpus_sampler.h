@@ -1,0 +1,35 @@
+#pragma once
+// The evaluation corpus: scenes drawn from distributions instead of written one by one
+// (scans/corpus.yaml, `distributions:`; docs/scans.md lists the keys). Scene k (1-based) is
+// drawn from its own seed, seed + k, so adding scenes or changing the split never changes a
+// scene that already exists, and the split is a fixed range of scene numbers: a scene never
+// moves between train, test and sealed. Each drawn scene is an ordinary scene spec (YAML),
+// realised by the same loader as hand-written ones, and carries its split, its condition
+// labels (for the per-condition tables of evaluate-suite) and what was drawn (into the
+// truth file).
+//
+// What is drawn, and why each dimension is there: docs/scans.md ("The corpus").
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace dingdent::synth {
+
+struct CorpusScene {
+  std::string name;   // c0001, c0002, ...
+  std::string split;  // train, test or sealed
+  int number = 0;     // k
+  YAML::Node node;    // a plain scene spec (or a real-scan scene, `real_scan:`)
+};
+
+// Draws every scene of `distributions` (the YAML map under that key) whose split is in
+// `splits` (empty: all). Throws InputError("<where>.key", ...) on a malformed spec. Model
+// scenes need the car model and real-scan scenes the stereo scan (../shared/data, or
+// $DINGDENT_DATA_DIR); without them those scenes are left out (never replaced by others, so
+// a scene number always means the same scene) and one warning says how many.
+std::vector<CorpusScene> drawCorpus(const YAML::Node& distributions, const std::string& where,
+                                    const std::vector<std::string>& splits);
+
+}  // namespace dingdent::synth

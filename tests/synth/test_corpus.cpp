@@ -1,0 +1,251 @@
+// The corpus drawn from distributions (scans/corpus.yaml form; tests/synth/smoke_corpus.yaml):
+// deterministic per scene, split by scene number, the drawn values inside their ranges, and
+// each truth where its defect is. Not a detection figure.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_types.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "dingdent/common/error.h"
+#include "dingdent/evaluation/ground_truth.h"
+#include "dingdent/synth/scene_generator.h"
+#include "dingdent/synth/scene_spec_loader.h"
+#include "test_support.h"
+
+namespace fs = std::filesystem;
+using dingdent::synth::SceneEntry;
+
+namespace {
+
+std::string smokeSpec() { return dingdent::test::readTextFile(dingdent::test::sourceDir() / "tests/synth/smoke_corpus.yaml"); }
+
+std::vector<SceneEntry> drawSmoke(const std::vector<std::string>& splits = {}) {
+  return dingdent::synth::parseSceneEntries(smokeSpec(), "smoke_corpus.yaml", splits);
+}
+
+int sceneNumber(const std::string& name) { return std::stoi(name.substr(1)); }
+
+double nearestDistance(const dingdent::Cloud& cloud, const Eigen::Vector3d& p) {
+  double best = 1e300;
+  for (const auto& q : cloud.points) best = std::min(best, (q.getVector3fMap().cast<double>() - p).norm());
+  return best;
+}
+
+}  // namespace
+
+TEST(Corpus, SameSpecSameScenesAndEachSceneIndependentOfTheOthers) {
+  const auto all = drawSmoke();
+  const auto again = drawSmoke();
+  ASSERT_EQ(all.size(), again.size());
+  for (std::size_t i = 0; i < all.size(); ++i) EXPECT_EQ(all[i].yaml, again[i].yaml) << all[i].name;
+  // One split alone draws exactly the same scenes as they were in the whole corpus.
+  const auto test = drawSmoke({"test"});
+  ASSERT_FALSE(test.empty());
+  std::map<std::string, std::string> by_name;
+  for (const auto& e : all) by_name[e.name] = e.yaml;
+  for (const auto& e : test) EXPECT_EQ(e.yaml, by_name.at(e.name)) << e.name;
+  // More scenes leave the first ones as they were.
+  std::string bigger = smokeSpec();
+  bigger.replace(bigger.find("scenes: 30"), 10, "scenes: 34");
+  bigger.replace(bigger.find("sealed: [26, 30]"), 16, "sealed: [26, 34]");
+  const auto more = dingdent::synth::parseSceneEntries(bigger, "bigger", {});
+  EXPECT_GT(more.size(), all.size());
+  for (const auto& e : more)
+    if (by_name.count(e.name)) EXPECT_EQ(e.yaml, by_name.at(e.name)) << e.name;
+}
+
+TEST(Corpus, SplitFollowsTheSceneNumber) {
+  const auto all = drawSmoke();
+  std::set<std::string> splits;
+  for (const auto& e : all) {
+    const int k = sceneNumber(e.name);
+    const std::string expected = k <= 15 ? "train" : k <= 25 ? "test" : "sealed";
+    EXPECT_EQ(e.split, expected) << e.name;
+    EXPECT_EQ(dingdent::synth::realiseScene(e).split, expected) << e.name;
+    splits.insert(e.split);
+  }
+  EXPECT_EQ(splits.size(), 3u);
+  for (const auto& e : drawSmoke({"train"})) EXPECT_EQ(e.split, "train");
+}
+
+TEST(Corpus, DrawnValuesStayInTheirRanges) {
+  const auto all = drawSmoke();
+  ASSERT_GE(all.size(), 20u) << "most of the 30 scenes should be drawn even without ../shared/data";
+  int clean = 0, with_defects = 0, out_of_range = 0, in_range = 0;
+  std::set<std::string> profiles, formats;
+  for (const auto& e : all) {
+    const auto s = dingdent::synth::realiseScene(e);
+    ASSERT_FALSE(s.conditions.empty()) << e.name;
+    EXPECT_FALSE(s.drawn_json.empty()) << e.name;
+    if (s.real_scan) continue;
+    EXPECT_GE(s.scanner.spacing_mm, 0.5 * 0.999) << e.name;
+    EXPECT_GE(s.scanner.noise_sigma_mm, 0.01 * 0.99) << e.name;
+    EXPECT_LE(s.scanner.noise_sigma_mm, 0.3 * 1.01) << e.name;
+    EXPECT_GE(s.min_size_mm, 5.0);
+    EXPECT_LE(s.min_size_mm, 15.0);
+    EXPECT_GE(s.max_size_mm, 30.0);
+    EXPECT_LE(s.max_size_mm, 60.0);
+    EXPECT_LE(s.deformations.size(), 6u);
+    // The points budget holds (40 000 here), up to what the crop's minimum size allows.
+    const double points = s.outline.size_mm.x() * s.outline.size_mm.y() / (s.scanner.spacing_mm * s.scanner.spacing_mm);
+    EXPECT_LE(points, 40000 * 1.01) << e.name;
+    (s.deformations.empty() ? clean : with_defects)++;
+    formats.insert(s.conditions.at("format"));
+    for (const auto& d : s.deformations) {
+      profiles.insert(d.conditions.at("profile"));
+      const double dia = d.diameter_mm;
+      (dia < s.min_size_mm || dia > s.max_size_mm ? out_of_range : in_range)++;
+      EXPECT_GT(d.depth_mm, 0.0);
+      EXPECT_LE(d.depth_mm, 0.12 * d.diameter_mm + 1e-3) << e.name;  // both rounded as written
+    }
+  }
+  EXPECT_GT(clean, 0);
+  EXPECT_GT(with_defects, clean);
+  EXPECT_GT(in_range, out_of_range);
+  EXPECT_GT(out_of_range, 0) << "sizes outside the operator's range must be in the corpus";
+  EXPECT_GE(profiles.size(), 4u);
+  EXPECT_GE(formats.size(), 3u);
+}
+
+TEST(Corpus, EveryTruthIsOnItsDefect) {
+  int checked = 0;
+  for (const auto& e : drawSmoke({"train"})) {
+    const auto spec = dingdent::synth::realiseScene(e);
+    if (spec.real_scan || spec.deformations.empty()) continue;
+    dingdent::synth::SceneGenerator generator;
+    generator.setSpec(spec);
+    const auto scene = generator.generate();
+    ASSERT_EQ(scene.truth.deformations.size(), spec.deformations.size()) << e.name;
+    EXPECT_EQ(scene.truth.split, "train");
+    EXPECT_EQ(scene.truth.conditions.at("spacing"), spec.conditions.at("spacing"));
+    for (std::size_t i = 0; i < spec.deformations.size(); ++i) {
+      // The surface moved by the full depth at the defect's centre, in the defect's direction...
+      const double moved = scene.surface->deformationDisplacement(i, spec.deformations[i].position);
+      const double sign = spec.deformations[i].type == dingdent::synth::DeformationType::Ding ? 1.0 : -1.0;
+      EXPECT_NEAR(moved, sign * spec.deformations[i].depth_mm, 0.02 * spec.deformations[i].depth_mm + 1e-6) << e.name;
+      // ...and the scan has points there (the truth is in the written frame, pose applied).
+      EXPECT_LT(nearestDistance(*scene.cloud, scene.truth.deformations[i].center), 3.0 * spec.scanner.spacing_mm + 2.0)
+          << e.name << " deformation " << i;
+      EXPECT_FALSE(scene.truth.deformations[i].conditions.at("placement").empty());
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 4);
+}
+
+TEST(Corpus, MalformedDistributionsNameTheKey) {
+  EXPECT_THROW(
+      {
+        try {
+          dingdent::synth::parseSceneEntries("distributions: {scenes: 5, spacing: [1, 2]}", "c.yaml", {});
+        } catch (const dingdent::InputError& e) {
+          EXPECT_NE(std::string(e.what()).find("distributions.spacing"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      dingdent::InputError);
+  EXPECT_THROW(dingdent::synth::parseSceneEntries("distributions: {split: {train: [1, 10], test: [5, 20]}}", "c.yaml", {}),
+               dingdent::InputError);
+  EXPECT_THROW(dingdent::synth::parseSceneEntries("distributions: {clean_share: 1.5}", "c.yaml", {}), dingdent::InputError);
+}
+
+// ------------------------------------------------------------ what the corpus asks of the generator
+
+namespace {
+dingdent::synth::SceneSpec flatScene(const std::string& extra) {
+  const auto specs = dingdent::synth::parseSceneSpecs(R"(
+name: s
+seed: 5
+panel: {size_mm: [120, 80]}
+deformations: [{type: dent, position: [10, 5], diameter_mm: 20, depth_mm: 0.8}]
+scanner: {viewpoint: [0, 0, 500], spacing_mm: 2, noise_sigma_mm: 0.02}
+)" + extra, "inline");
+  return specs.at(0);
+}
+
+dingdent::synth::GeneratedScene generate(const dingdent::synth::SceneSpec& s) {
+  dingdent::synth::SceneGenerator g;
+  g.setSpec(s);
+  return g.generate();
+}
+}  // namespace
+
+TEST(CorpusGenerator, BackgroundAndSecondPassAddPointsButNoTruth) {
+  const auto plain = generate(flatScene(""));
+  const auto wall = generate(flatScene("background: {wall_mm: 150, neighbour: {side: '+x', gap_mm: 4, width_mm: 30}}\n"));
+  EXPECT_GT(wall.background_points, 500u);
+  EXPECT_EQ(wall.cloud->size(), plain.cloud->size() + wall.background_points);
+  EXPECT_EQ(wall.truth.deformations.size(), 1u);
+  // The wall lies 150 mm behind the panel: its points are far below the panel's.
+  int behind = 0;
+  for (const auto& q : wall.cloud->points) behind += q.z < -100.0f;
+  EXPECT_GT(behind, 200);
+  const auto two = generate(flatScene("passes: {count: 2, viewpoint_offset_mm: [100, 0, 0], misregistration_mm: 0.03}\n"));
+  EXPECT_GT(two.cloud->size(), plain.cloud->size() * 3 / 2);
+  EXPECT_THROW(flatScene("passes: {count: 2}\noutput: {format: ply, mesh: true}\n"), dingdent::InputError);
+}
+
+TEST(CorpusGenerator, OrganisedMetresAndShuffledOutputs) {
+  dingdent::test::TempDir dir;
+  const auto organised_spec = flatScene("output: {format: pcd, organised: true, units: m}\n");
+  dingdent::synth::SceneGenerator g;
+  g.setSpec(organised_spec);
+  const auto scene = g.generate();
+  g.write(scene, dir.path().string());
+  pcl::PointCloud<pcl::PointXYZ> grid;
+  ASSERT_EQ(pcl::io::loadPCDFile((dir / "s.pcd").string(), grid), 0);
+  EXPECT_EQ(grid.width, static_cast<std::uint32_t>(scene.grid.width));
+  EXPECT_EQ(grid.height, static_cast<std::uint32_t>(scene.grid.height));
+  std::size_t finite = 0;
+  double max_abs = 0.0;
+  for (const auto& q : grid.points)
+    if (std::isfinite(q.x)) ++finite, max_abs = std::max(max_abs, static_cast<double>(std::abs(q.x)));
+  EXPECT_EQ(finite, scene.grid.validCount());
+  EXPECT_LT(max_abs, 0.1) << "metres: a 120 mm panel is within 0.06 m of its centre";
+  const auto truth = dingdent::evaluation::readGroundTruth((dir / "s.truth.json").string());
+  EXPECT_EQ(truth.units, "m");
+  EXPECT_GT(std::abs(truth.deformations.at(0).center.x()), 1.0) << "the truth stays in mm";
+  EXPECT_FALSE(fs::exists(dir / ".tmp-s.pcd"));
+
+  const auto in_order = generate(flatScene(""));
+  const auto shuffled = generate(flatScene("output: {format: ply, shuffle: true}\n"));
+  ASSERT_EQ(in_order.cloud->size(), shuffled.cloud->size());
+  bool same_order = true;
+  std::multiset<std::tuple<float, float, float>> a, b;
+  for (std::size_t i = 0; i < in_order.cloud->size(); ++i) {
+    const auto& p = in_order.cloud->points[i];
+    const auto& q = shuffled.cloud->points[i];
+    same_order = same_order && p.x == q.x && p.y == q.y;
+    a.insert({p.x, p.y, p.z});
+    b.insert({q.x, q.y, q.z});
+  }
+  EXPECT_FALSE(same_order);
+  EXPECT_EQ(a, b) << "shuffling keeps every point";
+}
+
+TEST(CorpusGenerator, NewProfilesAndWaviness) {
+  const auto creased = flatScene("").deformations.at(0);
+  dingdent::synth::Deformation c = creased;
+  c.profile = dingdent::synth::DeformationProfile::Creased;
+  // Half the depth is a sharp line along the major axis: off the line it is shallower.
+  EXPECT_NEAR(c.displacementLocal(0, 0), -0.8, 1e-12);
+  EXPECT_LT(std::abs(c.displacementLocal(0, 3)), 0.75 * 0.8);
+  dingdent::synth::Deformation f = creased;
+  f.profile = dingdent::synth::DeformationProfile::FlatBottom;
+  EXPECT_NEAR(f.displacementLocal(5, 0), -0.8 * std::pow(1 - std::pow(0.5, 4), 2), 1e-12) << "flat bottom";
+  EXPECT_EQ(f.displacementLocal(10.0001, 0), 0.0);
+  const auto wavy = flatScene("").shape;
+  auto spec = flatScene("");
+  spec.shape.waviness_amplitude_mm = 0.2;
+  spec.shape.waviness_wavelength_mm = 200;
+  const dingdent::synth::PanelSurface surface(spec.shape, spec.outline, {}, {});
+  EXPECT_NEAR(surface.undeformedHeight({50, 0}), 0.2, 1e-9);
+  EXPECT_NEAR(surface.undeformedHeight({-50, 0}), -0.2, 1e-9);
+  (void)wavy;
+}
