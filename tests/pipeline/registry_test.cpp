@@ -34,10 +34,16 @@ TEST(StageRegistry, DocsStagesMdIsUpToDate) {
 
 TEST(StageRegistry, BuiltinDefaultAndShippedChainsAreValid) {
   EXPECT_NO_THROW(loadChainText(defaultChainYaml(), "<default>"));
-  for (const auto& entry : std::filesystem::directory_iterator(dingdent::test::sourceDir() / "config"))
+  const auto dir = dingdent::test::sourceDir() / "config";
+  ASSERT_TRUE(std::filesystem::is_directory(dir)) << dir << " is not a folder: no shipped chain to check";
+  std::size_t chains = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
     if (entry.path().extension() == ".yaml") {
       EXPECT_NO_THROW(loadChainFile(entry.path().string())) << entry.path();
+      ++chains;
     }
+  // default.yaml and filters_only.yaml today: checking none would pass having checked nothing.
+  EXPECT_GE(chains, 2u) << "only " << chains << " chain(s) (*.yaml) found in " << dir;
 }
 
 TEST(StageRegistry, DefaultChainIsConfigDefaultYaml) {
