@@ -107,6 +107,10 @@ struct OctreeAnalysisResult {
   std::uint64_t cellKey(const Eigen::Vector3f& p, int k) const;
 };
 
+namespace detail {
+class OctreeRun;
+}
+
 class OctreeAnalysis {
 public:
   using Ptr = std::shared_ptr<OctreeAnalysis>;
@@ -149,6 +153,7 @@ public:
   static constexpr double kDefaultCellFraction = 1.0;
 
 private:
+  friend class detail::OctreeRun;  // compute()'s phases, in octree_analysis.cpp
   geometry::TriangleMesh::ConstPtr mesh_;
   Variant variant_ = Variant::TriangleArea;
   Metric metric_ = Metric::S;
