@@ -8,11 +8,13 @@ dingdent_module(NAME viz SOURCES
   src/display.cpp
   src/height_profile.cpp
   src/histogram_plot.cpp
+  src/inspection_layers.cpp
   src/inspection_scene.cpp
   src/inspection_viewer.cpp
   src/profile_plot.cpp
   src/run_folder.cpp
   src/run_report.cpp
+  src/scene_props.cpp
   src/snapshot.cpp
   src/virtual_display.cpp
   src/vtk_png.cpp

@@ -14,6 +14,7 @@
 
 #include "chart_support.h"
 #include "dingdent/common/error.h"
+#include "dingdent/common/format.h"
 #include "dingdent/viz/colors.h"
 #include "dingdent/viz/display.h"
 #include "vtk_png.h"
@@ -25,11 +26,6 @@ vtkSmartPointer<vtkDoubleArray> column(const char* name, vtkIdType n) {
   a->SetName(name);
   a->SetNumberOfValues(n);
   return a;
-}
-std::string fixed(double v, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
 }
 }  // namespace
 

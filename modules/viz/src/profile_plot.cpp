@@ -12,17 +12,13 @@
 
 #include "chart_support.h"
 #include "dingdent/common/error.h"
+#include "dingdent/common/format.h"
 #include "dingdent/viz/colors.h"
 #include "dingdent/viz/display.h"
 #include "vtk_png.h"
 
 namespace dingdent::viz {
 namespace {
-std::string fixed(double v, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
-}
 vtkPlotLine* addLine(detail::Chart& chart, const std::vector<std::pair<double, double>>& xy, const std::string& name,
                      const Rgb& color, double width, int line_type) {
   auto table = vtkSmartPointer<vtkTable>::New();

@@ -8,6 +8,7 @@
 
 #include "base64.h"
 #include "dingdent/common/error.h"
+#include "dingdent/common/format.h"
 #include "dingdent/common/log.h"
 #include "dingdent/viz/colors.h"
 #include "dingdent/viz/display.h"
@@ -37,12 +38,6 @@ std::string esc(const std::string& s) {
   return out;
 }
 
-std::string fixed(double v, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
-}
-
 std::string vec(const Eigen::Vector3d& v, int digits = 1) {
   return fixed(v.x(), digits) + ", " + fixed(v.y(), digits) + ", " + fixed(v.z(), digits);
 }
@@ -65,90 +60,98 @@ th{background:#eef1f5}td.l,th.l{text-align:left}img.full{width:100%;border:1px s
 .bar{background:#5b7bd5;height:10px;border-radius:2px}
 )";
 
-}  // namespace
 
-RunReportResult writeRunReport(const fs::path& run_dir, const RunReportOptions& options) {
-  auto run = std::make_shared<RunFolder>(loadRunFolder(run_dir));
-  RunReportResult result;
-  result.path = run_dir / "report.html";
-
-  // Images: only when a display is really there.
-  std::unique_ptr<VirtualDisplay> virtual_display;
+// The pictures of the page (PNG bytes; empty when not drawn) and what kept any from being drawn.
+struct Images {
   bool render = false;
   std::string note;
-  if (options.images != RunReportOptions::Images::Skip) {
-    DisplayStatus status = probeDisplay();
-    if (!status.usable && options.start_virtual_display) {
-      virtual_display = std::make_unique<VirtualDisplay>();
-      if (virtual_display->start()) status = probeDisplay();
-      else status.problem += "; " + virtual_display->problem();
-    }
-    if (status.usable) {
-      render = true;
-    } else {
-      if (options.images == RunReportOptions::Images::Require) requireDisplay("report.html");
-      note = "no display (" + status.problem + ")";
-    }
-  } else {
-    note = "images were not asked for";
-  }
-
   std::string overview, histogram;
-  std::vector<std::string> closeups(run->deformations.size()), profiles(run->deformations.size());
+  std::vector<std::string> closeups, profiles;  // one per deformation (kept ones only)
   std::vector<std::string> problems;
-  if (render) {
-    try {
-      SnapshotRenderer snap;
-      snap.setInputRun(run);
-      snap.setSize(1600, 1000);
-      overview = snap.renderPng();
-      snap.setSize(900, 640);
-      for (std::size_t i = 0; i < run->deformations.size(); ++i) {
-        if (!run->deformations[i].kept) continue;
-        snap.setDeformation(run->deformations[i].d.id);
-        closeups[i] = snap.renderPng();
-      }
-    } catch (const std::exception& e) {
-      problems.push_back(std::string("snapshots: ") + e.what());
+};
+
+// Whether images can be drawn: only when a display is really there (a virtual one started
+// when asked); else why not, in images.note.
+std::unique_ptr<VirtualDisplay> openDisplay(const RunReportOptions& options, Images& images) {
+  std::unique_ptr<VirtualDisplay> virtual_display;
+  if (options.images == RunReportOptions::Images::Skip) {
+    images.note = "images were not asked for";
+    return virtual_display;
+  }
+  DisplayStatus status = probeDisplay();
+  if (!status.usable && options.start_virtual_display) {
+    virtual_display = std::make_unique<VirtualDisplay>();
+    if (virtual_display->start()) status = probeDisplay();
+    else status.problem += "; " + virtual_display->problem();
+  }
+  if (status.usable) {
+    images.render = true;
+  } else {
+    if (options.images == RunReportOptions::Images::Require) requireDisplay("report.html");
+    images.note = "no display (" + status.problem + ")";
+  }
+  return virtual_display;
+}
+
+void renderImages(const std::shared_ptr<RunFolder>& run, Images& images) {
+  images.closeups.assign(run->deformations.size(), std::string());
+  images.profiles.assign(run->deformations.size(), std::string());
+  if (!images.render) return;
+  std::string& overview = images.overview;
+  std::string& histogram = images.histogram;
+  std::vector<std::string>& closeups = images.closeups;
+  std::vector<std::string>& profiles = images.profiles;
+  std::vector<std::string>& problems = images.problems;
+  try {
+    SnapshotRenderer snap;
+    snap.setInputRun(run);
+    snap.setSize(1600, 1000);
+    overview = snap.renderPng();
+    snap.setSize(900, 640);
+    for (std::size_t i = 0; i < run->deformations.size(); ++i) {
+      if (!run->deformations[i].kept) continue;
+      snap.setDeformation(run->deformations[i].d.id);
+      closeups[i] = snap.renderPng();
     }
-    try {
-      if (run->analysis && !run->analysis->histogram_counts.empty()) {
-        HistogramPlot plot;
-        plot.setAnalysis(*run->analysis);
-        plot.setSize(1200, 560);
-        histogram = plot.renderPng();
-      }
-    } catch (const std::exception& e) {
-      problems.push_back(std::string("histogram: ") + e.what());
+  } catch (const std::exception& e) {
+    problems.push_back(std::string("snapshots: ") + e.what());
+  }
+  try {
+    if (run->analysis && !run->analysis->histogram_counts.empty()) {
+      HistogramPlot plot;
+      plot.setAnalysis(*run->analysis);
+      plot.setSize(1200, 560);
+      histogram = plot.renderPng();
     }
-    if (run->mesh) {
-      for (std::size_t i = 0; i < run->deformations.size(); ++i) {
-        if (!run->deformations[i].kept) continue;
-        try {
-          HeightProfile hp;
-          hp.setInputMesh(run->mesh);
-          hp.setDeformation(run->deformations[i].d);
-          HeightProfileResult r;
-          hp.compute(r);
-          ProfilePlot plot;
-          plot.setProfile(r);
-          plot.setDeformation(run->deformations[i].d);
-          plot.setSize(900, 640);
-          profiles[i] = plot.renderPng();
-        } catch (const std::exception& e) {
-          problems.push_back("profile of #" + std::to_string(run->deformations[i].d.id) + ": " + e.what());
-        }
+  } catch (const std::exception& e) {
+    problems.push_back(std::string("histogram: ") + e.what());
+  }
+  if (run->mesh) {
+    for (std::size_t i = 0; i < run->deformations.size(); ++i) {
+      if (!run->deformations[i].kept) continue;
+      try {
+        HeightProfile hp;
+        hp.setInputMesh(run->mesh);
+        hp.setDeformation(run->deformations[i].d);
+        HeightProfileResult r;
+        hp.compute(r);
+        ProfilePlot plot;
+        plot.setProfile(r);
+        plot.setDeformation(run->deformations[i].d);
+        plot.setSize(900, 640);
+        profiles[i] = plot.renderPng();
+      } catch (const std::exception& e) {
+        problems.push_back("profile of #" + std::to_string(run->deformations[i].d.id) + ": " + e.what());
       }
     }
   }
-  if (virtual_display) virtual_display->stop();
-  result.images = render && problems.empty();
+}
 
-  const auto& rep = run->report;
-  std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>dingdent: " << esc(run->inputName())
+void writeHeading(std::ostringstream& h, const RunFolder& run) {
+  const auto& rep = run.report;
+  h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>dingdent: " << esc(run.inputName())
     << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n";
-  h << "<h1>" << esc(run->inputName()) << ": " << run->keptCount() << " deformation" << (run->keptCount() == 1 ? "" : "s")
+  h << "<h1>" << esc(run.inputName()) << ": " << run.keptCount() << " deformation" << (run.keptCount() == 1 ? "" : "s")
     << " found</h1>\n<p class=\"meta\">input <code>" << esc(rep.value("input", std::string())) << "</code>";
   if (rep.contains("operator"))
     h << " &middot; size range " << fixed(rep["operator"].value("min_size_mm", 0.0), 1) << "&ndash;"
@@ -159,20 +162,25 @@ RunReportResult writeRunReport(const fs::path& run_dir, const RunReportOptions& 
       << esc(rep.value("viewpoint_source", std::string()));
   h << " &middot; chain <code>" << esc(rep.value("chain", std::string())) << "</code> &middot; units "
     << esc(rep.value("units", std::string("mm"))) << "</p>\n";
+}
 
-  if (!render || !problems.empty()) {
-    h << "<div class=\"note\" id=\"images-skipped\"><b>Images were skipped</b>";
-    if (!note.empty()) h << ": " << esc(note);
-    for (const auto& p : problems) h << "<br>" << esc(p);
-    std::string hint = options.regenerate_hint;
-    const auto pos = hint.find("RUN_DIR");
-    if (pos != std::string::npos) hint.replace(pos, 7, run_dir.string());
-    h << ".<br>To get them, on a machine without a screen: <code>" << esc(hint)
-      << "</code> (rewrites this page with its images), or <code>xvfb-run -a dingdent snapshot " << esc(run_dir.string())
-      << " --output overview.png</code> for one picture, or run again with <code>dingdent run ... --html-images</code>, "
-         "which starts a virtual display itself when Xvfb is installed.</div>\n";
-  }
+void writeImagesNote(std::ostringstream& h, const fs::path& run_dir, const RunReportOptions& options, const Images& images) {
+  if (images.render && images.problems.empty()) return;
+  h << "<div class=\"note\" id=\"images-skipped\"><b>Images were skipped</b>";
+  if (!images.note.empty()) h << ": " << esc(images.note);
+  for (const auto& p : images.problems) h << "<br>" << esc(p);
+  std::string hint = options.regenerate_hint;
+  const auto pos = hint.find("RUN_DIR");
+  if (pos != std::string::npos) hint.replace(pos, 7, run_dir.string());
+  h << ".<br>To get them, on a machine without a screen: <code>" << esc(hint)
+    << "</code> (rewrites this page with its images), or <code>xvfb-run -a dingdent snapshot " << esc(run_dir.string())
+    << " --output overview.png</code> for one picture, or run again with <code>dingdent run ... --html-images</code>, "
+       "which starts a virtual display itself when Xvfb is installed.</div>\n";
+}
 
+void writeOverviewAndThreshold(std::ostringstream& h, const RunFolder& run, const Images& images) {
+  const std::string& overview = images.overview;
+  const std::string& histogram = images.histogram;
   h << "<h2>Overview</h2>\n";
   if (!overview.empty())
     h << img(overview, "the whole panel, coloured by s, with the deformations boxed", "full") << "\n";
@@ -183,8 +191,8 @@ RunReportResult writeRunReport(const fs::path& run_dir, const RunReportOptions& 
     << toHex(rejectedColor()) << "\"></span>rejected segment; thin dark boxes: feature voxels (s &ge; threshold).</p>\n";
 
   h << "<h2>Threshold</h2>\n";
-  if (run->analysis) {
-    const auto& a = *run->analysis;
+  if (run.analysis) {
+    const auto& a = *run.analysis;
     h << "<p>Octree level " << a.level << " (cell " << fixed(a.cell_size_mm, 2) << " mm), " << a.nodes << " nodes; feature nodes: "
       << esc(a.metric) << " &ge; " << fixed(a.threshold, 4) << " (" << esc(a.threshold_method) << ", bin " << a.threshold_bin
       << " of 256): " << a.feature_nodes << " nodes.</p>\n";
@@ -192,14 +200,18 @@ RunReportResult writeRunReport(const fs::path& run_dir, const RunReportOptions& 
   } else {
     h << "<p>The chain had no analysis.octree stage.</p>\n";
   }
+}
 
+void writeDeformations(std::ostringstream& h, const RunFolder& run, const Images& images) {
+  const std::vector<std::string>& closeups = images.closeups;
+  const std::vector<std::string>& profiles = images.profiles;
   h << "<h2>Deformations</h2>\n";
-  if (run->keptCount() == 0) {
+  if (run.keptCount() == 0) {
     h << "<p>None of the size asked for.</p>\n";
   } else {
     h << "<table id=\"deformations\">\n<tr><th>id</th><th class=\"l\">type</th><th>certainty</th><th>width mm</th><th>height mm</th>"
          "<th>depth mm</th><th>area mm&sup2;</th><th class=\"l\">position (centroid, mm)</th><th class=\"l\">normal</th></tr>\n";
-    for (const auto& item : run->deformations) {
+    for (const auto& item : run.deformations) {
       if (!item.kept) continue;
       const auto& d = item.d;
       h << "<tr id=\"deformation-" << d.id << "\"><td><a href=\"#card-" << d.id << "\">" << d.id << "</a></td><td class=\"l\">"
@@ -209,8 +221,8 @@ RunReportResult writeRunReport(const fs::path& run_dir, const RunReportOptions& 
         << "</td><td class=\"l\">" << vec(d.normal, 3) << "</td></tr>\n";
     }
     h << "</table>\n";
-    for (std::size_t i = 0; i < run->deformations.size(); ++i) {
-      const auto& item = run->deformations[i];
+    for (std::size_t i = 0; i < run.deformations.size(); ++i) {
+      const auto& item = run.deformations[i];
       if (!item.kept) continue;
       const auto& d = item.d;
       h << "<div class=\"card\" id=\"card-" << d.id << "\"><h3>#" << d.id << " " << report::toString(d.type) << ", certainty "
@@ -222,15 +234,17 @@ RunReportResult writeRunReport(const fs::path& run_dir, const RunReportOptions& 
       h << "</div>\n";
     }
   }
+}
 
+void writeRejected(std::ostringstream& h, const RunFolder& run) {
   h << "<h2>Rejected segments</h2>\n";
-  const std::size_t rejected = run->deformations.size() - run->keptCount();
+  const std::size_t rejected = run.deformations.size() - run.keptCount();
   if (rejected == 0) {
     h << "<p>None: every segment passed the bounds.</p>\n";
   } else {
     h << "<table id=\"rejected\">\n<tr><th>segment</th><th class=\"l\">reason</th><th class=\"l\">would be</th><th>certainty</th>"
          "<th>width mm</th><th>depth mm</th><th>area mm&sup2;</th><th class=\"l\">position (mm)</th></tr>\n";
-    for (const auto& item : run->deformations) {
+    for (const auto& item : run.deformations) {
       if (item.kept) continue;
       const auto& d = item.d;
       h << "<tr><td>" << d.id << "</td><td class=\"l\">" << esc(d.reason) << "</td><td class=\"l\">" << report::toString(d.type)
@@ -239,7 +253,9 @@ RunReportResult writeRunReport(const fs::path& run_dir, const RunReportOptions& 
     }
     h << "</table>\n";
   }
+}
 
+void writeStages(std::ostringstream& h, const nlohmann::json& rep) {
   h << "<h2>Stages</h2>\n<table id=\"stages\">\n<tr><th class=\"l\">stage</th><th>ms</th><th class=\"l\"></th>"
        "<th class=\"l\">in &rarr; out</th><th class=\"l\">measured</th></tr>\n";
   double total_ms = 0.0, max_ms = 0.0;
@@ -266,21 +282,45 @@ RunReportResult writeRunReport(const fs::path& run_dir, const RunReportOptions& 
     }
   }
   h << "<tr><th class=\"l\">total</th><th>" << fixed(total_ms, 1) << "</th><th></th><th></th><th></th></tr>\n</table>\n";
-  h << "<p class=\"meta\">Written by dingdent from " << esc((run_dir / "report.json").string())
-    << ". Everything on this page is in this one file.</p>\n</body>\n</html>\n";
+}
 
-  const fs::path tmp = run_dir / ".report.html.tmp";
+void writePage(const fs::path& path, const std::string& page) {
+  const fs::path tmp = path.parent_path() / ".report.html.tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << h.str();
+    out << page;
     out.close();
-    if (!out) throw InputError(result.path.string(), "cannot write the page");
+    if (!out) throw InputError(path.string(), "cannot write the page");
   }
   std::error_code ec;
-  fs::rename(tmp, result.path, ec);
-  if (ec) throw InputError(result.path.string(), "cannot write the page: " + ec.message());
-  if (!render) result.note = note;
-  else if (!problems.empty()) result.note = problems.front();
+  fs::rename(tmp, path, ec);
+  if (ec) throw InputError(path.string(), "cannot write the page: " + ec.message());
+}
+
+}  // namespace
+
+RunReportResult writeRunReport(const fs::path& run_dir, const RunReportOptions& options) {
+  auto run = std::make_shared<RunFolder>(loadRunFolder(run_dir));
+  RunReportResult result;
+  result.path = run_dir / "report.html";
+  Images images;
+  auto virtual_display = openDisplay(options, images);
+  renderImages(run, images);
+  if (virtual_display) virtual_display->stop();
+  result.images = images.render && images.problems.empty();
+
+  std::ostringstream h;
+  writeHeading(h, *run);
+  writeImagesNote(h, run_dir, options, images);
+  writeOverviewAndThreshold(h, *run, images);
+  writeDeformations(h, *run, images);
+  writeRejected(h, *run);
+  writeStages(h, run->report);
+  h << "<p class=\"meta\">Written by dingdent from " << esc((run_dir / "report.json").string())
+    << ". Everything on this page is in this one file.</p>\n</body>\n</html>\n";
+  writePage(result.path, h.str());
+  if (!images.render) result.note = images.note;
+  else if (!images.problems.empty()) result.note = images.problems.front();
   return result;
 }
 

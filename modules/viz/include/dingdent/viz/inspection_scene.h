@@ -74,6 +74,7 @@ public:
 
 private:
   struct Impl;
+  class Builder;  // addTo's layers, one builder each (inspection_scene.cpp)
   std::shared_ptr<const RunFolder> run_;
   double font_scale_ = 1.0;
   bool load_raw_ = false;
