@@ -1,6 +1,6 @@
-dingdent_test(NAME filters SOURCES filters_test.cpp normals_test.cpp pcl_equivalence_test.cpp neighbour_grid_test.cpp
+dingdent_test(NAME filters SOURCES test_filters.cpp test_normals.cpp test_pcl_equivalence.cpp test_neighbour_grid.cpp
               LIBS dingdent::filters dingdent_pcl)
-# neighbour_grid_test.cpp tests the module's internal grid (modules/filters/src/neighbour_grid.h).
+# test_neighbour_grid.cpp tests the module's internal grid (modules/filters/src/neighbour_grid.h).
 target_include_directories(test_filters PRIVATE ${PROJECT_SOURCE_DIR}/modules/filters/src)
 if(TARGET TBB::tbb)
   target_link_libraries(test_filters PRIVATE TBB::tbb)

@@ -1,2 +1,2 @@
-dingdent_test(NAME pipeline SOURCES chain_test.cpp runner_test.cpp registry_test.cpp adjacency_cache_test.cpp
+dingdent_test(NAME pipeline SOURCES test_chain.cpp test_runner.cpp test_registry.cpp test_adjacency_cache.cpp
               LIBS dingdent::pipeline dingdent::filters dingdent_pcl)

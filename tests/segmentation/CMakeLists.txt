@@ -1,1 +1,1 @@
-dingdent_test(NAME segmentation SOURCES blob_segmentation_test.cpp LIBS dingdent::segmentation)
+dingdent_test(NAME segmentation SOURCES test_blob_segmentation.cpp LIBS dingdent::segmentation)

@@ -149,34 +149,6 @@ TEST(DeformationClassifier, TheOutsideDecidesDingVersusDent) {
   EXPECT_EQ(nearest(down, 30, 30)->point_count_type, report::DeformationType::Ding);
 }
 
-TEST(DeformationClassifier, ShallowerThanTheNoiseIsUncertain) {
-  auto mesh = std::make_shared<geometry::TriangleMesh>(test::makeDeformedGrid(121, 0.5f, {{30, 30, 20, -1.0f}}, 0.0f));
-  SegmentMeasurement m;
-  m.depth_mm = 0.05;
-  m.noise_mm = 0.05;
-  m.width_mm = 20;
-  m.height_mm = 20;
-  m.surround_coverage = 1.0;
-  const auto b = DeformationBounds::fromSizeRange(10, 30);
-  EXPECT_NE(b.rejectionReason(m).find("within the noise"), std::string::npos);
-  m.depth_mm = 1.0;
-  EXPECT_EQ(b.rejectionReason(m), "");
-  m.height_mm = 2;
-  EXPECT_NE(b.rejectionReason(m).find("elongated"), std::string::npos);
-  m.height_mm = 20;
-  m.width_mm = 3;
-  m.height_mm = 3;
-  EXPECT_NE(b.rejectionReason(m).find("below the smallest diameter"), std::string::npos);
-  m.width_mm = m.height_mm = 60;
-  EXPECT_NE(b.rejectionReason(m).find("above the largest diameter"), std::string::npos);
-  m.width_mm = m.height_mm = 20;
-  m.surround_coverage = 0.5;
-  EXPECT_NE(b.rejectionReason(m).find("on the scan's border"), std::string::npos);
-  m.surround_coverage = 1.0;
-  m.problem = "too few points around the segment to fit a reference plane";
-  EXPECT_EQ(b.rejectionReason(m), m.problem);
-}
-
 TEST(DeformationClassifier, AFlatPanelHasNoConfidentDeformation) {
   auto mesh = std::make_shared<geometry::TriangleMesh>(test::makeDeformedGrid(121, 0.5f, {}, 0.02f));
   const auto ms = measureAll(mesh, 10, 30);

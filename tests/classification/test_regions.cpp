@@ -189,6 +189,34 @@ TEST(DeformationBounds, ARaggedFootprintAndAnEvenSplitAreRejected) {
   EXPECT_NE(b.rejectionReason(m).find("too few samples"), std::string::npos);
 }
 
+// Each bound a measurement can break gives its own reason; a shallow one is within the noise.
+TEST(DeformationBounds, EachBoundBrokenNamesItsReason) {
+  SegmentMeasurement m;
+  m.depth_mm = 0.05;
+  m.noise_mm = 0.05;
+  m.width_mm = 20;
+  m.height_mm = 20;
+  m.surround_coverage = 1.0;
+  const auto b = DeformationBounds::fromSizeRange(10, 30);
+  EXPECT_NE(b.rejectionReason(m).find("within the noise"), std::string::npos);
+  m.depth_mm = 1.0;
+  EXPECT_EQ(b.rejectionReason(m), "");
+  m.height_mm = 2;
+  EXPECT_NE(b.rejectionReason(m).find("elongated"), std::string::npos);
+  m.height_mm = 20;
+  m.width_mm = 3;
+  m.height_mm = 3;
+  EXPECT_NE(b.rejectionReason(m).find("below the smallest diameter"), std::string::npos);
+  m.width_mm = m.height_mm = 60;
+  EXPECT_NE(b.rejectionReason(m).find("above the largest diameter"), std::string::npos);
+  m.width_mm = m.height_mm = 20;
+  m.surround_coverage = 0.5;
+  EXPECT_NE(b.rejectionReason(m).find("on the scan's border"), std::string::npos);
+  m.surround_coverage = 1.0;
+  m.problem = "too few points around the segment to fit a reference plane";
+  EXPECT_EQ(b.rejectionReason(m), m.problem);
+}
+
 TEST(DeformationBounds, TheSameDeformationSeenTwiceIsFoundOnce) {
   report::DeformationList ranked(4);
   ranked[0].type = report::DeformationType::Dent, ranked[0].centroid = {0, 0, 0}, ranked[0].width_mm = 20;
