@@ -14,7 +14,7 @@ distributions:
   seed: 14000
   scenes: 200
   split: {train: [1, 100], test: [101, 170], sealed: [171, 200]}
-  points_budget: 1200000      # a crop shrinks (then the spacing grows) to stay within it
+  points_budget: 800000       # a crop shrinks (then the spacing grows) to stay within it
   clean_share: 0.25           # scenes without a defect: everything found there is false
   model_share: 0.45           # crops of the car model's body panels
   real_share: 0.06            # defects pushed into the real stereo scan

@@ -47,12 +47,19 @@ std::vector<synth::SceneEntry> chosenEntries(const SynthArgs& args) {
   return chosen;
 }
 
+std::size_t pointCount(const synth::GeneratedScene& scene) {
+  if (scene.mesh) return scene.mesh->vertexCount();
+  if (scene.real) return static_cast<std::size_t>(std::count_if(scene.real->points.begin(), scene.real->points.end(),
+                                                                [](const Eigen::Vector3f& p) { return p.allFinite(); }));
+  return scene.grid.validCount() + scene.extra_points.size();
+}
+
 void makeScene(const synth::SceneEntry& entry, const std::string& output) {
   synth::SceneGenerator generator;
   generator.setSpec(synth::realiseScene(entry));
   const synth::GeneratedScene scene = generator.generate();
   const auto files = generator.write(scene, output);
-  std::printf("%s: %zu points%s, %zu deformation%s -> %s/%s\n", scene.name.c_str(), scene.mesh ? scene.mesh->vertexCount() : scene.grid.validCount() + scene.extra_points.size(),
+  std::printf("%s: %zu points%s, %zu deformation%s -> %s/%s\n", scene.name.c_str(), pointCount(scene),
               scene.mesh ? (", " + std::to_string(scene.mesh->triangleCount()) + " triangles").c_str() : "",
               scene.truth.deformations.size(), scene.truth.deformations.size() == 1 ? "" : "s", output.c_str(), files.front().c_str());
   std::fflush(stdout);

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "dingdent/evaluation/ground_truth.h"
 #include "test_support.h"
@@ -74,4 +77,38 @@ TEST(SynthCommand, ListAndOnly) {
   r = runCommand(dingdent::test::dingdentBinary().string() + " synth " + spec + " --only nosuch --output " + dir.path().string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("nosuch"), std::string::npos) << r.err;
+}
+
+// A corpus made with several jobs is the same, file for file, as one made with one, and a
+// split holds exactly its scene numbers.
+TEST(SynthCommand, CorpusJobsMakeTheSameFilesAndSplitsHoldTheirScenes) {
+  if (!haveBinary()) GTEST_SKIP() << "skipped: the dingdent binary is not built";
+  dingdent::test::TempDir dir;
+  dingdent::test::writeTextFile(dir / "corpus.yaml", R"(
+distributions:
+  seed: 31
+  scenes: 6
+  split: {train: [1, 3], test: [4, 5], sealed: [6, 6]}
+  points_budget: 6000
+  model_share: 0
+  real_share: 0
+  crop_mm: [150, 180]
+)");
+  const std::string synth = dingdent::test::dingdentBinary().string() + " -q synth " + (dir / "corpus.yaml").string();
+  ASSERT_EQ(runCommand(synth + " --split train --jobs 1 --output " + (dir / "one").string()).exit_code, 0);
+  const auto r = runCommand(synth + " --split train --jobs 3 --output " + (dir / "three").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir / "one")) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  ASSERT_EQ(names.size(), 6u) << "three scenes, each a scan and a truth";
+  EXPECT_EQ(names.front().substr(0, 5), "c0001");
+  EXPECT_EQ(names.back().substr(0, 5), "c0003");
+  for (const auto& n : names)
+    EXPECT_EQ(dingdent::test::readTextFile(dir / "one" / n), dingdent::test::readTextFile(dir / "three" / n)) << n;
+  const auto sealed = runCommand(synth + " --split sealed --list");
+  EXPECT_EQ(sealed.exit_code, 0) << sealed.err;
+  EXPECT_NE(sealed.out.find("c0006"), std::string::npos) << sealed.out;
+  EXPECT_EQ(sealed.out.find("c0005"), std::string::npos) << sealed.out;
+  EXPECT_EQ(runCommand(synth + " --split validation --list").exit_code, 2);
 }

@@ -393,6 +393,9 @@ bool drawModelSurface(const CorpusKnobs& k, Random rng, Draft& d) {
     p["model"]["outside"] = vec({region.outside.x(), region.outside.y(), region.outside.z()});
     p["model"]["up"] = vec({region.up.x(), region.up.y(), region.up.z()});
     p["model"]["center_mm"] = vec({c.x(), c.y(), c.z()});
+    // The height grid need not be finer than half the scan's spacing (0.5 mm at least: the
+    // model's own vertices sit on a 0.28 mm grid).
+    p["model"]["grid_mm"] = round3(std::clamp(0.5 * d.spacing, 0.5, 1.5));
     d.scene["panel"] = p;
     d.conditions["surface"] = std::string("model ") + region.name;
     d.conditions["source"] = "car model";
@@ -414,6 +417,20 @@ double featureClearance(const DesignFeature& f, const Eigen::Vector2d& xy) {
   }
 }
 
+// Where the drawn sheet ends (its outline, its holes, where the model crop has no surface):
+// what PanelSurface::edgeDistance says, without building the surface.
+struct SheetEdges {
+  PanelOutline outline;
+  std::vector<DesignFeature> cutouts;
+  ModelHeightField::ConstPtr model;
+  double edgeDistance(const Eigen::Vector2d& xy) const {
+    double d = -roundedRectDistance(xy, outline.size_mm, outline.corner_radius_mm);
+    for (const DesignFeature& f : cutouts) d = std::min(d, f.cutoutDistance(xy));
+    if (model) d = std::min(d, model->coverageDistance(xy));
+    return d;
+  }
+};
+
 struct Placed {
   Eigen::Vector2d at;
   double radius;
@@ -421,7 +438,7 @@ struct Placed {
 
 // The defects: count, type, profile, size against the operator's range, depth against the
 // noise, and where (free, near a feature, at the border, in a pair, in a sparse patch).
-void drawDefects(const CorpusKnobs& k, Random rng, Draft& d, const PanelSurface& sheet) {
+void drawDefects(const CorpusKnobs& k, Random rng, Draft& d, const SheetEdges& sheet) {
   if (rng.chance(k.clean_share)) {
     d.conditions["defects"] = "clean";
     return;
@@ -631,7 +648,9 @@ std::optional<CorpusScene> drawScene(const CorpusKnobs& k, int number, bool have
       if (f["grip_offset_mm"]) feature.grip_offset_mm = {f["grip_offset_mm"][0].as<double>(), f["grip_offset_mm"][1].as<double>()};
       d.features.push_back(feature);
     }
-    const PanelSurface sheet(d.shape.type == ShapeType::Model ? d.shape : PanelShape{}, d.outline, d.features, {});
+    SheetEdges sheet{d.outline, {}, d.shape.model};
+    for (const DesignFeature& f : d.features)
+      if (f.type == FeatureType::Cutout) sheet.cutouts.push_back(f);
     drawBackgroundAndPasses(k, root.fork(6), d);
     drawDefects(k, root.fork(7), d, sheet);
     drawOutput(root.fork(8), d);

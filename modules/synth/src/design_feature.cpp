@@ -47,9 +47,31 @@ double smoothstep(double edge0, double edge1, double x) {
 namespace {
 
 // (x, y) in the feature's frame: origin at `point`, first axis along the direction.
+// cos and sin of a feature's direction: a panel's height is evaluated millions of times per
+// scan over the same few features, so the last few directions' values are kept (per thread;
+// the same values as computing them again, so the same scans bit for bit).
+void directionCosSin(double degrees, double& c, double& s) {
+  constexpr int kSlots = 8;
+  thread_local double key[kSlots] = {NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN}, cs[kSlots][2];
+  thread_local int next = 0;
+  for (int i = 0; i < kSlots; ++i)
+    if (key[i] == degrees) {
+      c = cs[i][0];
+      s = cs[i][1];
+      return;
+    }
+  const double a = degrees * M_PI / 180.0;
+  c = std::cos(a);
+  s = std::sin(a);
+  key[next] = degrees;
+  cs[next][0] = c;
+  cs[next][1] = s;
+  next = (next + 1) % kSlots;
+}
+
 Eigen::Vector2d localFrame(const DesignFeature& f, const Eigen::Vector2d& xy) {
-  const double a = f.direction_deg * M_PI / 180.0;
-  const double c = std::cos(a), s = std::sin(a);
+  double c = 0.0, s = 0.0;
+  directionCosSin(f.direction_deg, c, s);
   const Eigen::Vector2d d = xy - f.point;
   return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
 }

@@ -52,6 +52,11 @@ PanelSurface::PanelSurface(PanelShape shape, PanelOutline outline, std::vector<D
     throw std::invalid_argument("saddle and doubly radii must exceed half the panel's diagonal");
   if (shape_.waviness_amplitude_mm != 0.0 && !(shape_.waviness_wavelength_mm > 0.0))
     throw std::invalid_argument("waviness needs a positive wavelength");
+  // The waviness's direction and wave number, once (the height is evaluated millions of times).
+  const double a = shape_.waviness_direction_deg * M_PI / 180.0;
+  wave_c_ = std::cos(a);
+  wave_s_ = std::sin(a);
+  wave_k_ = 2.0 * M_PI / shape_.waviness_wavelength_mm;
   if (shape_.type == ShapeType::Model && !shape_.model) throw std::invalid_argument("a model panel needs its model");
 
   for (const Deformation& d : deformations_) {
@@ -106,11 +111,8 @@ bool PanelSurface::contains(const Eigen::Vector2d& xy) const { return edgeDistan
 
 double PanelSurface::baseHeight(const Eigen::Vector2d& xy) const {
   double wave = 0.0;
-  if (shape_.waviness_amplitude_mm != 0.0) {
-    const double a = shape_.waviness_direction_deg * M_PI / 180.0;
-    const double u = std::cos(a) * xy.x() + std::sin(a) * xy.y();
-    wave = shape_.waviness_amplitude_mm * std::sin(2.0 * M_PI * u / shape_.waviness_wavelength_mm);
-  }
+  if (shape_.waviness_amplitude_mm != 0.0)
+    wave = shape_.waviness_amplitude_mm * std::sin(wave_k_ * (wave_c_ * xy.x() + wave_s_ * xy.y()));
   return wave + designedShapeHeight(xy);
 }
 

@@ -105,6 +105,7 @@ private:
   std::vector<DeformationFrame> frames_;
   double z_min_ = 0.0, z_max_ = 0.0;
   double slope_bound_ = 1.0;  // bound on |grad height| for stepping along rays
+  double wave_c_ = 1.0, wave_s_ = 0.0, wave_k_ = 0.0;  // waviness: direction and 2 pi / wavelength
 };
 
 }  // namespace dingdent::synth
