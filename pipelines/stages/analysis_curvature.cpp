@@ -1,12 +1,14 @@
-// analysis.curvature: the PCL user's baseline (modules/baselines/curvature_detector.h).
+// analysis.curvature: the PCL user's baseline (analysis/curvature_detector.h), its flagged vertices
+// clustered into segments (segmentation/vertex_clusters.h).
 #include <algorithm>
 #include <cmath>
 #include <memory>
 
-#include "dingdent/baselines/curvature_detector.h"
-#include "dingdent/baselines/vertex_clusters.h"
+#include "dingdent/analysis/curvature_detector.h"
 #include "dingdent/common/error.h"
+#include "dingdent/geometry/mesh_topology.h"
 #include "dingdent/segmentation/segment_set.h"
+#include "dingdent/segmentation/vertex_clusters.h"
 #include "stage_support.h"
 
 namespace dingdent::pipeline::stages {
@@ -16,18 +18,20 @@ struct CurvatureStage {
   explicit CurvatureStage(const Parameters& params) : p(params) {}
   void run(RunContext& context) {
     if (!context.data.mesh || context.data.mesh->triangles.empty()) throw InputError("analysis.curvature", "there is no mesh to analyse");
-    const double edge = baselines::meanEdgeLength(*context.data.mesh);
+    const double edge = geometry::meanEdgeLength(*context.data.mesh);
     const double radius = p.isAuto("radius") ? std::max(0.5 * context.min_size_mm, 2.5 * edge) : p.getDouble("radius");
     const double min_points = p.isAuto("min_cluster_size") ? autoMinClusterSize(context, edge) : p.getDouble("min_cluster_size");
-    baselines::CurvatureDetector detector;
+    analysis::CurvatureDetector detector;
     detector.setInputMesh(context.data.mesh);
     detector.setRadius(radius);
     detector.setThresholdSigmas(p.getDouble("k"));
-    detector.setClusterTolerance(p.isAuto("cluster_tolerance") ? 0.0 : p.getDouble("cluster_tolerance"));
-    detector.setMinClusterSize(static_cast<std::size_t>(min_points));
-    detector.setRingSteps(static_cast<int>(p.getInt("ring_steps")));
-    auto segments = std::make_shared<segmentation::SegmentSet>();
-    detector.compute(*segments);
+    std::vector<std::uint32_t> flagged;
+    detector.compute(flagged);
+    const double tolerance = p.isAuto("cluster_tolerance") ? 2.0 * edge : p.getDouble("cluster_tolerance");
+    const auto clusters =
+        segmentation::clusterVertices(*context.data.mesh, flagged, tolerance, static_cast<std::size_t>(min_points));
+    auto segments = std::make_shared<segmentation::SegmentSet>(
+        segmentation::segmentsFromClusters(*context.data.mesh, clusters, static_cast<int>(p.getInt("ring_steps"))));
     const auto& s = detector.stats();
     auto& report = context.stageReport();
     report["radius_mm"] = s.radius_mm;

@@ -1,12 +1,14 @@
-// analysis.residual: the surface-defect-map baseline (modules/baselines/residual_detector.h).
+// analysis.residual: the surface-defect-map detector (analysis/residual_detector.h), its flagged
+// vertices clustered per sign into segments (segmentation/vertex_clusters.h).
 #include <algorithm>
 #include <cmath>
 #include <memory>
 
-#include "dingdent/baselines/residual_detector.h"
-#include "dingdent/baselines/vertex_clusters.h"
+#include "dingdent/analysis/residual_detector.h"
 #include "dingdent/common/error.h"
+#include "dingdent/geometry/mesh_topology.h"
 #include "dingdent/segmentation/segment_set.h"
+#include "dingdent/segmentation/vertex_clusters.h"
 #include "stage_support.h"
 
 namespace dingdent::pipeline::stages {
@@ -16,20 +18,21 @@ struct ResidualStage {
   explicit ResidualStage(const Parameters& params) : p(params) {}
   void run(RunContext& context) {
     if (!context.data.mesh || context.data.mesh->triangles.empty()) throw InputError("analysis.residual", "there is no mesh to analyse");
-    const double edge = baselines::meanEdgeLength(*context.data.mesh);
+    const double edge = geometry::meanEdgeLength(*context.data.mesh);
     const double radius = p.isAuto("fit_radius") ? std::max(context.max_size_mm, 10.0 * edge) : p.getDouble("fit_radius");
     const double min_points = p.isAuto("min_cluster_size") ? autoMinClusterSize(context, edge) : p.getDouble("min_cluster_size");
-    baselines::ResidualDetector detector;
+    analysis::ResidualDetector detector;
     detector.setInputMesh(context.data.mesh);
     detector.setFitRadius(radius);
     detector.setThresholdSigmas(p.getDouble("k"));
     detector.setMinDepth(p.getDouble("min_depth"));
-    detector.setClusterTolerance(p.isAuto("cluster_tolerance") ? 0.0 : p.getDouble("cluster_tolerance"));
-    detector.setMinClusterSize(static_cast<std::size_t>(min_points));
-    detector.setRingSteps(static_cast<int>(p.getInt("ring_steps")));
-    detector.setAdjacency(context.vertexAdjacency());
-    auto segments = std::make_shared<segmentation::SegmentSet>();
-    detector.compute(*segments);
+    std::vector<std::uint32_t> above, below;
+    detector.compute(above, below);
+    const double tolerance = p.isAuto("cluster_tolerance") ? 2.0 * edge : p.getDouble("cluster_tolerance");
+    const auto clusters = segmentation::clusterVertexSets(*context.data.mesh, {above, below}, tolerance,
+                                                          static_cast<std::size_t>(min_points));
+    auto segments = std::make_shared<segmentation::SegmentSet>(segmentation::segmentsFromClusters(
+        *context.data.mesh, clusters, static_cast<int>(p.getInt("ring_steps")), context.vertexAdjacency().get()));
     const auto& s = detector.stats();
     auto& report = context.stageReport();
     report["fit_radius_mm"] = s.fit_radius_mm;

@@ -3,7 +3,7 @@
 
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
-#include "dingdent/baselines/vertex_clusters.h"
+#include "dingdent/geometry/mesh_topology.h"
 #include "dingdent/surface/laplacian_smoothing.h"
 #include "dingdent/surface/smoothing_passband.h"
 #include "stage_support.h"
@@ -24,7 +24,7 @@ struct LaplacianStage {
     // small deformations (a few samples across) smoothing would take the deformations with the noise.
     const int asked = static_cast<int>(p.getInt("iterations"));
     const double lambda = p.getDouble("lambda"), mu = p.getDouble("mu"), min_gain = p.getDouble("min_size_gain");
-    const double edge = baselines::meanEdgeLength(*context.data.mesh);
+    const double edge = geometry::meanEdgeLength(*context.data.mesh);
     const int iterations = surface::iterationsKeeping(min_gain, taubin, lambda, mu, asked, context.min_size_mm, edge);
     smoothing.setIterations(iterations);
     smoothing.setLambda(lambda);

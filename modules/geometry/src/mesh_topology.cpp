@@ -1,6 +1,7 @@
 #include "dingdent/geometry/mesh_topology.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -62,6 +63,12 @@ double totalArea(const TriangleMesh& mesh) {
   double area = 0.0;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) area += mesh.triangleArea(t);
   return area;
+}
+
+double meanEdgeLength(const TriangleMesh& mesh) {
+  if (mesh.triangles.empty()) return 1.0;
+  const double edge = std::sqrt(2.0 * totalArea(mesh) / static_cast<double>(mesh.triangles.size()));
+  return edge > 0.0 ? edge : 1.0;
 }
 
 double orientationAgreement(const TriangleMesh& mesh) {

@@ -24,6 +24,9 @@ MeshTopology analyzeTopology(const TriangleMesh& mesh);
 // Sum of triangle areas (mm^2).
 double totalArea(const TriangleMesh& mesh);
 
+// The mean edge length (sqrt(2 x the mean triangle area)), 1 for an empty mesh.
+double meanEdgeLength(const TriangleMesh& mesh);
+
 // Fraction of triangles whose face normal agrees (positive dot product) with the mean of
 // their vertices' normals; 1.0 when the mesh has no vertex normals to compare against.
 double orientationAgreement(const TriangleMesh& mesh);

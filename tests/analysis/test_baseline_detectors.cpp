@@ -1,5 +1,6 @@
-// The two baseline detectors: each finds a clear dent on a small grid and nothing on a flat
-// noisy one, alone and through the classification stages (the same harness as the octree).
+// The two per-vertex detectors (analysis.curvature, analysis.residual): each finds a clear dent on
+// a small grid and nothing on a flat noisy one, alone (their flagged vertices clustered as the
+// stages do) and through the classification stages (the same harness as the octree).
 #include <gtest/gtest.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -13,15 +14,16 @@
 #include <vector>
 
 #include "dented_grid.h"
-#include "dingdent/baselines/curvature_detector.h"
-#include "dingdent/baselines/residual_detector.h"
-#include "dingdent/baselines/robust_statistics.h"
-#include "dingdent/baselines/vertex_clusters.h"
+#include "dingdent/analysis/curvature_detector.h"
+#include "dingdent/analysis/residual_detector.h"
+#include "dingdent/analysis/robust_statistics.h"
+#include "dingdent/geometry/mesh_topology.h"
 #include "dingdent/geometry/vertex_adjacency.h"
 #include "dingdent/pipeline/chain.h"
 #include "dingdent/pipeline/chain_runner.h"
 #include "dingdent/pipeline/run_context.h"
 #include "dingdent/segmentation/segment_set.h"
+#include "dingdent/segmentation/vertex_clusters.h"
 
 using namespace dingdent;
 using dingdent::test::Bump;
@@ -46,6 +48,24 @@ std::uint32_t vertexNear(const geometry::TriangleMesh& mesh, float x, float y) {
   return best;
 }
 
+// The stages' clustering with their defaults: 2 mean edges, 10 vertices, 3 ring steps.
+segmentation::SegmentSet segmentsOf(const geometry::TriangleMesh& mesh, const std::vector<std::vector<std::uint32_t>>& sets,
+                                    const geometry::VertexAdjacency* adjacency = nullptr) {
+  const auto clusters = segmentation::clusterVertexSets(mesh, sets, 2.0 * geometry::meanEdgeLength(mesh), 10);
+  return segmentation::segmentsFromClusters(mesh, clusters, 3, adjacency);
+}
+segmentation::SegmentSet curvatureSegments(analysis::CurvatureDetector& d, const geometry::TriangleMesh& mesh) {
+  std::vector<std::uint32_t> flagged;
+  d.compute(flagged);
+  return segmentsOf(mesh, {flagged});
+}
+segmentation::SegmentSet residualSegments(analysis::ResidualDetector& d, const geometry::TriangleMesh& mesh,
+                                          const geometry::VertexAdjacency* adjacency = nullptr) {
+  std::vector<std::uint32_t> above, below;
+  d.compute(above, below);
+  return segmentsOf(mesh, {above, below}, adjacency);
+}
+
 bool segmentHolds(const segmentation::Segment& s, std::uint32_t v) { return std::binary_search(s.vertices.begin(), s.vertices.end(), v); }
 
 // The chain a baseline runs in: the baseline, then the default classification and bounds.
@@ -65,18 +85,17 @@ report::DeformationList runThroughClassification(const std::string& baseline, co
 }  // namespace
 
 TEST(RobustSpread, MedianAndScaledMad) {
-  const auto s = baselines::robustSpread({1, 2, 3, 4, 100, std::nan("")});
+  const auto s = analysis::robustSpread({1, 2, 3, 4, 100, std::nan("")});
   EXPECT_DOUBLE_EQ(s.median, 3.0);
   EXPECT_NEAR(s.sigma, 1.4826 * 1.0, 1e-12);
 }
 
 TEST(CurvatureDetector, FindsTheDentAndNothingOnAFlatNoisyGrid) {
   const auto dented = dentedGrid();
-  baselines::CurvatureDetector d;
+  analysis::CurvatureDetector d;
   d.setInputMesh(dented);
   d.setRadius(5.0);
-  segmentation::SegmentSet set;
-  d.compute(set);
+  const segmentation::SegmentSet set = curvatureSegments(d, *dented);
   ASSERT_GE(set.segments.size(), 1u);
   EXPECT_EQ(set.triangle_segment.size(), dented->triangles.size());
   // The largest segment is the dent: it covers the dent's centre and lies inside its rim.
@@ -88,18 +107,16 @@ TEST(CurvatureDetector, FindsTheDentAndNothingOnAFlatNoisyGrid) {
 
   const auto flat = flatNoisyGrid();
   d.setInputMesh(flat);
-  segmentation::SegmentSet none;
-  d.compute(none);
+  const segmentation::SegmentSet none = curvatureSegments(d, *flat);
   for (const auto& seg : none.segments) EXPECT_LT(seg.vertices.size(), 40u) << "a large segment on a flat panel";
 }
 
 TEST(ResidualDetector, FindsTheDentAndNothingOnAFlatNoisyGrid) {
   const auto dented = dentedGrid();
-  baselines::ResidualDetector d;
+  analysis::ResidualDetector d;
   d.setInputMesh(dented);
   d.setFitRadius(40.0);
-  segmentation::SegmentSet set;
-  d.compute(set);
+  const segmentation::SegmentSet set = residualSegments(d, *dented);
   ASSERT_EQ(set.segments.size(), 1u);
   EXPECT_TRUE(segmentHolds(set.segments[0], vertexNear(*dented, 60.0f, 60.0f)));
   EXPECT_NEAR(d.stats().noise_sigma_mm, 0.02, 0.01);
@@ -108,21 +125,18 @@ TEST(ResidualDetector, FindsTheDentAndNothingOnAFlatNoisyGrid) {
 
   const auto flat = flatNoisyGrid();
   d.setInputMesh(flat);
-  segmentation::SegmentSet none;
-  d.compute(none);
+  const segmentation::SegmentSet none = residualSegments(d, *flat);
   EXPECT_TRUE(none.segments.empty()) << none.segments.size() << " segments on a flat panel";
 }
 
 TEST(ResidualDetector, ASharedAdjacencyGivesTheSameSegments) {
   const auto dented = dentedGrid();
   auto run = [&](bool shared) {
-    baselines::ResidualDetector d;
+    analysis::ResidualDetector d;
     d.setInputMesh(dented);
     d.setFitRadius(40.0);
-    if (shared) d.setAdjacency(std::make_shared<const geometry::VertexAdjacency>(geometry::buildVertexAdjacency(*dented)));
-    segmentation::SegmentSet set;
-    d.compute(set);
-    return set;
+    const geometry::VertexAdjacency adjacency = geometry::buildVertexAdjacency(*dented);
+    return residualSegments(d, *dented, shared ? &adjacency : nullptr);
   };
   const auto own = run(false), shared = run(true);
   ASSERT_EQ(own.segments.size(), shared.segments.size());
@@ -185,15 +199,15 @@ TEST(ClusterVertices, TheGridGivesPclsEuclideanClusters) {
   for (double tol : {0.3, 0.5, 1.0, 2.0})
     for (std::size_t min_points : {std::size_t(1), std::size_t(10)})
       for (const auto* flagged : {&all, &some})
-        EXPECT_EQ(baselines::clusterVertices(mesh, *flagged, tol, min_points), pclClusters(mesh, *flagged, tol, min_points))
+        EXPECT_EQ(segmentation::clusterVertices(mesh, *flagged, tol, min_points), pclClusters(mesh, *flagged, tol, min_points))
             << "tolerance " << tol << ", min " << min_points << ", " << flagged->size() << " flagged";
   // Duplicates (two vertices at one place): PCL's own search order decides, as before.
   mesh.vertices.push_back(mesh.vertices[7]);
   mesh.vertices.push_back(mesh.vertices[40010]);
   all.push_back(static_cast<std::uint32_t>(mesh.vertices.size() - 2));
   all.push_back(static_cast<std::uint32_t>(mesh.vertices.size() - 1));
-  EXPECT_EQ(baselines::clusterVertices(mesh, all, 0.5, 3), pclClusters(mesh, all, 0.5, 3));
-  EXPECT_TRUE(baselines::clusterVertices(mesh, {}, 0.5, 3).empty());
+  EXPECT_EQ(segmentation::clusterVertices(mesh, all, 0.5, 3), pclClusters(mesh, all, 0.5, 3));
+  EXPECT_TRUE(segmentation::clusterVertices(mesh, {}, 0.5, 3).empty());
 }
 
 TEST(BaselineStages, EndInTheSameClassificationAndBounds) {

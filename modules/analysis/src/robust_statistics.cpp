@@ -1,9 +1,9 @@
-#include "dingdent/baselines/robust_statistics.h"
+#include "dingdent/analysis/robust_statistics.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace dingdent::baselines {
+namespace dingdent::analysis {
 namespace {
 double median(std::vector<double>& v) {
   const std::size_t mid = v.size() / 2;
@@ -24,4 +24,4 @@ RobustSpread robustSpread(std::vector<double> values) {
   return out;
 }
 
-}  // namespace dingdent::baselines
+}  // namespace dingdent::analysis

@@ -1,4 +1,4 @@
-#include "dingdent/baselines/curvature_detector.h"
+#include "dingdent/analysis/curvature_detector.h"
 
 #include <pcl/features/normal_3d.h>
 #include <pcl/point_cloud.h>
@@ -7,13 +7,12 @@
 
 #include <cmath>
 
-#include "dingdent/baselines/robust_statistics.h"
-#include "dingdent/baselines/vertex_clusters.h"
+#include "dingdent/analysis/robust_statistics.h"
 #include "dingdent/common/error.h"
 
-namespace dingdent::baselines {
+namespace dingdent::analysis {
 
-void CurvatureDetector::compute(segmentation::SegmentSet& out) {
+void CurvatureDetector::compute(std::vector<std::uint32_t>& flagged) {
   if (!mesh_ || mesh_->vertices.empty()) throw InputError("analysis.curvature", "needs a non-empty mesh");
   if (!(radius_mm_ > 0.0)) throw InputError("analysis.curvature", "radius must be positive");
   const geometry::TriangleMesh& mesh = *mesh_;
@@ -35,14 +34,10 @@ void CurvatureDetector::compute(segmentation::SegmentSet& out) {
   stats_.median = spread.median;
   stats_.sigma = spread.sigma;
   stats_.threshold = spread.median + k_ * spread.sigma;
-  std::vector<std::uint32_t> flagged;
+  flagged.clear();
   for (std::size_t i = 0; i < curvature.size(); ++i)
     if (std::isfinite(curvature[i]) && curvature[i] > stats_.threshold) flagged.push_back(static_cast<std::uint32_t>(i));
   stats_.flagged = flagged.size();
-  const double tolerance = tolerance_mm_ > 0.0 ? tolerance_mm_ : 2.0 * meanEdgeLength(mesh);
-  const auto clusters = clusterVertices(mesh, flagged, tolerance, min_points_);
-  stats_.clusters = clusters.size();
-  out = segmentsFromClusters(mesh, clusters, ring_steps_);
 }
 
-}  // namespace dingdent::baselines
+}  // namespace dingdent::analysis

@@ -1,4 +1,4 @@
-#include "dingdent/baselines/residual_detector.h"
+#include "dingdent/analysis/residual_detector.h"
 
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_cloud.h>
@@ -13,11 +13,11 @@
 #include <tuple>
 #include <unordered_map>
 
-#include "dingdent/baselines/robust_statistics.h"
-#include "dingdent/baselines/vertex_clusters.h"
+#include "dingdent/analysis/robust_statistics.h"
 #include "dingdent/common/error.h"
+#include "dingdent/geometry/mesh_topology.h"
 
-namespace dingdent::baselines {
+namespace dingdent::analysis {
 namespace {
 
 struct LocalQuadric {
@@ -78,7 +78,7 @@ bool fitQuadric(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3
 
 }  // namespace
 
-void ResidualDetector::compute(segmentation::SegmentSet& out) {
+void ResidualDetector::compute(std::vector<std::uint32_t>& above, std::vector<std::uint32_t>& below) {
   if (!mesh_ || mesh_->vertices.empty()) throw InputError("analysis.residual", "needs a non-empty mesh");
   if (!(fit_radius_mm_ > 0.0)) throw InputError("analysis.residual", "fit radius must be positive");
   const geometry::TriangleMesh& mesh = *mesh_;
@@ -92,7 +92,7 @@ void ResidualDetector::compute(segmentation::SegmentSet& out) {
   // The fits search a subsample: one vertex per cube sized so that a fit disc holds about
   // max_fit_points of them. Searching all vertices and thinning each answer cost a radius
   // search of ~8 000 points per fit at 1 mm spacing (three quarters of the stage's time).
-  const double mean_edge = meanEdgeLength(mesh);
+  const double mean_edge = geometry::meanEdgeLength(mesh);
   const double thin = std::max(mean_edge, std::sqrt(M_PI * fit_radius_mm_ * fit_radius_mm_ / static_cast<double>(std::max<std::size_t>(1, max_fit_points_))));
   std::vector<std::uint32_t> sample;
   {
@@ -156,7 +156,8 @@ void ResidualDetector::compute(segmentation::SegmentSet& out) {
   stats_.fits = fits;
   stats_.noise_sigma_mm = spread.sigma;
   stats_.threshold_mm = std::max(k_ * spread.sigma, min_depth_mm_);
-  std::vector<std::uint32_t> above, below;
+  above.clear();
+  below.clear();
   for (std::size_t i = 0; i < nv; ++i) {
     const double r = residuals_[i] - spread.median;
     if (!std::isfinite(r)) continue;
@@ -164,15 +165,6 @@ void ResidualDetector::compute(segmentation::SegmentSet& out) {
     if (r < -stats_.threshold_mm) below.push_back(static_cast<std::uint32_t>(i));
   }
   stats_.flagged = above.size() + below.size();
-  const double tolerance = tolerance_mm_ > 0.0 ? tolerance_mm_ : 2.0 * mean_edge;
-  auto clusters = clusterVertices(mesh, above, tolerance, min_points_);
-  auto lower = clusterVertices(mesh, below, tolerance, min_points_);
-  clusters.insert(clusters.end(), lower.begin(), lower.end());
-  std::stable_sort(clusters.begin(), clusters.end(), [](const auto& a, const auto& b) {
-    return a.size() != b.size() ? a.size() > b.size() : a.front() < b.front();
-  });
-  stats_.clusters = clusters.size();
-  out = segmentsFromClusters(mesh, clusters, ring_steps_, adjacency_.get());
 }
 
-}  // namespace dingdent::baselines
+}  // namespace dingdent::analysis

@@ -2,7 +2,7 @@
 // Median and MAD, the robust noise figure both baselines threshold with.
 #include <vector>
 
-namespace dingdent::baselines {
+namespace dingdent::analysis {
 
 struct RobustSpread {
   double median = 0.0;
@@ -12,4 +12,4 @@ struct RobustSpread {
 // NaNs are ignored; an empty input gives zeros.
 RobustSpread robustSpread(std::vector<double> values);
 
-}  // namespace dingdent::baselines
+}  // namespace dingdent::analysis

@@ -1,4 +1,4 @@
-#include "dingdent/baselines/vertex_clusters.h"
+#include "dingdent/segmentation/vertex_clusters.h"
 
 #include "dingdent/geometry/vertex_adjacency.h"
 #include "dingdent/segmentation/disjoint_sets.h"
@@ -14,15 +14,7 @@
 #include <limits>
 #include <utility>
 
-namespace dingdent::baselines {
-
-double meanEdgeLength(const geometry::TriangleMesh& mesh) {
-  if (mesh.triangles.empty()) return 1.0;
-  double area = 0.0;
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) area += mesh.triangleArea(t);
-  const double edge = std::sqrt(2.0 * area / static_cast<double>(mesh.triangles.size()));
-  return edge > 0.0 ? edge : 1.0;
-}
+namespace dingdent::segmentation {
 
 namespace {
 
@@ -35,7 +27,6 @@ inline float flannDist2(const Eigen::Vector3f& q, const Eigen::Vector3f& p) {
   return r;
 }
 
-using segmentation::DisjointSets;
 
 // What pcl::EuclideanClusterExtraction (sorted k-d tree) makes of the points, as sets: each
 // radius search's first result is skipped as the query point itself, so when every point is
@@ -177,10 +168,24 @@ std::vector<std::vector<std::uint32_t>> clusterVertices(const geometry::Triangle
   return out;
 }
 
-segmentation::SegmentSet segmentsFromClusters(const geometry::TriangleMesh& mesh,
+std::vector<std::vector<std::uint32_t>> clusterVertexSets(const geometry::TriangleMesh& mesh,
+                                                          const std::vector<std::vector<std::uint32_t>>& sets,
+                                                          double tolerance_mm, std::size_t min_points) {
+  std::vector<std::vector<std::uint32_t>> clusters;
+  for (const auto& flagged : sets) {
+    auto some = clusterVertices(mesh, flagged, tolerance_mm, min_points);
+    clusters.insert(clusters.end(), some.begin(), some.end());
+  }
+  std::stable_sort(clusters.begin(), clusters.end(), [](const auto& a, const auto& b) {
+    return a.size() != b.size() ? a.size() > b.size() : a.front() < b.front();
+  });
+  return clusters;
+}
+
+SegmentSet segmentsFromClusters(const geometry::TriangleMesh& mesh,
                                               const std::vector<std::vector<std::uint32_t>>& clusters, int ring_steps,
                                               const geometry::VertexAdjacency* shared_adjacency) {
-  segmentation::SegmentSet set;
+  SegmentSet set;
   const std::size_t nv = mesh.vertices.size(), nt = mesh.triangles.size();
   set.triangle_segment.assign(nt, 0);
   std::vector<int> vertex_cluster(nv, 0);
@@ -210,7 +215,7 @@ segmentation::SegmentSet segmentsFromClusters(const geometry::TriangleMesh& mesh
   std::vector<int> mark(nv, 0);  // last segment id that visited the vertex
   for (std::size_t c = 0; c < clusters.size(); ++c) {
     if (triangles[c].empty()) continue;
-    segmentation::Segment s;
+    Segment s;
     s.id = static_cast<int>(set.segments.size()) + 1;
     s.triangles = triangles[c];
     for (std::uint32_t t : s.triangles) {
@@ -242,4 +247,4 @@ segmentation::SegmentSet segmentsFromClusters(const geometry::TriangleMesh& mesh
   return set;
 }
 
-}  // namespace dingdent::baselines
+}  // namespace dingdent::segmentation

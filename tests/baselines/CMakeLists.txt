@@ -1,3 +1,0 @@
-dingdent_test(NAME baselines
-  SOURCES test_baselines.cpp
-  LIBS dingdent::baselines dingdent::pipeline)
