@@ -8,7 +8,8 @@ set(DINGDENT_STAGE_SOURCES
   stages/writers_ply.cpp stages/writers_pcd.cpp
   stages/surface_ball_pivoting.cpp stages/surface_laplacian.cpp stages/surface_greedy_projection.cpp
   stages/analysis_octree.cpp stages/analysis_curvature.cpp stages/analysis_residual.cpp
-  stages/segmentation_blobs.cpp stages/classification_plane.cpp stages/classification_bounds.cpp
+  stages/segmentation_blobs.cpp stages/classification_point_count.cpp stages/classification_weighted.cpp
+  stages/classification_bounds.cpp
 )
 
 # config/default.yaml compiled in, so `dingdent run` works from any folder.

@@ -18,7 +18,8 @@ void registerAnalysisOctree(StageRegistry&);
 void registerAnalysisCurvature(StageRegistry&);
 void registerAnalysisResidual(StageRegistry&);
 void registerSegmentationBlobs(StageRegistry&);
-void registerClassificationPlane(StageRegistry&);
+void registerClassificationPointCount(StageRegistry&);
+void registerClassificationWeighted(StageRegistry&);
 void registerClassificationBounds(StageRegistry&);
 }  // namespace dingdent::pipeline::stages
 
@@ -42,7 +43,8 @@ void registerBuiltinStages(StageRegistry& registry) {
   registerAnalysisCurvature(registry);
   registerAnalysisResidual(registry);
   registerSegmentationBlobs(registry);
-  registerClassificationPlane(registry);
+  registerClassificationPointCount(registry);
+  registerClassificationWeighted(registry);
   registerClassificationBounds(registry);
 }
 

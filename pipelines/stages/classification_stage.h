@@ -1,12 +1,15 @@
-// classification.point_count (the chapter's certainty) and classification.weighted (ours):
-// one measurement, two ways to decide the type and its certainty.
-#include "dingdent/classification/deformation_classifier.h"
+#pragma once
+// What classification.point_count (the chapter's certainty) and classification.weighted (ours)
+// share: one measurement, two ways to decide the type and its certainty.
+#include <memory>
+#include <vector>
 
+#include "dingdent/classification/deformation_classifier.h"
 #include "dingdent/common/error.h"
 #include "stage_support.h"
 
 namespace dingdent::pipeline::stages {
-namespace {
+
 template <classification::CertaintyMethod Method>
 struct Classify {
   Parameters p;
@@ -40,7 +43,7 @@ struct Classify {
   }
 };
 
-std::vector<ParamSpec> classifyParams(const char* reference) {
+inline std::vector<ParamSpec> classifyParams(const char* reference) {
   return {ParamSpec::choice("reference", reference, {"plane", "quadric"},
                             "surface the heights are measured from, fitted to the points around the segment: plane (the "
                             "chapter) or quadric (follows the panel's curvature)"),
@@ -48,29 +51,13 @@ std::vector<ParamSpec> classifyParams(const char* reference) {
           ParamSpec::integer("min_boundary_points", 8, "fewest points around a segment to fit its reference plane", 3, 100000)};
 }
 
-std::vector<ParamSpec> weightedParams() {
+inline std::vector<ParamSpec> weightedParams() {
   auto params = classifyParams("quadric");
   params.push_back(ParamSpec::realAuto(
       "smoothing", "sigma (mm) of the Gaussian the heights are smoothed with before depth and noise are read; auto: "
                    "--min-size / 12 (a cosine dent of the smallest size then reads 14% shallow, one of twice that 4%)",
       0, 1e6));
   return params;
-}
-}  // namespace
-
-void registerClassificationPlane(StageRegistry& registry) {
-  registry.add(makeStageInfo<Classify<classification::CertaintyMethod::PointCount>>(
-      "classification.point_count",
-      "The chapter's classifier: a least-squares plane through the points around each segment, normal toward the outside; "
-      "majority of points above: ding, below: dent; certainty = the majority fraction.",
-      classifyParams("plane"), DataKind::Mesh | DataKind::Segments, bits(DataKind::Deformations), false));
-  registry.add(makeStageInfo<Classify<classification::CertaintyMethod::Weighted>>(
-      "classification.weighted",
-      "Like classification.point_count, against a reference refitted without the ring points off it, on heights smoothed "
-      "over the mesh: the regions standing out of the noise band are separated where the surface between them rises above "
-      "half their depth (two dents side by side, a ding beside a dent: two answers); each region's certainty = 0.5 + 0.5 x "
-      "(its side's share of the volume within its width) x (significance of its depth over the noise).",
-      weightedParams(), DataKind::Mesh | DataKind::Segments, bits(DataKind::Deformations), false));
 }
 
 }  // namespace dingdent::pipeline::stages
