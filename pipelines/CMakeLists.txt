@@ -8,7 +8,8 @@ set(DINGDENT_STAGE_SOURCES
   stages/writers_ply.cpp stages/writers_pcd.cpp
   stages/surface_ball_pivoting.cpp stages/surface_laplacian.cpp stages/surface_greedy_projection.cpp
   stages/analysis_octree.cpp stages/analysis_curvature.cpp stages/analysis_residual.cpp
-  stages/segmentation_blobs.cpp stages/classification_plane.cpp stages/classification_bounds.cpp
+  stages/segmentation_blobs.cpp stages/classification_point_count.cpp stages/classification_weighted.cpp
+  stages/classification_bounds.cpp
 )
 
 # config/default.yaml compiled in, so `dingdent run` works from any folder.
@@ -26,7 +27,7 @@ target_include_directories(dingdent_pipeline PUBLIC include PRIVATE stages)
 target_link_libraries(dingdent_pipeline
   PUBLIC dingdent::geometry dingdent::common dingdent::report nlohmann_json::nlohmann_json
   PRIVATE dingdent::io dingdent::filters yaml-cpp dingdent_pcl dingdent_warnings)
-foreach(extra surface analysis segmentation classification synth evaluation baselines)
+foreach(extra surface analysis segmentation classification synth evaluation)
   if(TARGET dingdent_${extra})
     target_link_libraries(dingdent_pipeline PUBLIC dingdent_${extra})
   endif()
