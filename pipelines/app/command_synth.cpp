@@ -1,11 +1,14 @@
 // dingdent synth SPEC.yaml --output DIR: synthetic scans with ground truth (modules/synth).
+#include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <memory>
+#include <new>
 #include <set>
 #include <string>
 #include <vector>
@@ -26,6 +29,7 @@ struct SynthArgs {
   std::vector<std::string> splits;
   int jobs = 1;
   bool list = false;
+  bool print = false;
 };
 
 std::vector<synth::SceneEntry> chosenEntries(const SynthArgs& args) {
@@ -65,10 +69,15 @@ void makeScene(const synth::SceneEntry& entry, const std::string& output) {
   std::fflush(stdout);
 }
 
-// Scenes i, i + jobs, ... in child process i: scenes are independent and deterministic, so
-// the files are the same whatever the number of jobs. A child stops at its first error,
-// printed as every dingdent error is; the parent then fails too.
+// `jobs` child processes take the next scene from a counter they share until none is left
+// (scenes differ a hundredfold in size, so a fixed share would leave one child with the big
+// ones). Scenes are independent and deterministic: the files are the same whatever the number
+// of jobs. A child stops at its first error, printed as every dingdent error is; the parent
+// then fails too.
 int makeScenesInProcesses(const std::vector<synth::SceneEntry>& chosen, const SynthArgs& args) {
+  void* shared = mmap(nullptr, sizeof(std::atomic<std::size_t>), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  if (shared == MAP_FAILED) throw InputError("--jobs", "cannot share the scene counter between processes");
+  auto* next = new (shared) std::atomic<std::size_t>(0);
   std::vector<pid_t> children;
   for (int j = 0; j < args.jobs; ++j) {
     const pid_t pid = fork();
@@ -76,8 +85,7 @@ int makeScenesInProcesses(const std::vector<synth::SceneEntry>& chosen, const Sy
     if (pid == 0) {
       int status = 0;
       try {
-        for (std::size_t i = static_cast<std::size_t>(j); i < chosen.size(); i += static_cast<std::size_t>(args.jobs))
-          makeScene(chosen[i], args.output);
+        for (std::size_t i = next->fetch_add(1); i < chosen.size(); i = next->fetch_add(1)) makeScene(chosen[i], args.output);
       } catch (const std::exception& e) {
         std::fprintf(stderr, "dingdent: error: %s\n", e.what());
         status = 2;
@@ -95,12 +103,17 @@ int makeScenesInProcesses(const std::vector<synth::SceneEntry>& chosen, const Sy
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 2;
     worst = std::max(worst, code);
   }
+  munmap(shared, sizeof(std::atomic<std::size_t>));
   return worst;
 }
 
 int runSynth(const SynthArgs& args) {
   if (args.jobs < 1) throw InputError("--jobs", "must be at least 1");
   const std::vector<synth::SceneEntry> chosen = chosenEntries(args);
+  if (args.print) {
+    for (const auto& e : chosen) std::printf("# %s\n%s\n", e.where.c_str(), e.yaml.c_str());
+    return 0;
+  }
   if (args.list) {
     for (const auto& e : chosen) {
       const synth::SceneSpec s = synth::realiseScene(e);
@@ -131,6 +144,7 @@ void addSynthCommand(CLI::App& app, Action& action) {
   cmd->add_option("--split", args->splits, "corpus specs: make only the scenes of this split (train, test, sealed); repeatable");
   cmd->add_option("-j,--jobs", args->jobs, "scenes made at the same time, each in its own process")->capture_default_str();
   cmd->add_flag("--list", args->list, "list the scans the specs describe and exit");
+  cmd->add_flag("--print", args->print, "print each scan's spec as drawn (concrete YAML, e.g. a corpus scene) and exit");
   cmd->callback([args, &action] { action = [args] { return runSynth(*args); }; });
 }
 

@@ -16,6 +16,33 @@
 namespace dingdent::synth {
 namespace {
 
+// Two-pass chamfer distance (steps 1 and sqrt 2, times the node spacing g) from every node to
+// the nearest seed: the uncovered nodes, or with `to_covered` the covered ones.
+std::vector<float> chamferDistance(const std::vector<std::uint8_t>& covered, int nx, int ny, double g, bool to_covered) {
+  const float big = 1.0e4f, d1 = static_cast<float>(g), d2 = static_cast<float>(g * std::sqrt(2.0));
+  std::vector<float> d(covered.size(), big);
+  for (std::size_t q = 0; q < covered.size(); ++q)
+    if ((covered[q] != 0) == to_covered) d[q] = 0.0f;
+  auto at = [nx](int i, int j) { return static_cast<std::size_t>(j) * nx + i; };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      float& v = d[at(i, j)];
+      if (i > 0) v = std::min(v, d[at(i - 1, j)] + d1);
+      if (j > 0) v = std::min(v, d[at(i, j - 1)] + d1);
+      if (i > 0 && j > 0) v = std::min(v, d[at(i - 1, j - 1)] + d2);
+      if (i + 1 < nx && j > 0) v = std::min(v, d[at(i + 1, j - 1)] + d2);
+    }
+  for (int j = ny - 1; j >= 0; --j)
+    for (int i = nx - 1; i >= 0; --i) {
+      float& v = d[at(i, j)];
+      if (i + 1 < nx) v = std::min(v, d[at(i + 1, j)] + d1);
+      if (j + 1 < ny) v = std::min(v, d[at(i, j + 1)] + d1);
+      if (i + 1 < nx && j + 1 < ny) v = std::min(v, d[at(i + 1, j + 1)] + d2);
+      if (i > 0 && j + 1 < ny) v = std::min(v, d[at(i - 1, j + 1)] + d2);
+    }
+  return d;
+}
+
 constexpr float kEmpty = -std::numeric_limits<float>::infinity();
 constexpr double kPhongAlpha = 0.75;  // Boubekeur & Alexa's shape factor
 constexpr int kMaxSubdivision = 512;
@@ -223,30 +250,11 @@ ModelHeightField::ModelHeightField(const TriangleModel& model, const ModelView& 
   origin_ = c + h0 * z;
 
   // Distance to the nearest uncovered node (two-pass chamfer, 1 and sqrt 2), minus half a
-  // node, so that the coverage edge lies halfway between a covered and an uncovered node.
-  {
-    const float big = 1.0e4f, d1 = static_cast<float>(g), d2 = static_cast<float>(g * std::sqrt(2.0));
-    distance_.assign(z_.size(), big);
-    for (std::size_t q = 0; q < z_.size(); ++q)
-      if (!covered_[q]) distance_[q] = 0.0f;
-    for (int j = 0; j < ny_; ++j)
-      for (int i = 0; i < nx_; ++i) {
-        float& v = distance_[index(i, j)];
-        if (i > 0) v = std::min(v, distance_[index(i - 1, j)] + d1);
-        if (j > 0) v = std::min(v, distance_[index(i, j - 1)] + d1);
-        if (i > 0 && j > 0) v = std::min(v, distance_[index(i - 1, j - 1)] + d2);
-        if (i + 1 < nx_ && j > 0) v = std::min(v, distance_[index(i + 1, j - 1)] + d2);
-      }
-    for (int j = ny_ - 1; j >= 0; --j)
-      for (int i = nx_ - 1; i >= 0; --i) {
-        float& v = distance_[index(i, j)];
-        if (i + 1 < nx_) v = std::min(v, distance_[index(i + 1, j)] + d1);
-        if (j + 1 < ny_) v = std::min(v, distance_[index(i, j + 1)] + d1);
-        if (i + 1 < nx_ && j + 1 < ny_) v = std::min(v, distance_[index(i + 1, j + 1)] + d2);
-        if (i > 0 && j + 1 < ny_) v = std::min(v, distance_[index(i - 1, j + 1)] + d2);
-      }
-    for (float& v : distance_) v -= 0.5f * static_cast<float>(g);
-  }
+  // node, so that the coverage edge lies halfway between a covered and an uncovered node; and
+  // for ray marching, the other way round: from an uncovered node to the nearest covered one.
+  distance_ = chamferDistance(covered_, nx_, ny_, g, false);
+  for (float& v : distance_) v -= 0.5f * static_cast<float>(g);
+  gap_ = chamferDistance(covered_, nx_, ny_, g, true);
 
   // How much of a height field it is: the steepest slope and the layer jumps in the crop.
   double max_slope = 0.0;
@@ -279,6 +287,18 @@ double ModelHeightField::height(const Eigen::Vector2d& xy) const {
     h += wy[b] * row;
   }
   return h;
+}
+
+double ModelHeightField::uncoveredDistance(const Eigen::Vector2d& xy) const {
+  // Outside the grid: at least the way back to it. Chamfer distances overstate the straight
+  // line by up to 8%, hence the 0.9; a node's worth more covers the interpolation.
+  const Eigen::Vector2d lo = corner_, hi = corner_ + Eigen::Vector2d(nx_ - 1, ny_ - 1) * view_.grid_mm;
+  const Eigen::Vector2d clamped = xy.cwiseMax(lo).cwiseMin(hi);
+  const double outside = (xy - clamped).norm();
+  const int i = static_cast<int>(std::lround((clamped.x() - corner_.x()) / view_.grid_mm));
+  const int j = static_cast<int>(std::lround((clamped.y() - corner_.y()) / view_.grid_mm));
+  const double inside = 0.9 * gap_[index(std::clamp(i, 0, nx_ - 1), std::clamp(j, 0, ny_ - 1))] - 1.5 * view_.grid_mm;
+  return std::max(0.0, outside + std::max(0.0, inside));
 }
 
 double ModelHeightField::coverageDistance(const Eigen::Vector2d& xy) const {

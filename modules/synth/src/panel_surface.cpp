@@ -179,6 +179,16 @@ Eigen::Vector3d PanelSurface::normal(const Eigen::Vector2d& xy) const {
   return Eigen::Vector3d(-gx, -gy, 1.0).normalized();
 }
 
+// Off the sheet the ray walks in small fixed steps, unless the sheet is a car model's crop:
+// its gaps (openings, the part's edge) can be wide and the slab deep, so the ray strides by
+// what it must cross before it can be over the model again (a lower bound), or the outline.
+double PanelSurface::offSheetStep(const Eigen::Vector3d& p, double horizontal, double fixed_step) const {
+  if (shape_.type != ShapeType::Model || horizontal < 1e-9) return fixed_step;
+  const Eigen::Vector2d xy(p.x(), p.y());
+  const double across = std::max(-outlineDistance(xy) - 0.5, shape_.model->uncoveredDistance(xy));
+  return std::max(fixed_step, across / horizontal);
+}
+
 std::optional<SurfaceHit> PanelSurface::intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir_in) const {
   const Eigen::Vector3d dir = dir_in.normalized();
   if (std::abs(dir.z()) < 1e-9) return std::nullopt;
@@ -205,7 +215,7 @@ std::optional<SurfaceHit> PanelSurface::intersect(const Eigen::Vector3d& origin,
   if (prev_on && prev_g <= 0.0) return std::nullopt;  // starts below the sheet
   double t = t0;
   while (t < t1) {
-    const double step = prev_on ? std::max(min_step, 0.9 * prev_g / rate) : off_sheet_step;
+    const double step = prev_on ? std::max(min_step, 0.9 * prev_g / rate) : offSheetStep(origin + t * dir, horizontal, off_sheet_step);
     t = std::min(t1, t + step);
     bool on = false;
     const double g = gap(t, on);

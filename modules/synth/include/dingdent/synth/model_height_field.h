@@ -49,6 +49,9 @@ public:
   double height(const Eigen::Vector2d& xy) const;
   bool covered(const Eigen::Vector2d& xy) const;        // surface under this point
   double coverageDistance(const Eigen::Vector2d& xy) const;  // to the nearest uncovered node (large when none)
+  // Off the surface: a lower bound of the distance to the nearest surface (0 on it), so that a
+  // ray crossing a gap of the model can stride across it.
+  double uncoveredDistance(const Eigen::Vector2d& xy) const;
 
   const ModelView& view() const { return view_; }
   const ModelHeightStats& stats() const { return stats_; }
@@ -76,6 +79,7 @@ private:
   std::vector<float> z_;
   std::vector<std::uint8_t> covered_;
   std::vector<float> distance_;  // to the nearest uncovered node, mm (capped)
+  std::vector<float> gap_;       // from an uncovered node to the nearest covered one, mm (chamfer)
 };
 
 // Reads (and caches, by resolved path) the model file and builds the field. Throws

@@ -91,6 +91,7 @@ public:
 private:
   double baseHeight(const Eigen::Vector2d& xy) const;           // shape + waviness
   double designedShapeHeight(const Eigen::Vector2d& xy) const;  // the shape alone
+  double offSheetStep(const Eigen::Vector3d& p, double horizontal, double fixed_step) const;
   struct DeformationFrame {
     Eigen::Vector3d center;  // on the undeformed surface
     Eigen::Vector3d normal;
