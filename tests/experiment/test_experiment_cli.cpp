@@ -91,6 +91,8 @@ TEST(ExperimentCommand, OneRowPerSweepValueAndOnePerScanAndRerunsNothing) {
   const std::string md = readTextFile(dir / "out" / "results.md");
   EXPECT_NE(md.find("## tiny"), std::string::npos);
   EXPECT_NE(md.find("| default | small | cell_fraction=0.8 | 2 | 2 |"), std::string::npos) << md;
+  // The scope's recall and precision with their 95% Wilson intervals: 2 of 2 is [0.34, 1.00].
+  EXPECT_NE(md.find("| 2 | 1.000 [0.34, 1.00] | 1.000 [0.34, 1.00] | 1.000 |"), std::string::npos) << md;
   EXPECT_NE(md.find("_No plot: no display"), std::string::npos) << md;  // DISPLAY unset: skipped, said so
   const fs::path report = dir / "out" / "runs" / "default" / "analysis.octree.cell_fraction__cell_fraction_1.0" / "small" /
                           "artificial_flat_small_dent" / "report.json";

@@ -89,7 +89,7 @@ distributions:
   seed: 31
   scenes: 6
   split: {train: [1, 3], test: [4, 5], sealed: [6, 6]}
-  points_budget: 6000
+  points_budget: 10000
   model_share: 0
   real_share: 0
   crop_mm: [150, 180]

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "dingdent/evaluation/score_statistics.h"
 #include "dingdent/evaluation/suite_table.h"
 
 namespace dingdent::experiment {
@@ -45,15 +46,29 @@ std::string scoreCells(const evaluation::EvaluationMetrics& m, bool csv) {
   o << (std::isfinite(loc) ? fixed(loc, 3) : (csv ? "" : "-"));
   return o.str();
 }
-// In-scope truths, recall, precision and type accuracy over the target scope.
+// "0.950 [0.83, 0.99]": a ratio with its 95% Wilson interval (score_statistics.h), for tables
+// read by people; nothing when there is nothing to count.
+std::string ratioWithInterval(std::size_t successes, std::size_t trials) {
+  if (trials == 0) return "-";
+  const evaluation::Interval i = evaluation::wilsonInterval(successes, trials);
+  return evaluation::formatRatio(static_cast<double>(successes) / trials) + " [" + fixed(i.low, 2) + ", " + fixed(i.high, 2) + "]";
+}
+
+// In-scope truths, recall, precision and type accuracy over the target scope; in markdown,
+// recall and precision with their 95% Wilson intervals.
 std::string targetCells(const evaluation::TargetScopeMetrics& t, bool csv) {
   using evaluation::formatRatio;
   const std::string sep = csv ? "," : " | ";
   const evaluation::EvaluationMetrics& m = t.metrics;
   std::ostringstream o;
-  if (csv) o << m.truths << sep << m.true_positives << sep << m.falsePositives() << sep;
-  else o << m.truths << sep;
-  o << formatRatio(m.recall(), csv) << sep << formatRatio(m.precision(), csv) << sep << formatRatio(m.typeAccuracy(), csv);
+  if (csv) {
+    o << m.truths << sep << m.true_positives << sep << m.falsePositives() << sep << formatRatio(m.recall(), csv) << sep
+      << formatRatio(m.precision(), csv) << sep;
+  } else {
+    o << m.truths << sep << ratioWithInterval(m.true_positives, m.truths) << sep
+      << (m.detections == 0 ? formatRatio(m.precision()) : ratioWithInterval(m.true_positives, m.detections)) << sep;
+  }
+  o << formatRatio(m.typeAccuracy(), csv);
   return o.str();
 }
 std::string certaintyList(const std::vector<double>& c) {
@@ -175,7 +190,7 @@ std::string resultsMarkdown(const ExperimentResult& result, const std::string& p
 
   o << "| chain | set |" << (show_point ? " point |" : "")
     << " scans | truths | detections | rejected | TP | FP | FN | recall | precision | F1 | type acc. | loc. err. (mm) | failed |"
-       " in scope | scope recall | scope precision | scope type acc. |\n";
+       " in scope | scope recall [95% Wilson] | scope precision [95% Wilson] | scope type acc. |\n";
   o << "|---|---|" << (show_point ? "---|" : "") << "---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const SummaryRow& r : summarize(result)) {
     o << "| " << mdCell(r.chain) << " | " << mdCell(r.scan_set) << " | " << (show_point ? mdCell(r.point) + " | " : "") << r.scans
