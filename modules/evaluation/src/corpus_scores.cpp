@@ -161,6 +161,11 @@ std::string summaryMarkdown(const std::vector<std::string>& names, const std::ve
     if (e.count == 0) return std::string("-");
     return number(e.mean, "%+.3f") + " / " + number(e.median, "%.3f") + " / " + number(e.p90, "%.3f") + " (" + std::to_string(e.count) + ")";
   };
+  // Times and memory are never negative: no sign, and the largest instead of a count.
+  auto amounts = [](const ErrorSummary& e, const char* format) {
+    if (e.count == 0) return std::string("-");
+    return number(e.mean, format) + " / " + number(e.median, format) + " / " + number(e.p90, format) + " / " + number(e.max_abs, format);
+  };
   row("scenes (failed runs)", [](const CorpusSummary& s) { return std::to_string(s.scenes) + " (" + std::to_string(s.failed) + ")"; });
   row("deformations in scope", [](const CorpusSummary& s) { return std::to_string(s.truths); });
   row("recall [95% Wilson]", [](const CorpusSummary& s) { return rateText(s.recall); });
@@ -174,8 +179,8 @@ std::string summaryMarkdown(const std::vector<std::string>& names, const std::ve
   row("depth error, mm: mean / median abs / p90 abs (n)", [&](const CorpusSummary& s) { return errors(s.depth_error); });
   row("width error, mm: mean / median abs / p90 abs (n)", [&](const CorpusSummary& s) { return errors(s.width_error); });
   row("location error, mm: mean / median / p90 (n)", [&](const CorpusSummary& s) { return errors(s.location_error); });
-  row("seconds per scene: mean / median / p90", [&](const CorpusSummary& s) { return errors(s.seconds); });
-  row("peak memory per scene, MB: mean / median / p90", [&](const CorpusSummary& s) { return errors(s.peak_mb); });
+  row("seconds per scene: mean / median / p90 / max", [&](const CorpusSummary& s) { return amounts(s.seconds, "%.2f"); });
+  row("peak memory per scene, MB: mean / median / p90 / max", [&](const CorpusSummary& s) { return amounts(s.peak_mb, "%.0f"); });
   return md.str();
 }
 
