@@ -3,6 +3,9 @@
 set -euo pipefail
 DINGDENT_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 DINGDENT_BUILD="${DINGDENT_BUILD:-$DINGDENT_ROOT/build}"
+# ccache keys on paths relative to the checkout, so that clones and worktrees elsewhere share
+# one cache (a clean clone for CI, a worktree per branch).
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$DINGDENT_ROOT}"
 DINGDENT_PACKAGES=(build-essential cmake ccache pkg-config libpcl-dev libeigen3-dev libyaml-cpp-dev libgtest-dev
                    libcli11-dev nlohmann-json3-dev libtbb-dev zlib1g-dev xvfb xauth)
 

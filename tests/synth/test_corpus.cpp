@@ -9,11 +9,13 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <set>
 
 #include "dingdent/common/error.h"
 #include "dingdent/evaluation/ground_truth.h"
+#include "dingdent/synth/npz_model.h"
 #include "dingdent/synth/scene_generator.h"
 #include "dingdent/synth/scene_spec_loader.h"
 #include "test_support.h"
@@ -76,7 +78,11 @@ TEST(Corpus, SplitFollowsTheSceneNumber) {
 
 TEST(Corpus, DrawnValuesStayInTheirRanges) {
   const auto all = drawSmoke();
-  ASSERT_GE(all.size(), 20u) << "most of the 30 scenes should be drawn even without ../shared/data";
+  // Without ../shared/data the car-model and real-scan scenes are left out (about half).
+  const bool have_data = fs::exists(dingdent::synth::resolveDataFile("ferrari_parts.npz")) &&
+                         fs::exists(dingdent::synth::resolveDataFile("table_scene_mug_stereo_textured.pcd"));
+  if (!have_data) std::cout << "note: ../shared/data is absent: only the parametric scenes are checked\n";
+  ASSERT_GE(all.size(), have_data ? 30u : 12u);
   int clean = 0, with_defects = 0, out_of_range = 0, in_range = 0;
   std::set<std::string> profiles, formats;
   for (const auto& e : all) {

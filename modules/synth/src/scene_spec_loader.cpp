@@ -143,6 +143,16 @@ void requirePositive(double v, const std::string& where) {
   if (!(v > 0.0)) throw InputError(where, "must be positive");
 }
 
+// A sinusoid across a direction: the panel's waviness, the scanner's ripple. The wavelength
+// keeps its default when not given; amplitude and direction default to 0.
+void readWave(const Reader& w, double& amplitude_mm, double& wavelength_mm, double& direction_deg) {
+  w.allow({"amplitude_mm", "wavelength_mm", "direction_deg"});
+  amplitude_mm = w.number("amplitude_mm", 0.0);
+  wavelength_mm = w.number("wavelength_mm", wavelength_mm);
+  direction_deg = w.number("direction_deg", 0.0);
+  requirePositive(wavelength_mm, w.where() + ".wavelength_mm");
+}
+
 PanelShape readShape(const Reader& r, PanelOutline& outline) {
   r.allow({"shape", "radius_mm", "axis", "radii_mm", "size_mm", "corner_radius_mm", "border_roll_mm", "model", "waviness"});
   PanelShape shape;
@@ -156,14 +166,8 @@ PanelShape readShape(const Reader& r, PanelOutline& outline) {
   if (axis != "x" && axis != "y") throw InputError(r.where() + ".axis", "expected x or y");
   shape.axis = axis[0];
   shape.saddle_radii_mm = r.vec2("radii_mm", shape.saddle_radii_mm);
-  if (r.has("waviness")) {
-    const Reader w = r.child("waviness");
-    w.allow({"amplitude_mm", "wavelength_mm", "direction_deg"});
-    shape.waviness_amplitude_mm = w.number("amplitude_mm", 0.0);
-    shape.waviness_wavelength_mm = w.number("wavelength_mm", shape.waviness_wavelength_mm);
-    shape.waviness_direction_deg = w.number("direction_deg", 0.0);
-    requirePositive(shape.waviness_wavelength_mm, w.where() + ".wavelength_mm");
-  }
+  if (r.has("waviness"))
+    readWave(r.child("waviness"), shape.waviness_amplitude_mm, shape.waviness_wavelength_mm, shape.waviness_direction_deg);
   outline.size_mm = r.vec2("size_mm", outline.size_mm);
   outline.corner_radius_mm = r.number("corner_radius_mm", 0.0);
   outline.border_roll_mm = r.number("border_roll_mm", 0.0);
@@ -330,14 +334,7 @@ ScannerParams readScanner(const Reader& r) {
     d.range("radius_mm", p.patch_radius_min_mm, p.patch_radius_max_mm);
     p.patch_keep_fraction = d.number("keep_fraction", p.patch_keep_fraction);
   }
-  if (r.has("ripple")) {
-    const Reader w = r.child("ripple");
-    w.allow({"amplitude_mm", "wavelength_mm", "direction_deg"});
-    p.ripple_amplitude_mm = w.number("amplitude_mm", 0.0);
-    p.ripple_wavelength_mm = w.number("wavelength_mm", p.ripple_wavelength_mm);
-    p.ripple_direction_deg = w.number("direction_deg", 0.0);
-    requirePositive(p.ripple_wavelength_mm, w.where() + ".wavelength_mm");
-  }
+  if (r.has("ripple")) readWave(r.child("ripple"), p.ripple_amplitude_mm, p.ripple_wavelength_mm, p.ripple_direction_deg);
   return p;
 }
 
