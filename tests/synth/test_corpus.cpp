@@ -255,3 +255,36 @@ TEST(CorpusGenerator, NewProfilesAndWaviness) {
   EXPECT_NEAR(surface.undeformedHeight({-50, 0}), -0.2, 1e-9);
   (void)wavy;
 }
+
+TEST(CorpusGenerator, RealScanSceneKeepsTheScanAndCarriesItsTruth) {
+  const fs::path pcd = dingdent::synth::resolveDataFile("table_scene_mug_stereo_textured.pcd");
+  if (!fs::exists(pcd)) GTEST_SKIP() << "skipped: " << pcd.string() << " is not there (../shared/data)";
+  const auto specs = dingdent::synth::parseSceneSpecs(R"(
+name: r
+seed: 3
+split: test
+conditions: {source: real stereo scan}
+real_scan: {file: table_scene_mug_stereo_textured.pcd, count: 2, organised: true, units: m}
+)", "inline");
+  dingdent::synth::SceneGenerator g;
+  g.setSpec(specs.at(0));
+  const auto scene = g.generate();
+  ASSERT_TRUE(scene.real);
+  ASSERT_EQ(scene.truth.deformations.size(), 2u);
+  EXPECT_EQ(scene.truth.units, "m");
+  EXPECT_EQ(scene.truth.split, "test");
+  EXPECT_EQ(scene.truth.conditions.at("source"), "real stereo scan");
+  EXPECT_EQ(scene.truth.deformations[0].conditions.at("placement"), "real scan");
+  EXPECT_GT(scene.cloud->size(), 100000u) << "the table scene's valid points, in mm";
+  for (const auto& t : scene.truth.deformations)
+    EXPECT_LT(nearestDistance(*scene.cloud, t.center), 2.0) << "a truth on the displaced data";
+  dingdent::test::TempDir dir;
+  g.write(scene, dir.path().string());
+  pcl::PointCloud<pcl::PointXYZ> grid;
+  ASSERT_EQ(pcl::io::loadPCDFile((dir / "r.pcd").string(), grid), 0);
+  EXPECT_EQ(grid.width, 640u) << "organised, as the sensor wrote it";
+  EXPECT_EQ(grid.height, 480u);
+  const auto truth = dingdent::evaluation::readGroundTruth((dir / "r.truth.json").string());
+  EXPECT_EQ(truth.scan, "r.pcd");
+  EXPECT_EQ(truth.units, "m");
+}
