@@ -246,14 +246,12 @@ TEST(CorpusGenerator, NewProfilesAndWaviness) {
   f.profile = dingdent::synth::DeformationProfile::FlatBottom;
   EXPECT_NEAR(f.displacementLocal(5, 0), -0.8 * std::pow(1 - std::pow(0.5, 4), 2), 1e-12) << "flat bottom";
   EXPECT_EQ(f.displacementLocal(10.0001, 0), 0.0);
-  const auto wavy = flatScene("").shape;
   auto spec = flatScene("");
   spec.shape.waviness_amplitude_mm = 0.2;
   spec.shape.waviness_wavelength_mm = 200;
   const dingdent::synth::PanelSurface surface(spec.shape, spec.outline, {}, {});
   EXPECT_NEAR(surface.undeformedHeight({50, 0}), 0.2, 1e-9);
   EXPECT_NEAR(surface.undeformedHeight({-50, 0}), -0.2, 1e-9);
-  (void)wavy;
 }
 
 TEST(CorpusGenerator, RealScanSceneKeepsTheScanAndCarriesItsTruth) {

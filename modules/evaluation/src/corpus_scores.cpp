@@ -35,11 +35,11 @@ std::string csvCell(const std::string& s) {
   return out + "\"";
 }
 
-// Which truth a detection matched, per detection index (-1: none).
-std::vector<long> matchedTruth(const SceneScore& s) {
-  std::vector<long> truth_of(s.detections.size(), -1);
-  for (const Match& m : s.result.matches) truth_of[m.detection] = static_cast<long>(m.truth);
-  return truth_of;
+// The match of each detection, by detection index (null: a false detection).
+std::vector<const Match*> matchOfDetection(const SceneScore& s) {
+  std::vector<const Match*> match_of(s.detections.size(), nullptr);
+  for (const Match& m : s.result.matches) match_of[m.detection] = &m;
+  return match_of;
 }
 
 bool inScope(const SceneScore& s, std::size_t truth) {
@@ -100,10 +100,10 @@ void CorpusScores::certainties(std::vector<double>& certainty, std::vector<bool>
   certainty.clear();
   correct.clear();
   for (const SceneScore& s : scenes_) {
-    const std::vector<long> truth_of = matchedTruth(s);
+    const std::vector<const Match*> match_of = matchOfDetection(s);
     for (std::size_t i = 0; i < s.detections.size(); ++i) {
       certainty.push_back(std::min(1.0, std::max(0.0, s.detections[i].certainty)));
-      correct.push_back(truth_of[i] >= 0);
+      correct.push_back(match_of[i] != nullptr);
     }
   }
 }
@@ -261,8 +261,7 @@ std::string detectionsCsv(const CorpusScores& scores) {
   std::ostringstream csv;
   csv << "scene,detection_id,type,certainty,true,truth,in_scope,depth_error_mm,width_error_mm,location_error_mm\n";
   for (const SceneScore& s : scores.scenes()) {
-    std::vector<const Match*> match_of(s.detections.size(), nullptr);
-    for (const Match& m : s.result.matches) match_of[m.detection] = &m;
+    const std::vector<const Match*> match_of = matchOfDetection(s);
     for (std::size_t i = 0; i < s.detections.size(); ++i) {
       const Detection& d = s.detections[i];
       const Match* m = match_of[i];

@@ -1,5 +1,7 @@
 #include "corpus_sampler.h"
 
+#include "feature_reader.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -397,6 +399,10 @@ bool drawModelSurface(const CorpusKnobs& k, Random rng, Draft& d) {
     // model's own vertices sit on a 0.28 mm grid).
     p["model"]["grid_mm"] = round3(std::clamp(0.5 * d.spacing, 0.5, 1.5));
     d.scene["panel"] = p;
+    // The sheet the defects are placed on: the crop as written (rounded), on the coarse grid.
+    view.center_mm = {round3(c.x()), round3(c.y()), round3(c.z())};
+    d.shape.type = ShapeType::Model;
+    d.shape.model = loadModelHeightField(view);
     d.conditions["surface"] = std::string("model ") + region.name;
     d.conditions["source"] = "car model";
     return true;
@@ -503,7 +509,7 @@ void drawDefects(const CorpusKnobs& k, Random rng, Draft& d, const SheetEdges& s
     c["profile"] = profile + (ellipticity < 1.0 ? " elliptical" : "");
     c["placement"] = placement;
     c["size"] = size_class;
-    c["depth_to_noise"] = band(ratio, {5, 10, 20}, {"3-5x", "5-10x", "10-20x", ">=20x"});
+    c["depth_to_noise"] = depthToNoiseLabel(ratio);
     c["feature_distance"] = d.conditions["source"].as<std::string>() == "car model" ? "model crop"
                             : d.features.empty()                                     ? "no feature"
                                                                                      : band(clearance, {10, 40}, {"<10 mm", "10-40 mm", ">=40 mm"});
@@ -618,36 +624,13 @@ std::optional<CorpusScene> drawScene(const CorpusKnobs& k, int number, bool have
     const bool model = kind < k.real_share + k.model_share;
     if (model && !have_model) return ++skipped, std::nullopt;
     if (!model || !drawModelSurface(k, root.fork(4), d)) drawParametricSurface(root.fork(5), d);
-    // The sheet as drawn, to place the defects on it (features and outline from the YAML).
-    YAML::Node p = d.scene["panel"];
+    // The sheet as drawn, to place the defects on it: its outline, and its features read
+    // back from the YAML by the loader's own reader.
     d.outline.size_mm = d.size;
+    const YAML::Node p = d.scene["panel"];
     d.outline.corner_radius_mm = p["corner_radius_mm"] ? p["corner_radius_mm"].as<double>() : 0.0;
-    if (p["shape"].as<std::string>() == "model") {
-      ModelView view = coarseView(k);
-      view.outside = {p["model"]["outside"][0].as<double>(), p["model"]["outside"][1].as<double>(), p["model"]["outside"][2].as<double>()};
-      view.up = {p["model"]["up"][0].as<double>(), p["model"]["up"][1].as<double>(), p["model"]["up"][2].as<double>()};
-      view.center_mm = {p["model"]["center_mm"][0].as<double>(), p["model"]["center_mm"][1].as<double>(), p["model"]["center_mm"][2].as<double>()};
-      view.size_mm = d.size;
-      d.shape.type = ShapeType::Model;
-      d.shape.model = loadModelHeightField(view);
-    }
-    for (const auto& f : d.scene["features"]) {
-      DesignFeature feature;
-      const std::string type = f["type"].as<std::string>();
-      feature.type = parseFeatureType(type);
-      const YAML::Node at = f["point"] ? f["point"] : f["center"];
-      feature.point = {at[0].as<double>(), at[1].as<double>()};
-      feature.direction_deg = f["direction_deg"] ? f["direction_deg"].as<double>() : f["orientation_deg"] ? f["orientation_deg"].as<double>() : 0.0;
-      if (f["half_width_mm"]) feature.half_width_mm = f["half_width_mm"].as<double>();
-      if (f["rounding_mm"]) feature.rounding_mm = f["rounding_mm"].as<double>();
-      if (f["width_mm"]) feature.width_mm = f["width_mm"].as<double>();
-      const YAML::Node size = f["pocket_mm"] ? f["pocket_mm"] : f["size_mm"];
-      if (size) feature.size_mm = {size[0].as<double>(), size[1].as<double>()};
-      if (f["corner_radius_mm"]) feature.corner_radius_mm = f["corner_radius_mm"].as<double>();
-      if (f["grip_mm"]) feature.grip_size_mm = {f["grip_mm"][0].as<double>(), f["grip_mm"][1].as<double>()};
-      if (f["grip_offset_mm"]) feature.grip_offset_mm = {f["grip_offset_mm"][0].as<double>(), f["grip_offset_mm"][1].as<double>()};
-      d.features.push_back(feature);
-    }
+    const YAML::Node features = d.scene["features"];
+    for (std::size_t i = 0; i < features.size(); ++i) d.features.push_back(featureFromYaml(features[i], name));
     SheetEdges sheet{d.outline, {}, d.shape.model};
     for (const DesignFeature& f : d.features)
       if (f.type == FeatureType::Cutout) sheet.cutouts.push_back(f);
@@ -661,10 +644,12 @@ std::optional<CorpusScene> drawScene(const CorpusKnobs& k, int number, bool have
   YAML::Node drawn = YAML::Clone(d.scene);
   drawn.remove("conditions");
   d.scene["drawn"] = drawn;
-  return CorpusScene{name, splitOf(k, number), number, d.scene};
+  return CorpusScene{name, d.scene};
 }
 
 }  // namespace
+
+std::string depthToNoiseLabel(double ratio) { return band(ratio, {5, 10, 20}, {"3-5x", "5-10x", "10-20x", ">=20x"}); }
 
 std::vector<CorpusScene> drawCorpus(const YAML::Node& distributions, const std::string& where, const std::vector<std::string>& splits) {
   const CorpusKnobs k = readKnobs(distributions, where);

@@ -18,10 +18,8 @@
 namespace dingdent::synth {
 
 struct CorpusScene {
-  std::string name;   // c0001, c0002, ...
-  std::string split;  // train, test or sealed
-  int number = 0;     // k
-  YAML::Node node;    // a plain scene spec (or a real-scan scene, `real_scan:`)
+  std::string name;  // c0001, c0002, ...
+  YAML::Node node;   // a plain scene spec (or a real-scan scene, `real_scan:`), with its split
 };
 
 // Draws every scene of `distributions` (the YAML map under that key) whose split is in
@@ -31,5 +29,9 @@ struct CorpusScene {
 // a scene number always means the same scene) and one warning says how many.
 std::vector<CorpusScene> drawCorpus(const YAML::Node& distributions, const std::string& where,
                                     const std::vector<std::string>& splits);
+
+// The label of a defect's depth against the noise: "3-5x", "5-10x", "10-20x", ">=20x" (also
+// for the defects pushed into a real scan, whose noise is only known once it is read).
+std::string depthToNoiseLabel(double ratio);
 
 }  // namespace dingdent::synth

@@ -1,5 +1,7 @@
 #include "dingdent/synth/scene_generator.h"
 
+#include "corpus_sampler.h"
+
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -167,7 +169,7 @@ GeneratedScene generateRealScan(const SceneSpec& s) {
     c["size"] = "in range";
     c["feature_distance"] = "real scan";
     const double ratio = scene.truth.deformations[i].depth_mm / std::max(1e-9, real->ripple_rms_mm);
-    c["depth_to_noise"] = ratio < 5 ? "3-5x" : ratio < 10 ? "5-10x" : ratio < 20 ? "10-20x" : ">=20x";
+    c["depth_to_noise"] = depthToNoiseLabel(ratio);
   }
   scene.real = real;
   return scene;

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "corpus_sampler.h"
+#include "feature_reader.h"
 #include "dingdent/common/error.h"
 #include "dingdent/synth/model_height_field.h"
 
@@ -579,6 +580,8 @@ std::vector<YAML::Node> expandVariations(const YAML::Node& scan, const std::stri
 }
 
 }  // namespace
+
+DesignFeature featureFromYaml(const YAML::Node& node, const std::string& where) { return readFeature(Reader(node, where)); }
 
 std::vector<SceneEntry> parseSceneEntries(const std::string& yaml_text, const std::string& where,
                                           const std::vector<std::string>& splits) {
