@@ -17,11 +17,17 @@ set(DEFAULT_CHAIN_FILE ${CMAKE_SOURCE_DIR}/config/default.yaml)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DEFAULT_CHAIN_FILE})
 file(READ ${DEFAULT_CHAIN_FILE} DINGDENT_DEFAULT_CHAIN_YAML)
 configure_file(src/default_chain.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_chain.cpp @ONLY)
+# config/models/certainty.yaml (the certainty model fitted on the corpus's train split) compiled in too.
+set(CERTAINTY_MODEL_FILE ${CMAKE_SOURCE_DIR}/config/models/certainty.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CERTAINTY_MODEL_FILE})
+file(READ ${CERTAINTY_MODEL_FILE} DINGDENT_CERTAINTY_YAML)
+configure_file(src/builtin_certainty.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_certainty.cpp @ONLY)
 
 add_library(dingdent_pipeline STATIC
   src/parameters.cpp src/data_kind.cpp src/run_context.cpp src/stage_registry.cpp src/chain.cpp
   src/chain_runner.cpp src/scan_run.cpp src/builtin_stages.cpp src/memory_estimate.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/default_chain.cpp ${DINGDENT_STAGE_SOURCES})
+  src/certainty_model_file.cpp ${CMAKE_CURRENT_BINARY_DIR}/default_chain.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_certainty.cpp
+  ${DINGDENT_STAGE_SOURCES})
 add_library(dingdent::pipeline ALIAS dingdent_pipeline)
 target_include_directories(dingdent_pipeline PUBLIC include PRIVATE stages)
 target_link_libraries(dingdent_pipeline
@@ -34,7 +40,7 @@ foreach(extra surface analysis segmentation classification synth evaluation)
 endforeach()
 
 set(DINGDENT_APP_SOURCES
-  app/main.cpp app/option_values.cpp app/command_run.cpp app/command_validate.cpp app/command_stages.cpp
+  app/main.cpp app/option_values.cpp app/text_file.cpp app/command_fit_certainty.cpp app/command_run.cpp app/command_validate.cpp app/command_stages.cpp
   app/command_synth.cpp app/command_evaluate.cpp app/command_evaluate_suite.cpp
   app/command_reconstruct.cpp app/command_batch.cpp
   app/command_view.cpp app/command_snapshot.cpp

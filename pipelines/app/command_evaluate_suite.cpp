@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "text_file.h"
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
 #include "dingdent/evaluation/corpus_scores.h"
@@ -227,18 +228,6 @@ void runPending(const SuiteArgs& args, std::vector<PendingScan>& pending, const 
   progress.finish();
 }
 
-void writeText(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    if (!f) throw InputError(path.string(), "cannot write");
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw InputError(path.string(), "cannot write (" + ec.message() + ")");
-}
-
 std::string suiteMarkdown(const SuiteArgs& args, const fs::path& dir, const evaluation::SuiteTable& table) {
   std::ostringstream md;
   md << "# dingdent evaluate-suite: " << dir.filename().string() << "\n\n"
@@ -272,8 +261,8 @@ evaluation::CorpusScores runSet(const SuiteArgs& args, const fs::path& dir, cons
     scores.add(p.score);
   }
   markdown = suiteMarkdown(args, dir, table);
-  writeText(out / "suite.md", markdown);
-  writeText(out / "suite.csv", table.csv());
+  writeTextAtomically(out / "suite.md", markdown);
+  writeTextAtomically(out / "suite.csv", table.csv());
   return scores;
 }
 
@@ -291,7 +280,7 @@ void writeScores(const SuiteArgs& args, const std::vector<std::string>& names, c
     summaries.push_back(sets[i].summary());
     conditions.push_back(sets[i].conditions());
     series.push_back({names[i], summaries.back().calibration});
-    writeText(out / (names[i] + "-detections.csv"), evaluation::detectionsCsv(sets[i]));
+    writeTextAtomically(out / (names[i] + "-detections.csv"), evaluation::detectionsCsv(sets[i]));
   }
   experiment::ReliabilityPlot plot;
   plot.setTitle("certainty calibration");
@@ -310,9 +299,9 @@ void writeScores(const SuiteArgs& args, const std::vector<std::string>& names, c
         "in-scope deformations with the label, and how many of all deformations with it were reported (for the "
         "`size` labels below and above the range, every one reported is one the operator did not ask for).\n"
      << evaluation::conditionsMarkdown(names, conditions);
-  writeText(out / "scores.md", md.str());
-  writeText(out / "summary.csv", evaluation::summaryCsv(names, summaries));
-  writeText(out / "conditions.csv", evaluation::conditionsCsv(names, conditions));
+  writeTextAtomically(out / "scores.md", md.str());
+  writeTextAtomically(out / "summary.csv", evaluation::summaryCsv(names, summaries));
+  writeTextAtomically(out / "conditions.csv", evaluation::conditionsCsv(names, conditions));
 }
 
 int runSuite(const SuiteArgs& args) {

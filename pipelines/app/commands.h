@@ -26,5 +26,6 @@ void addViewCommand(CLI::App& app, Action& action);
 int viewRunFolder(const std::string& run_dir);
 void addSnapshotCommand(CLI::App& app, Action& action);
 void addExperimentCommand(CLI::App& app, Action& action);
+void addFitCertaintyCommand(CLI::App& app, Action& action);
 
 }  // namespace dingdent::app

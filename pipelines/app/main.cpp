@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
   app::addViewCommand(app, action);
   app::addSnapshotCommand(app, action);
   app::addExperimentCommand(app, action);
+  app::addFitCertaintyCommand(app, action);
 
   try {
     app.parse(argc, argv);

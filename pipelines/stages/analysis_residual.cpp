@@ -26,6 +26,7 @@ struct ResidualStage {
     detector.setFitRadius(radius);
     detector.setThresholdSigmas(p.getDouble("k"));
     detector.setMinDepth(p.getDouble("min_depth"));
+    detector.setLocalNoise(p.getString("noise") == "local");
     std::vector<std::uint32_t> above, below;
     detector.compute(above, below);
     const double tolerance = p.isAuto("cluster_tolerance") ? 2.0 * edge : p.getDouble("cluster_tolerance");
@@ -39,6 +40,8 @@ struct ResidualStage {
     report["fits"] = s.fits;
     report["noise_sigma_mm"] = s.noise_sigma_mm;
     report["threshold_mm"] = s.threshold_mm;
+    report["noise"] = p.getString("noise");
+    report["local_noise_sigma_median_mm"] = s.local_sigma_median_mm;
     report["flagged_vertices"] = s.flagged;
     report["min_cluster_size"] = min_points;
     report["segments"] = segments->segments.size();
@@ -63,6 +66,9 @@ void registerAnalysisResidual(StageRegistry& registry) {
       {ParamSpec::realAuto("fit_radius", "radius of the reference fit, mm; auto: --max-size (twice the largest radius), at "
                                          "least 10 mean mesh edges", 0.001, 1e6),
        ParamSpec::real("k", 4.0, "threshold in robust noise sigmas (1.4826 MAD of the residuals)", 0, 1000),
+       ParamSpec::choice("noise", "local", {"local", "global"},
+                         "whose noise sigma a vertex is judged by: its own fit neighbourhood's (local; floored at a quarter "
+                         "of the whole mesh's) or the whole mesh's (global)"),
        ParamSpec::real("min_depth", 0.0, "flag only residuals at least this large as well, mm", 0, 1e6),
        ParamSpec::realAuto("cluster_tolerance", "Euclidean clustering distance, mm; auto: 2 mean mesh edges", 0.001, 1e6),
        ParamSpec::realAuto("min_cluster_size",

@@ -69,7 +69,8 @@ segmentation::SegmentSet residualSegments(analysis::ResidualDetector& d, const g
 bool segmentHolds(const segmentation::Segment& s, std::uint32_t v) { return std::binary_search(s.vertices.begin(), s.vertices.end(), v); }
 
 // The chain a baseline runs in: the baseline, then the default classification and bounds.
-report::DeformationList runThroughClassification(const std::string& baseline, const geometry::TriangleMesh::Ptr& mesh) {
+report::DeformationList runThroughClassification(const std::string& baseline, const geometry::TriangleMesh::Ptr& mesh,
+                                                 std::string* rejections = nullptr) {
   const pipeline::Chain chain = pipeline::loadChainText(
       "- type: " + baseline + "\n- type: classification.weighted\n- type: classification.bounds\n", "baseline.yaml");
   pipeline::RunContext context;
@@ -80,6 +81,8 @@ report::DeformationList runThroughClassification(const std::string& baseline, co
   context.viewpoint.position = Eigen::Vector3f(60.0f, 60.0f, 500.0f);
   context.viewpoint.source = "--viewpoint";
   pipeline::runChain(chain, context, true);
+  if (rejections && context.data.rejected)
+    for (const auto& r : *context.data.rejected) *rejections += r.reason + "\n";
   return context.data.deformations ? *context.data.deformations : report::DeformationList{};
 }
 }  // namespace
@@ -127,6 +130,35 @@ TEST(ResidualDetector, FindsTheDentAndNothingOnAFlatNoisyGrid) {
   d.setInputMesh(flat);
   const segmentation::SegmentSet none = residualSegments(d, *flat);
   EXPECT_TRUE(none.segments.empty()) << none.segments.size() << " segments on a flat panel";
+}
+
+// A 0.12 mm dent on the quiet third of a panel whose rest is ten times as noisy (a rough
+// background, a noisier part of the scan): the whole mesh's sigma hides it; the dent's own
+// neighbourhood's finds it, and the rough part flags no more than before.
+TEST(ResidualDetector, EachPartOfTheScanIsJudgedByItsOwnNoise) {
+  auto mesh = std::make_shared<geometry::TriangleMesh>(makeDeformedGrid(241, kH, {Bump{40.0f, 120.0f, 24.0f, -0.12f}}, 0.01f));
+  std::mt19937 rng(11);
+  std::normal_distribution<float> rough(0.0f, 0.1f);
+  for (auto& v : mesh->vertices)
+    if (v.x() > 90.0f) v.z() += rough(rng);
+  auto flaggedNearDent = [&](bool local) {
+    analysis::ResidualDetector d;
+    d.setInputMesh(mesh);
+    d.setFitRadius(40.0);
+    d.setLocalNoise(local);
+    std::vector<std::uint32_t> above, below;
+    d.compute(above, below);
+    std::size_t near_dent = 0, on_rough = 0;
+    for (std::uint32_t v : below) {
+      near_dent += std::hypot(mesh->vertices[v].x() - 40.0f, mesh->vertices[v].y() - 120.0f) < 8.0f;
+      on_rough += mesh->vertices[v].x() > 100.0f;
+    }
+    return std::make_pair(near_dent, on_rough);
+  };
+  const auto global = flaggedNearDent(false), local = flaggedNearDent(true);
+  EXPECT_EQ(global.first, 0u) << "the whole mesh's sigma should hide a dent 12 x the quiet part's noise";
+  EXPECT_GE(local.first, 20u) << "the dent's own neighbourhood's noise should find it";
+  EXPECT_LE(local.second, global.second + 5u) << "the rough half is judged by its own, larger noise";
 }
 
 TEST(ResidualDetector, ASharedAdjacencyGivesTheSameSegments) {
@@ -213,8 +245,9 @@ TEST(ClusterVertices, TheGridGivesPclsEuclideanClusters) {
 TEST(BaselineStages, EndInTheSameClassificationAndBounds) {
   for (const std::string stage : {"analysis.curvature", "analysis.residual"}) {
     SCOPED_TRACE(stage);
-    const auto found = runThroughClassification(stage, dentedGrid());
-    ASSERT_EQ(found.size(), 1u);
+    std::string rejections;
+    const auto found = runThroughClassification(stage, dentedGrid(), &rejections);
+    ASSERT_EQ(found.size(), 1u) << "rejected:\n" << rejections;
     EXPECT_EQ(found[0].type, report::DeformationType::Dent);
     EXPECT_NEAR(found[0].centroid.x(), 60.0, 2.0);
     EXPECT_NEAR(found[0].centroid.y(), 60.0, 2.0);

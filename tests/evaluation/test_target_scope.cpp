@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "dingdent/common/error.h"
 
 #include "dingdent/evaluation/detection_matcher.h"
 #include "dingdent/evaluation/evaluation_json.h"
@@ -65,6 +69,29 @@ TEST(TargetScope, DepthAtLeastFiveSigma) {
   EXPECT_FALSE(inTargetScope(deformation(0, 25, 0.3499), truthWithRange(8, 50, 0.07)));
   // Deep enough but outside the range: out.
   EXPECT_FALSE(inTargetScope(deformation(0, 60, 5.0), t));
+}
+
+TEST(TargetScope, DepthAtLeastOneAndAHalfRippleAmplitudes) {
+  GroundTruth t = truthWithRange(8, 50, 0.05);
+  t.ripple_amplitude_mm = 0.4;
+  EXPECT_TRUE(inTargetScope(deformation(0, 25, 0.6), t));    // exactly 1.5 x the ripple
+  EXPECT_FALSE(inTargetScope(deformation(0, 25, 0.59), t));  // 11.8 sigma, but within the ripple's hills
+  EXPECT_NE(describeTargetScope(t).find(">= 1.5 x ripple 0.4 mm"), std::string::npos) << describeTargetScope(t);
+}
+
+TEST(TargetScope, TheRippleComesFromTheTruthOrFromTheCorpusDraw) {
+  const auto dir = std::filesystem::temp_directory_path() / "dingdent-ripple-truth";
+  std::filesystem::create_directories(dir);
+  const auto write = [&](const char* name, const std::string& text) {
+    std::ofstream((dir / name).string()) << text;
+    return readGroundTruth((dir / name).string());
+  };
+  const std::string head = R"({"deformations": [], "noise_sigma_mm": 0.05, )";
+  EXPECT_DOUBLE_EQ(write("a.json", head + R"("ripple_amplitude_mm": 0.3})").ripple_amplitude_mm, 0.3);
+  EXPECT_DOUBLE_EQ(write("b.json", head + R"("drawn": {"scanner": {"ripple": {"amplitude_mm": 1.2}}}})").ripple_amplitude_mm, 1.2);
+  EXPECT_DOUBLE_EQ(write("c.json", head + R"("drawn": {"scanner": {"ripple": null}}})").ripple_amplitude_mm, 0.0);
+  EXPECT_THROW(write("d.json", head + R"("ripple_amplitude_mm": -1})"), dingdent::InputError);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(TargetScope, UnknownNoiseOrRangeCannotExclude) {

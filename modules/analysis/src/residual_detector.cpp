@@ -23,6 +23,9 @@ namespace {
 struct LocalQuadric {
   Eigen::Vector3d origin, e0, e1, n;
   Eigen::Matrix<double, 6, 1> q = Eigen::Matrix<double, 6, 1>::Zero();  // a u^2 + b uv + c v^2 + d u + e v + f
+  // Robust sigma (1.4826 MAD) of the kept points about the final quadric: the noise of this
+  // neighbourhood, the deformation and anything else beyond 2.5 sigmas left out.
+  double sigma = 0.0;
   double residual(const Eigen::Vector3d& p) const {
     const Eigen::Vector3d d = p - origin;
     const double u = d.dot(e0), v = d.dot(e1), h = d.dot(n);
@@ -63,13 +66,14 @@ bool fitQuadric(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3
     if (used < 10) return pass > 0;
     fit.q = A.ldlt().solve(b);
     if (!fit.q.allFinite()) return false;
-    if (pass == 2) break;
     std::vector<double> r(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) r[i] = fit.residual(points[i]);
     std::vector<double> kept;
     for (std::size_t i = 0; i < points.size(); ++i)
       if (use[i]) kept.push_back(r[i]);
     const RobustSpread s = robustSpread(kept);
+    fit.sigma = s.sigma;
+    if (pass == 2) break;
     const double limit = 2.5 * std::max(s.sigma, 1e-9);
     for (std::size_t i = 0; i < points.size(); ++i) use[i] = std::abs(r[i] - s.median) <= limit;
   }
@@ -124,6 +128,7 @@ void ResidualDetector::compute(std::vector<std::uint32_t>& above, std::vector<st
   for (const auto& [key, list] : cells) members.push_back(&list);
 
   residuals_.assign(nv, std::numeric_limits<double>::quiet_NaN());
+  local_sigma_.assign(nv, std::numeric_limits<double>::quiet_NaN());
   std::size_t fits = 0;
 #pragma omp parallel for schedule(dynamic) reduction(+ : fits)
   for (long c = 0; c < static_cast<long>(members.size()); ++c) {
@@ -147,24 +152,39 @@ void ResidualDetector::compute(std::vector<std::uint32_t>& above, std::vector<st
     LocalQuadric fit;
     if (!fitQuadric(points, outward, fit)) continue;
     ++fits;
-    for (std::uint32_t v : in_cell) residuals_[v] = fit.residual(mesh.vertices[v].cast<double>());
+    for (std::uint32_t v : in_cell) {
+      residuals_[v] = fit.residual(mesh.vertices[v].cast<double>());
+      local_sigma_[v] = fit.sigma;
+    }
   }
 
-  const RobustSpread spread = robustSpread(residuals_);
-  stats_ = {};
+  flagVertices(above, below);
   stats_.fit_radius_mm = fit_radius_mm_;
   stats_.fits = fits;
+  stats_.flagged = above.size() + below.size();
+}
+
+// A vertex is flagged when its residual exceeds k sigmas of the noise: its own neighbourhood's
+// (local, the default: a quiet panel beside a rough background, or fine and coarse parts of
+// one scan, each judged by their own noise) or the whole mesh's. The local sigma is floored at
+// a quarter of the whole mesh's so that an exact, noiseless neighbourhood does not flag the
+// chain's own resampling pattern.
+void ResidualDetector::flagVertices(std::vector<std::uint32_t>& above, std::vector<std::uint32_t>& below) {
+  const RobustSpread spread = robustSpread(residuals_);
+  stats_ = {};
   stats_.noise_sigma_mm = spread.sigma;
   stats_.threshold_mm = std::max(k_ * spread.sigma, min_depth_mm_);
+  stats_.local_sigma_median_mm = robustSpread(local_sigma_).median;
   above.clear();
   below.clear();
-  for (std::size_t i = 0; i < nv; ++i) {
+  for (std::size_t i = 0; i < residuals_.size(); ++i) {
     const double r = residuals_[i] - spread.median;
     if (!std::isfinite(r)) continue;
-    if (r > stats_.threshold_mm) above.push_back(static_cast<std::uint32_t>(i));
-    if (r < -stats_.threshold_mm) below.push_back(static_cast<std::uint32_t>(i));
+    const double sigma = local_noise_ && std::isfinite(local_sigma_[i]) ? std::max(local_sigma_[i], 0.25 * spread.sigma) : spread.sigma;
+    const double threshold = std::max(k_ * sigma, min_depth_mm_);
+    if (r > threshold) above.push_back(static_cast<std::uint32_t>(i));
+    if (r < -threshold) below.push_back(static_cast<std::uint32_t>(i));
   }
-  stats_.flagged = above.size() + below.size();
 }
 
 }  // namespace dingdent::analysis

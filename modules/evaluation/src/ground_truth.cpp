@@ -25,6 +25,19 @@ std::map<std::string, std::string> readLabels(const json& parent, const std::str
   return labels;
 }
 
+// "ripple_amplitude_mm", else the corpus's drawn scanner.ripple.amplitude_mm, else 0.
+double readRippleAmplitude(const json& doc, const std::string& path) {
+  double amplitude = 0.0;
+  if (doc.contains("ripple_amplitude_mm") && !doc.at("ripple_amplitude_mm").is_null()) {
+    amplitude = detail::readNumber(doc, "ripple_amplitude_mm", path);
+  } else {
+    const json::json_pointer drawn("/drawn/scanner/ripple/amplitude_mm");
+    if (doc.contains(drawn) && doc.at(drawn).is_number()) amplitude = doc.at(drawn).get<double>();
+  }
+  if (!(amplitude >= 0.0) || !std::isfinite(amplitude)) throw InputError(path, "the ripple amplitude must be a non-negative number");
+  return amplitude;
+}
+
 }  // namespace
 
 GroundTruth readGroundTruth(const std::string& path) {
@@ -76,6 +89,7 @@ GroundTruth readGroundTruth(const std::string& path) {
   }
   truth.conditions = readLabels(doc, path);
   if (doc.contains("drawn") && !doc.at("drawn").is_null()) truth.drawn_json = doc.at("drawn").dump();
+  truth.ripple_amplitude_mm = readRippleAmplitude(doc, path);
   return truth;
 }
 
@@ -85,7 +99,8 @@ bool inTargetScope(const TruthDeformation& d, const GroundTruth& truth) {
   if (truth.max_size_mm > 0.0 &&
       (diameter < truth.min_size_mm * (1.0 - slack) || diameter > truth.max_size_mm * (1.0 + slack)))
     return false;
-  return d.depth_mm >= kTargetDepthToNoise * truth.noise_sigma_mm * (1.0 - slack);
+  return d.depth_mm >= kTargetDepthToNoise * truth.noise_sigma_mm * (1.0 - slack) &&
+         d.depth_mm >= kTargetDepthToRipple * truth.ripple_amplitude_mm * (1.0 - slack);
 }
 
 std::string describeTargetScope(const GroundTruth& truth) {
@@ -102,6 +117,10 @@ std::string describeTargetScope(const GroundTruth& truth) {
     out += buffer;
   } else {
     out += ", any depth (noise unknown or none)";
+  }
+  if (truth.ripple_amplitude_mm > 0.0) {
+    std::snprintf(buffer, sizeof buffer, ", >= %g x ripple %g mm", kTargetDepthToRipple, truth.ripple_amplitude_mm);
+    out += buffer;
   }
   return out;
 }
@@ -130,6 +149,7 @@ void writeGroundTruth(const std::string& path, const GroundTruth& truth) {
   doc["viewpoint"] = truth.viewpoint ? vec(*truth.viewpoint) : json(nullptr);
   if (!truth.scan.empty()) doc["scan"] = truth.scan;
   doc["noise_sigma_mm"] = truth.noise_sigma_mm;
+  if (truth.ripple_amplitude_mm > 0.0) doc["ripple_amplitude_mm"] = truth.ripple_amplitude_mm;
   if (!truth.split.empty()) doc["split"] = truth.split;
   if (truth.units != "mm") doc["units"] = truth.units;
   if (!truth.conditions.empty()) doc["conditions"] = truth.conditions;

@@ -3,7 +3,8 @@
 // surface, a local quadric z = q(x, y) fitted (in the neighbourhood's PCA frame) over a
 // radius larger than the largest expected deformation, refitted twice without the points
 // beyond 2.5 robust sigmas so a deformation does not pull its own reference; a robust noise
-// estimate (1.4826 MAD of all residuals), vertices beyond k sigma flagged, per sign (they
+// estimate (1.4826 MAD of the residuals: of each fit's own neighbourhood by default, of the
+// whole mesh with setLocalNoise(false)), vertices beyond k sigma flagged, per sign (they
 // become segments in segmentation/vertex_clusters.h, Euclidean clusters per sign, as the
 // analysis.residual stage does). The approach of Doring et al. 2004 and of commercial
 // surface-defect maps. Quadrics are fitted at the centres of a grid of cells (fit radius / 4)
@@ -19,7 +20,8 @@ namespace dingdent::analysis {
 struct ResidualStats {
   double fit_radius_mm = 0.0;
   std::size_t fits = 0;
-  double noise_sigma_mm = 0.0, threshold_mm = 0.0;
+  double noise_sigma_mm = 0.0, threshold_mm = 0.0;  // of the whole mesh
+  double local_sigma_median_mm = 0.0;               // the median of the neighbourhoods' sigmas
   std::size_t flagged = 0;
 };
 
@@ -30,6 +32,9 @@ public:
   void setThresholdSigmas(double k) { k_ = k; }
   void setMinDepth(double mm) { min_depth_mm_ = mm; }           // flagged only if also this deep
   void setMaxFitPoints(std::size_t points) { max_fit_points_ = points; }
+  // Each vertex judged by the noise of its own fit's neighbourhood (true, the default) or by
+  // the whole mesh's.
+  void setLocalNoise(bool local) { local_noise_ = local; }
 
   // The flagged vertices, ascending: above (outward of the reference) and below it.
   void compute(std::vector<std::uint32_t>& above, std::vector<std::uint32_t>& below);
@@ -38,13 +43,16 @@ public:
   const std::vector<double>& residuals() const { return residuals_; }
 
 private:
+  void flagVertices(std::vector<std::uint32_t>& above, std::vector<std::uint32_t>& below);
   geometry::TriangleMesh::ConstPtr mesh_;
   double fit_radius_mm_ = 50.0;
   double k_ = 4.0;
   double min_depth_mm_ = 0.0;
   std::size_t max_fit_points_ = 600;
   ResidualStats stats_;
+  bool local_noise_ = true;
   std::vector<double> residuals_;
+  std::vector<double> local_sigma_;  // per vertex, its fit's sigma
 };
 
 }  // namespace dingdent::analysis

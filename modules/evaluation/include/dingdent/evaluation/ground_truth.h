@@ -40,6 +40,9 @@ struct GroundTruth {
   std::optional<Eigen::Vector3d> viewpoint;
   std::string scan;  // the scan file's name beside it, when the synthesizer wrote one
   double noise_sigma_mm = 0.0;  // the scanner's noise sigma; 0: unknown (absent) or noiseless
+  // The amplitude of the scanner's ripple (fringe or stereo, tens of mm long): "ripple_amplitude_mm",
+  // or the corpus's drawn scanner.ripple.amplitude_mm; 0: none or unknown.
+  double ripple_amplitude_mm = 0.0;
   std::string split;            // corpus scenes: "train", "test" or "sealed"; empty otherwise
   std::string units = "mm";     // the scan file's units: "mm" or "m" (run it with --units m)
   std::map<std::string, std::string> conditions;  // the scene's labels (corpus scenes)
@@ -49,10 +52,13 @@ struct GroundTruth {
 // The issue's detection target (recall, precision >= 0.95, type accuracy >= 0.98) is stated
 // for deformations at least this many times deeper than the scanner's noise sigma...
 constexpr double kTargetDepthToNoise = 5.0;
+// ...and at least this many times deeper than the scanner's ripple amplitude (issue 15: a
+// dent no deeper than the ripple's own hills and valleys is not one a scan can show)...
+constexpr double kTargetDepthToRipple = 1.5;
 
 // ...and inside the operator's range: a truth deformation is in the target scope when its
-// diameter (2 x radius_mm) lies within [min_size_mm, max_size_mm] and depth_mm >=
-// kTargetDepthToNoise x noise_sigma_mm. An unknown noise (0) cannot exclude a deformation,
+// diameter (2 x radius_mm) lies within [min_size_mm, max_size_mm], depth_mm >=
+// kTargetDepthToNoise x noise_sigma_mm and depth_mm >= kTargetDepthToRipple x ripple_amplitude_mm. An unknown noise (0) cannot exclude a deformation,
 // nor can an unknown operator range (max_size_mm 0, no "operator" in the file). Both bounds
 // are inclusive, with a relative slack of 1e-9 so that decimal values exactly on a bound
 // (depth 0.35 mm at sigma 0.07 mm) count as inside despite binary rounding.

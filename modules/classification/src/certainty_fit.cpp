@@ -1,0 +1,98 @@
+#include "dingdent/classification/certainty_fit.h"
+
+#include <Eigen/Cholesky>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace dingdent::classification {
+namespace {
+void checkInput(const Eigen::MatrixXd& rows, const std::vector<int>& labels, const std::vector<std::string>& names) {
+  if (rows.rows() == 0) throw std::invalid_argument("no candidates to fit the certainty on");
+  if (static_cast<std::size_t>(rows.rows()) != labels.size() || static_cast<std::size_t>(rows.cols()) != names.size())
+    throw std::invalid_argument("the candidates, their labels and the feature names disagree in size");
+  const auto positives = std::count(labels.begin(), labels.end(), 1);
+  if (positives == 0 || positives == static_cast<long>(labels.size()))
+    throw std::invalid_argument("the candidates are all real or all false: nothing to tell apart");
+}
+
+double sigmoid(double z) { return z >= 0.0 ? 1.0 / (1.0 + std::exp(-z)) : std::exp(z) / (1.0 + std::exp(z)); }
+
+// Standardisation: a constant feature gets scale 1 (its standardised value is then 0).
+void standardise(const Eigen::MatrixXd& rows, CertaintyModel& model) {
+  model.mean = rows.colwise().mean().transpose();
+  model.scale.resize(rows.cols());
+  for (Eigen::Index c = 0; c < rows.cols(); ++c) {
+    const double sd = std::sqrt((rows.col(c).array() - model.mean(c)).square().mean());
+    model.scale(c) = sd > 1e-12 ? sd : 1.0;
+  }
+}
+
+double meanLogLoss(const Eigen::VectorXd& z, const std::vector<int>& labels) {
+  double loss = 0.0;
+  for (Eigen::Index i = 0; i < z.size(); ++i) {
+    const double p = std::clamp(sigmoid(z(i)), 1e-15, 1.0 - 1e-15);
+    loss -= labels[static_cast<std::size_t>(i)] ? std::log(p) : std::log(1.0 - p);
+  }
+  return loss / static_cast<double>(z.size());
+}
+}  // namespace
+
+CertaintyFitResult fitCertaintyModel(const Eigen::MatrixXd& rows, const std::vector<int>& labels,
+                                     const std::vector<std::string>& names, const CertaintyFitSettings& settings) {
+  checkInput(rows, labels, names);
+  CertaintyFitResult result;
+  CertaintyModel& model = result.model;
+  model.features = names;
+  standardise(rows, model);
+  // The design matrix with a leading column of ones for the intercept.
+  const Eigen::Index n = rows.rows(), k = rows.cols() + 1;
+  Eigen::MatrixXd design(n, k);
+  design.col(0).setOnes();
+  design.rightCols(k - 1) = (rows.rowwise() - model.mean.transpose()).array().rowwise() / model.scale.transpose().array();
+  Eigen::VectorXd y(n);
+  for (Eigen::Index i = 0; i < n; ++i) y(i) = labels[static_cast<std::size_t>(i)] ? 1.0 : 0.0;
+  Eigen::VectorXd ridge = Eigen::VectorXd::Constant(k, settings.ridge);
+  ridge(0) = 0.0;
+
+  Eigen::VectorXd beta = Eigen::VectorXd::Zero(k);
+  for (result.iterations = 1; result.iterations <= settings.max_iterations; ++result.iterations) {
+    const Eigen::VectorXd p = (design * beta).unaryExpr([](double z) { return sigmoid(z); });
+    const Eigen::VectorXd w = (p.array() * (1.0 - p.array())).max(1e-12).matrix();
+    const Eigen::VectorXd gradient = design.transpose() * (y - p) - ridge.cwiseProduct(beta);
+    Eigen::MatrixXd hessian = design.transpose() * w.asDiagonal() * design;
+    hessian.diagonal() += ridge;
+    const Eigen::VectorXd step = hessian.ldlt().solve(gradient);
+    beta += step;
+    if (step.cwiseAbs().maxCoeff() < settings.tolerance) break;
+  }
+  result.iterations = std::min(result.iterations, settings.max_iterations);
+  model.intercept = beta(0);
+  model.weights = beta.tail(k - 1);
+  result.log_loss = meanLogLoss(design * beta, labels);
+  return result;
+}
+
+std::vector<double> crossValidatedProbabilities(const Eigen::MatrixXd& rows, const std::vector<int>& labels,
+                                                const std::vector<int>& groups, int folds,
+                                                const std::vector<std::string>& names, const CertaintyFitSettings& settings) {
+  checkInput(rows, labels, names);
+  if (groups.size() != labels.size() || folds < 2) throw std::invalid_argument("cross-validation needs a group per row and 2+ folds");
+  std::vector<double> out(labels.size(), std::numeric_limits<double>::quiet_NaN());
+  for (int fold = 0; fold < folds; ++fold) {
+    std::vector<Eigen::Index> train, held_out;
+    for (std::size_t i = 0; i < labels.size(); ++i) (groups[i] % folds == fold ? held_out : train).push_back(static_cast<Eigen::Index>(i));
+    if (held_out.empty() || train.empty()) continue;
+    std::vector<int> train_labels;
+    for (auto i : train) train_labels.push_back(labels[static_cast<std::size_t>(i)]);
+    const auto positives = std::count(train_labels.begin(), train_labels.end(), 1);
+    if (positives == 0 || positives == static_cast<long>(train_labels.size())) continue;
+    const auto fit = fitCertaintyModel(rows(train, Eigen::all), train_labels, names, settings);
+    for (auto i : held_out) out[static_cast<std::size_t>(i)] = fit.model.probability(rows.row(i).transpose());
+  }
+  return out;
+}
+
+}  // namespace dingdent::classification

@@ -1,0 +1,50 @@
+#include "dingdent/classification/certainty_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dingdent::classification {
+namespace {
+// Ratios are read on a log scale: a dent 40x the noise is not 8x as convincing as one 5x
+// it. A floor keeps zero depths and zero noise (a perfectly synthetic surface) finite.
+double logRatio(double a, double b) {
+  constexpr double kFloor = 1e-6;
+  return std::log(std::max(a, kFloor) / std::max(b, kFloor));
+}
+}  // namespace
+
+const std::vector<std::string>& evidenceNames() {
+  static const std::vector<std::string> names = {
+      "depth_to_noise", "depth_to_scatter", "samples_across",  "width_to_min_size", "footprint_fill",   "compactness",
+      "surround_coverage", "dominance",     "steepness",       "depth_to_height",   "footprint_points", "is_ding"};
+  return names;
+}
+
+Eigen::VectorXd measureEvidence(const SegmentMeasurement& m, double spacing_mm, double min_size_mm) {
+  Eigen::VectorXd x(static_cast<Eigen::Index>(evidenceNames().size()));
+  const double narrower = m.height_mm > 0.0 ? m.height_mm : m.width_mm;
+  x << logRatio(m.depth_mm, m.noise_mm), logRatio(m.depth_mm, m.surface_noise_mm), logRatio(m.width_mm, spacing_mm),
+      logRatio(m.width_mm, min_size_mm), m.footprint_fill, m.width_mm > 0.0 ? m.height_mm / m.width_mm : 0.0,
+      m.surround_coverage, 2.0 * m.weighted_certainty - 1.0, logRatio(m.steepness, 1.0), logRatio(m.depth_mm, narrower),
+      std::log1p(static_cast<double>(m.footprint_points)), m.weighted_type == report::DeformationType::Ding ? 1.0 : 0.0;
+  return x;
+}
+
+double CertaintyModel::logit(const Eigen::VectorXd& x) const {
+  return intercept + (weights.array() * (x - mean).array() / scale.array()).sum();
+}
+
+double CertaintyModel::probability(const Eigen::VectorXd& x) const {
+  const double z = logit(x);
+  // Written so that neither branch overflows for |z| in the hundreds.
+  return z >= 0.0 ? 1.0 / (1.0 + std::exp(-z)) : std::exp(z) / (1.0 + std::exp(z));
+}
+
+std::size_t CertaintyModel::weakestEvidence(const Eigen::VectorXd& x) const {
+  const Eigen::VectorXd contribution = weights.array() * (x - mean).array() / scale.array();
+  Eigen::Index weakest = 0;
+  contribution.minCoeff(&weakest);
+  return static_cast<std::size_t>(weakest);
+}
+
+}  // namespace dingdent::classification

@@ -1,0 +1,12 @@
+#pragma once
+// Writing a command's text output so that a stopped process never leaves half a file: the text
+// goes to NAME.tmp beside it, renamed over NAME when complete.
+#include <filesystem>
+#include <string>
+
+namespace dingdent::app {
+
+// Throws InputError(path, ...) when the file cannot be written.
+void writeTextAtomically(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace dingdent::app

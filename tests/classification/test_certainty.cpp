@@ -1,0 +1,127 @@
+// The certainty model: its evidence is free of units and density, its fit recovers a known
+// logistic law and is calibrated on what it was fitted on, and a rejection can name the
+// evidence that weighed most against a candidate.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "dingdent/classification/certainty_fit.h"
+#include "dingdent/classification/certainty_model.h"
+
+using namespace dingdent;
+using classification::SegmentMeasurement;
+
+namespace {
+SegmentMeasurement measuredDent(double scale) {
+  SegmentMeasurement m;
+  m.weighted = true;
+  m.depth_mm = 0.4 * scale;
+  m.noise_mm = 0.02 * scale;
+  m.surface_noise_mm = 0.05 * scale;
+  m.width_mm = 20.0 * scale;
+  m.height_mm = 15.0 * scale;
+  m.footprint_fill = 0.8;
+  m.surround_coverage = 1.0;
+  m.weighted_certainty = 0.95;
+  m.steepness = 1.2;
+  m.footprint_points = 140;
+  return m;
+}
+
+std::size_t indexOf(const std::string& name) {
+  const auto& names = classification::evidenceNames();
+  return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+}
+}  // namespace
+
+TEST(CertaintyEvidence, TheSameDentInMetresOrAtTenfoldSpacingReadsTheSame) {
+  // Every length in the evidence is a ratio: the same dent measured in other units, with the
+  // spacing and size range scaled alike, gives the same evidence.
+  const Eigen::VectorXd mm = classification::measureEvidence(measuredDent(1.0), 0.5, 10.0);
+  const Eigen::VectorXd scaled = classification::measureEvidence(measuredDent(10.0), 5.0, 100.0);
+  ASSERT_EQ(mm.size(), static_cast<Eigen::Index>(classification::evidenceNames().size()));
+  EXPECT_LT((mm - scaled).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_NEAR(mm(static_cast<Eigen::Index>(indexOf("depth_to_noise"))), std::log(20.0), 1e-9);
+  EXPECT_NEAR(mm(static_cast<Eigen::Index>(indexOf("samples_across"))), std::log(40.0), 1e-9);
+}
+
+TEST(CertaintyEvidence, ZeroNoiseAndZeroDepthStayFinite) {
+  SegmentMeasurement m = measuredDent(1.0);
+  m.noise_mm = 0.0;
+  m.depth_mm = 0.0;
+  const Eigen::VectorXd x = classification::measureEvidence(m, 0.5, 10.0);
+  EXPECT_TRUE(x.allFinite());
+}
+
+TEST(CertaintyFit, RecoversAKnownLogisticLawAndIsCalibratedOnItsRows) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const int n = 6000;
+  Eigen::MatrixXd rows(n, 2);
+  std::vector<int> labels(n);
+  for (int i = 0; i < n; ++i) {
+    rows(i, 0) = normal(rng);
+    rows(i, 1) = 3.0 + 2.0 * normal(rng);
+    const double z = -0.5 + 1.5 * rows(i, 0) - 0.4 * (rows(i, 1) - 3.0);
+    labels[static_cast<std::size_t>(i)] = std::uniform_real_distribution<double>(0, 1)(rng) < 1.0 / (1.0 + std::exp(-z));
+  }
+  classification::CertaintyFitSettings settings;
+  settings.ridge = 0.0;
+  const auto fit = classification::fitCertaintyModel(rows, labels, {"a", "b"}, settings);
+  // In raw units: weight / scale.
+  EXPECT_NEAR(fit.model.weights(0) / fit.model.scale(0), 1.5, 0.15);
+  EXPECT_NEAR(fit.model.weights(1) / fit.model.scale(1), -0.4, 0.06);
+  EXPECT_LT(fit.iterations, 20);
+  // Without a ridge, the intercept's score equation makes the mean probability the observed rate.
+  double mean_p = 0.0, rate = 0.0;
+  for (int i = 0; i < n; ++i) {
+    mean_p += fit.model.probability(rows.row(i).transpose()) / n;
+    rate += labels[static_cast<std::size_t>(i)] / static_cast<double>(n);
+  }
+  EXPECT_NEAR(mean_p, rate, 1e-6);
+}
+
+TEST(CertaintyFit, RefusesRowsWithOneClassOrNone) {
+  Eigen::MatrixXd rows = Eigen::MatrixXd::Random(10, 2);
+  EXPECT_THROW(classification::fitCertaintyModel(rows, std::vector<int>(10, 1), {"a", "b"}), std::invalid_argument);
+  EXPECT_THROW(classification::fitCertaintyModel(Eigen::MatrixXd(0, 2), {}, {"a", "b"}), std::invalid_argument);
+  EXPECT_THROW(classification::fitCertaintyModel(rows, std::vector<int>(9, 1), {"a", "b"}), std::invalid_argument);
+}
+
+TEST(CertaintyModel, TheWeakestEvidenceIsTheOneThatLowersTheLogitMost) {
+  classification::CertaintyModel model;
+  model.features = {"depth", "fill"};
+  model.weights = Eigen::Vector2d(2.0, 1.0);
+  model.mean = Eigen::Vector2d(3.0, 0.7);
+  model.scale = Eigen::Vector2d(1.0, 0.1);
+  EXPECT_EQ(model.weakestEvidence(Eigen::Vector2d(2.5, 0.75)), 0u);  // depth -1, fill +0.5
+  EXPECT_EQ(model.weakestEvidence(Eigen::Vector2d(3.5, 0.4)), 1u);   // depth +1, fill -3
+  EXPECT_NEAR(model.probability(Eigen::Vector2d(3.0, 0.7)), 0.5, 1e-12);
+  model.intercept = 800.0;  // far beyond exp's range: still a probability
+  EXPECT_EQ(model.probability(Eigen::Vector2d(3.0, 0.7)), 1.0);
+}
+
+TEST(CertaintyFit, OutOfFoldProbabilitiesComeFromTheModelFittedOnTheOtherFolds) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const int n = 400;
+  Eigen::MatrixXd rows(n, 1);
+  std::vector<int> labels(n), groups(n);
+  for (int i = 0; i < n; ++i) {
+    rows(i, 0) = normal(rng);
+    labels[static_cast<std::size_t>(i)] = rows(i, 0) + normal(rng) > 0.0;
+    groups[static_cast<std::size_t>(i)] = i / 10;  // 40 scenes of 10 candidates
+  }
+  const auto p = classification::crossValidatedProbabilities(rows, labels, groups, 2, {"x"});
+  // Fold 1 holds the odd groups: its rows are predicted by the model of the even groups.
+  std::vector<Eigen::Index> even;
+  std::vector<int> even_labels;
+  for (int i = 0; i < n; ++i)
+    if (groups[static_cast<std::size_t>(i)] % 2 == 0) even.push_back(i), even_labels.push_back(labels[static_cast<std::size_t>(i)]);
+  const auto fit = classification::fitCertaintyModel(rows(even, Eigen::all), even_labels, {"x"});
+  EXPECT_NEAR(p[10], fit.model.probability(rows.row(10).transpose()), 1e-12);  // row 10: group 1, odd
+  const auto in_sample = classification::fitCertaintyModel(rows, labels, {"x"});
+  EXPECT_GT(std::abs(p[10] - in_sample.model.probability(rows.row(10).transpose())), 1e-9);
+  for (double v : p) EXPECT_TRUE(std::isfinite(v));
+}

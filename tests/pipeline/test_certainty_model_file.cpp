@@ -1,0 +1,57 @@
+// The certainty model's YAML file: written and read back unchanged, refused with its position
+// when it does not fit this build, and the built-in one is this build's.
+#include <gtest/gtest.h>
+
+#include "dingdent/common/error.h"
+#include "dingdent/pipeline/certainty_model_file.h"
+
+using namespace dingdent;
+
+namespace {
+classification::CertaintyModel someModel() {
+  classification::CertaintyModel m;
+  m.features = classification::evidenceNames();
+  const auto n = static_cast<Eigen::Index>(m.features.size());
+  m.intercept = -1.25;
+  m.weights = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
+  m.mean = Eigen::VectorXd::LinSpaced(n, 0.5, 3.0);
+  m.scale = Eigen::VectorXd::Constant(n, 0.75);
+  m.fitted_on = "a test";
+  return m;
+}
+}  // namespace
+
+TEST(CertaintyModelFile, WrittenAndReadBackGivesTheSameProbabilities) {
+  const auto model = someModel();
+  const auto back = pipeline::parseCertaintyModel(pipeline::certaintyModelYaml(model), "m.yaml");
+  EXPECT_EQ(back.features, model.features);
+  EXPECT_EQ(back.fitted_on, "a test");
+  const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(model.weights.size(), 1.0, 2.0);
+  EXPECT_NEAR(back.probability(x), model.probability(x), 1e-6);
+}
+
+TEST(CertaintyModelFile, AFeatureThisBuildDoesNotMeasureIsRefusedWithItsLine) {
+  std::string text = pipeline::certaintyModelYaml(someModel());
+  const auto at = text.find("samples_across");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 14, "samples_around");
+  try {
+    pipeline::parseCertaintyModel(text, "mine.yaml");
+    FAIL() << "a model with an unknown feature was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.where().find("mine.yaml:"), std::string::npos) << e.what();
+    EXPECT_NE(e.problem().find("samples_around"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(pipeline::parseCertaintyModel("intercept: [1, 2]\n", "a.yaml"), InputError);
+  EXPECT_THROW(pipeline::parseCertaintyModel("intercept: .nan\nfeatures: []\n", "b.yaml"), InputError);
+  EXPECT_THROW(pipeline::parseCertaintyModel("{ unclosed", "c.yaml"), InputError);
+  EXPECT_THROW(pipeline::readCertaintyModel("/nonexistent/model.yaml"), InputError);
+}
+
+TEST(CertaintyModelFile, TheBuiltInModelIsFittedForThisBuildsEvidence) {
+  const auto& model = pipeline::builtinCertaintyModel();
+  EXPECT_EQ(model.features, classification::evidenceNames());
+  EXPECT_FALSE(model.fitted_on.empty());
+  // Fitted, not a placeholder: some evidence carries weight.
+  EXPECT_GT(model.weights.cwiseAbs().maxCoeff(), 0.1);
+}
