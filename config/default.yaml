@@ -6,6 +6,7 @@ description: raw scan to the marking robot's list of dings and dents
 pipeline:
   - type: filters.statistical_outlier     # stray points and mixed pixels
   - type: filters.voxel_grid              # even density; leaf min-size/10, at least the spacing
+  - type: filters.panel                   # the panel alone: no wall, neighbour or table objects
   - type: filters.normals                 # oriented toward the scanner: the panel's outside
   - type: surface.ball_pivoting           # radii 1.5x and 3x the mean spacing
   - type: surface.laplacian               # Taubin: noise down, panel and deformations kept

@@ -4,7 +4,7 @@
 set(DINGDENT_STAGE_SOURCES
   stages/stage_support.cpp
   stages/filters_crop_box.cpp stages/filters_passthrough.cpp stages/filters_statistical_outlier.cpp
-  stages/filters_radius_outlier.cpp stages/filters_voxel_grid.cpp stages/filters_mls.cpp stages/filters_normals.cpp
+  stages/filters_radius_outlier.cpp stages/filters_voxel_grid.cpp stages/filters_panel.cpp stages/filters_mls.cpp stages/filters_normals.cpp
   stages/writers_ply.cpp stages/writers_pcd.cpp
   stages/surface_ball_pivoting.cpp stages/surface_laplacian.cpp stages/surface_greedy_projection.cpp
   stages/analysis_octree.cpp stages/analysis_curvature.cpp stages/analysis_residual.cpp

@@ -15,7 +15,7 @@ namespace dingdent::app {
 namespace {
 
 struct RunArgs {
-  std::string input, config, output, viewpoint, units = "mm";
+  std::string input, config, output, viewpoint, panel, units = "mm";
   double min_size = 5.0, max_size = 50.0;
   std::vector<std::string> overrides;
   std::string max_memory;  // empty: 75% of the physical memory
@@ -52,6 +52,8 @@ void addRunCommand(CLI::App& app, Action& action) {
   run->add_option("--config", args->config, "chain YAML (default: the built-in default chain)");
   run->add_option("--output", args->output, "output folder (default: out/<input stem>)");
   run->add_option("--viewpoint", args->viewpoint, "where the scanner stood, X,Y,Z in mm: the panel's outside faces it");
+  run->add_option("--panel", args->panel,
+                  "a point X,Y,Z in mm on the panel to analyse (default: the largest surface facing the scanner)");
   run->add_option("--min-size", args->min_size, "smallest deformation diameter of interest, mm")->capture_default_str();
   run->add_option("--max-size", args->max_size, "largest deformation diameter of interest, mm")->capture_default_str();
   run->add_option("--set", args->overrides, "override a parameter: stage.key=value (stage: tag or type); repeatable");
@@ -72,6 +74,7 @@ void addRunCommand(CLI::App& app, Action& action) {
       if (!args->config.empty()) options.config_path = args->config;
       if (!args->output.empty()) options.output_dir = args->output;
       if (!args->viewpoint.empty()) options.viewpoint = parseXyzOption(args->viewpoint, "--viewpoint");
+      if (!args->panel.empty()) options.panel_seed = parseXyzOption(args->panel, "--panel");
       options.min_size_mm = args->min_size;
       options.max_size_mm = args->max_size;
       options.unit_scale = args->units == "m" ? 1000.0 : 1.0;

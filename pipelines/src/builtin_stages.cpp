@@ -7,6 +7,7 @@ void registerFiltersPassthrough(StageRegistry&);
 void registerFiltersStatisticalOutlier(StageRegistry&);
 void registerFiltersRadiusOutlier(StageRegistry&);
 void registerFiltersVoxelGrid(StageRegistry&);
+void registerFiltersPanel(StageRegistry&);
 void registerFiltersMls(StageRegistry&);
 void registerFiltersNormals(StageRegistry&);
 void registerWritersPly(StageRegistry&);
@@ -32,6 +33,7 @@ void registerBuiltinStages(StageRegistry& registry) {
   registerFiltersStatisticalOutlier(registry);
   registerFiltersRadiusOutlier(registry);
   registerFiltersVoxelGrid(registry);
+  registerFiltersPanel(registry);
   registerFiltersMls(registry);
   registerFiltersNormals(registry);
   registerWritersPly(registry);

@@ -22,6 +22,7 @@ const std::map<std::string, double>& measuredStages() {
   static const std::map<std::string, double> table = {
       {"filters.statistical_outlier", 130.0},  // measured 89
       {"filters.voxel_grid", 40.0},            // 28
+      {"filters.panel", 30.0},                 // not measured: a grid, labels and the kept copy, after the voxel grid
       {"filters.normals", 50.0},               // 36
       {"surface.ball_pivoting", 50.0},         // 34
       {"surface.laplacian", 10.0},             // below the peak

@@ -96,6 +96,17 @@ void commitFolder(const fs::path& from, const fs::path& to) {
   if (ec) throw InputError(to.string(), "cannot write the output folder: " + ec.message());
 }
 
+// --panel: the seed of every filters.panel stage; a chain without one cannot honour it.
+void applyPanelSeed(Chain& chain, const Eigen::Vector3f& seed) {
+  bool found = false;
+  for (auto& stage : chain.stages)
+    if (stage.type == "filters.panel") {
+      stage.params.set("seed", std::vector<double>{seed.x(), seed.y(), seed.z()});
+      found = true;
+    }
+  if (!found) throw InputError("--panel", "the chain has no filters.panel stage to take the seed point");
+}
+
 }  // namespace
 
 fs::path defaultOutputDir(const std::string& input) { return fs::path("out") / fs::path(input).stem(); }
@@ -120,6 +131,7 @@ ScanRunResult runScan(const ScanRunOptions& options) {
   Chain chain = options.config_path ? loadChainFile(*options.config_path)
                                     : loadChainText(defaultChainYaml(), "<built-in default chain>");
   for (const auto& assignment : options.overrides) applyOverride(chain, assignment);
+  if (options.panel_seed) applyPanelSeed(chain, *options.panel_seed);
 
   io::ScanReadOptions read_options;
   read_options.unit_scale = options.unit_scale;

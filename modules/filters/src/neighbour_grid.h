@@ -85,6 +85,15 @@ public:
   // once per point, from several threads at once.
   template <class F>
   void radiusForAll(float r2, int threads, F&& f) const;
+  // The same points within the radius, unsorted, as (d2, index) pairs: f(index, pairs). For
+  // callers that only count or select among them (no sort per point).
+  template <class F>
+  void unsortedRadiusForAll(float r2, int threads, F&& f) const {
+    unsortedRadiusForSome(r2, threads, [](int) { return true; }, f);
+  }
+  // Only for the points with want(index) true (the others are not searched from).
+  template <class W, class F>
+  void unsortedRadiusForSome(float r2, int threads, W&& want, F&& f) const;
   // For k searches, only the squared distances (ascending) are passed: f(index, d2s).
   template <class F>
   void nearestKDistancesForAll(int k, int threads, F&& f) const;
@@ -163,6 +172,32 @@ void NeighbourGrid::radiusForAll(float r2, int threads, F&& f) const {
       out.resize(keys.size());
       for (std::size_t k = 0; k < keys.size(); ++k)
         out[k] = {bitsFloat(static_cast<std::uint32_t>(keys[k] >> 32)), static_cast<int>(keys[k] & 0xffffffffu)};
+      f(ids_[s], static_cast<const std::vector<std::pair<float, int>>&>(out));
+    }
+  });
+}
+
+template <class W, class F>
+void NeighbourGrid::unsortedRadiusForSome(float r2, int threads, W&& want, F&& f) const {
+  if (!(r2 > 0.0f)) return;
+  const double pad = std::sqrt(static_cast<double>(r2)) * (1.0 + 1e-5) + slack_;
+  const auto ring = static_cast<std::int64_t>(std::ceil(pad / cell_));
+  parallelFor(static_cast<std::int64_t>(cell_key_.size()), threads, [&](std::int64_t c) {
+    thread_local std::vector<std::pair<std::uint32_t, std::uint32_t>> runs;
+    thread_local std::vector<std::pair<float, int>> out;
+    bool any = false;
+    for (std::uint32_t s = cell_start_[c]; s < cell_start_[c + 1] && !any; ++s) any = want(ids_[s]);
+    if (!any) return;
+    block(static_cast<std::size_t>(c), ring, runs);
+    for (std::uint32_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
+      if (!want(ids_[s])) continue;
+      const float* q = &pos_[3 * std::size_t(s)];
+      out.clear();
+      for (const auto& [b, e] : runs)
+        for (std::uint32_t t = b; t < e; ++t) {
+          const float d2 = dist2(q, &pos_[3 * std::size_t(t)]);
+          if (d2 < r2) out.emplace_back(d2, ids_[t]);
+        }
       f(ids_[s], static_cast<const std::vector<std::pair<float, int>>&>(out));
     }
   });

@@ -22,6 +22,9 @@ struct ScanRunOptions {
   double max_size_mm = 50.0;
   double unit_scale = 1.0;                 // 1000 for --units m
   std::vector<std::string> overrides;      // "stage.key=value"
+  // --panel: a point on the panel; sets the seed of every filters.panel stage (the chain
+  // must have one).
+  std::optional<Eigen::Vector3f> panel_seed;
   // --max-memory: a scan whose estimated peak (memory_estimate.h) exceeds this is refused
   // before any stage runs. 0: no limit.
   std::uint64_t max_memory_bytes = 0;

@@ -1,0 +1,197 @@
+// filters::PanelSelection and the filters.panel stage: the panel is kept, the background is
+// left out and named.
+#include <gtest/gtest.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "dingdent/common/error.h"
+#include "dingdent/filters/panel_selection.h"
+#include "dingdent/pipeline/chain.h"
+#include "dingdent/pipeline/chain_runner.h"
+#include "dingdent/pipeline/run_context.h"
+
+using namespace dingdent;
+
+namespace {
+
+// A jittered grid of points over [x0, x0 + w] x [y0, y0 + h] at height z (spacing step):
+// jitter and noise make the spacing uneven, as a scan's is.
+void addSheet(Cloud& cloud, float x0, float y0, float w, float h, float z, float step, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> jitter(-0.2f * step, 0.2f * step);
+  std::normal_distribution<float> noise(0.0f, 0.02f);
+  for (float y = y0; y <= y0 + h; y += step)
+    for (float x = x0; x <= x0 + w; x += step) {
+      pcl::PointNormal p{};
+      p.x = x + jitter(rng);
+      p.y = y + jitter(rng);
+      p.z = z + noise(rng);
+      cloud.push_back(p);
+    }
+}
+
+filters::PanelSelectionResult select(const CloudPtr& cloud, std::optional<Eigen::Vector3f> viewpoint = {},
+                                     std::optional<Eigen::Vector3f> seed = {}) {
+  filters::PanelSelection selection;
+  selection.setInputCloud(cloud);
+  selection.setViewpoint(viewpoint);
+  selection.setSeed(seed);
+  return selection.compute();
+}
+
+bool allWithinX(const Cloud& cloud, float lo, float hi) {
+  for (const auto& p : cloud)
+    if (p.x < lo || p.x > hi) return false;
+  return true;
+}
+
+}  // namespace
+
+TEST(PanelSelection, PanelInFrontOfALargerWallIsKept) {
+  // The wall is 150 mm behind and larger than the panel in points and in solid angle; the
+  // panel hides the part of it behind it, as a scanner sees it.
+  auto cloud = std::make_shared<Cloud>();
+  addSheet(*cloud, 0, 0, 200, 150, 0, 1.0f, 1);
+  const std::size_t panel_points = cloud->size();
+  Cloud wall;
+  addSheet(wall, -250, -200, 700, 550, -150, 2.0f, 2);
+  const Eigen::Vector3f viewpoint(100, 75, 600);
+  for (const auto& p : wall) {
+    // Hidden when the ray to the viewpoint passes through the panel (z = 0).
+    const Eigen::Vector3f q = p.getVector3fMap();
+    const float t = (0.0f - q.z()) / (viewpoint.z() - q.z());
+    const Eigen::Vector3f hit = q + t * (viewpoint - q);
+    if (hit.x() >= 0 && hit.x() <= 200 && hit.y() >= 0 && hit.y() <= 150) continue;
+    cloud->push_back(p);
+  }
+  const auto r = select(cloud, viewpoint);
+  ASSERT_EQ(r.panel->size(), panel_points);
+  EXPECT_EQ(r.decided_by, "in front of the largest");
+  for (const auto& p : *r.panel) EXPECT_NEAR(p.z, 0.0f, 0.2f);
+  ASSERT_EQ(r.left_out.size(), 1u);
+  EXPECT_GT(r.left_out[0].points, r.kept.points);  // the wall had more points
+  EXPECT_EQ(r.left_out_points, cloud->size() - panel_points);
+  EXPECT_NEAR(r.left_out[0].extent().x(), 700.0f, 2.0f);
+}
+
+TEST(PanelSelection, ALargerFarBackgroundLosesToTheNearPanelSeenFromTheScanner) {
+  // More points far away (a wall at 2 m in the table scene) look smaller than the panel.
+  auto cloud = std::make_shared<Cloud>();
+  addSheet(*cloud, 0, 0, 100, 100, 0, 1.0f, 3);
+  const std::size_t near_points = cloud->size();
+  addSheet(*cloud, 300, 0, 300, 100, -1500, 1.0f, 4);
+  const auto r = select(cloud, Eigen::Vector3f(50, 50, 500));
+  EXPECT_EQ(r.decided_by, "largest");
+  ASSERT_EQ(r.kept.points, near_points);
+  EXPECT_TRUE(allWithinX(*r.panel, -1, 101));
+  // Without a viewpoint, size is the number of points: the other one.
+  EXPECT_EQ(select(cloud).kept.points, cloud->size() - near_points);
+}
+
+TEST(PanelSelection, NeighbourAcrossAGapIsLeftOutAndASeedPicksIt) {
+  // A 4 mm gap at 1 mm spacing (wider than 1.5 x the local spacing), the neighbour 60 mm wide.
+  auto cloud = std::make_shared<Cloud>();
+  addSheet(*cloud, 0, 0, 200, 150, 0, 1.0f, 5);
+  addSheet(*cloud, 204, 0, 60, 150, 0.5f, 1.0f, 6);
+  const auto r = select(cloud, Eigen::Vector3f(100, 75, 600));
+  EXPECT_EQ(r.decided_by, "largest");
+  EXPECT_TRUE(allWithinX(*r.panel, -1, 201));
+  ASSERT_EQ(r.left_out.size(), 1u);
+  EXPECT_NEAR(r.left_out[0].extent().x(), 60.0f, 1.0f);
+
+  const auto seeded = select(cloud, Eigen::Vector3f(100, 75, 600), Eigen::Vector3f(230, 70, 3));
+  EXPECT_EQ(seeded.decided_by, "seed");
+  EXPECT_TRUE(allWithinX(*seeded.panel, 203, 265));
+  EXPECT_EQ(seeded.kept.points, r.left_out[0].points);
+  EXPECT_NEAR(seeded.seed_distance_mm, 3.0, 1.0);
+  // The kept points are the input's, in input order.
+  for (std::size_t k = 1; k < seeded.indices.size(); ++k) EXPECT_LT(seeded.indices[k - 1], seeded.indices[k]);
+  EXPECT_EQ((*seeded.panel)[0].x, (*cloud)[static_cast<std::size_t>(seeded.indices[0])].x);
+}
+
+TEST(PanelSelection, ASparsePatchStaysPartOfThePanel) {
+  // A quarter of the points kept over a 40 mm patch: its spacing is twice the panel's, and
+  // the local reach follows it, so the patch is not cut off (it would be with one fixed
+  // tolerance of 1.5 x the mean spacing).
+  auto dense = std::make_shared<Cloud>();
+  addSheet(*dense, 0, 0, 200, 150, 0, 1.0f, 7);
+  auto cloud = std::make_shared<Cloud>();
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<float> u(0, 1);
+  for (const auto& p : *dense) {
+    const bool in_patch = std::hypot(p.x - 100, p.y - 75) < 20;
+    if (!in_patch || u(rng) < 0.25f) cloud->push_back(p);
+  }
+  const auto r = select(cloud, Eigen::Vector3f(100, 75, 600));
+  EXPECT_EQ(r.kept.points, cloud->size());
+  EXPECT_EQ(r.decided_by, "single surface");
+  // The same with one fixed tolerance (no local reach) cuts the patch into pieces.
+  filters::PanelSelection fixed;
+  fixed.setInputCloud(cloud);
+  fixed.setMaxLocalFactor(1.0);
+  EXPECT_LT(fixed.compute().kept.points, cloud->size());
+}
+
+TEST(PanelSelection, OneSurfaceOrAnEmptyCloudKeepsEverything) {
+  auto cloud = std::make_shared<Cloud>();
+  addSheet(*cloud, 0, 0, 100, 80, 0, 0.5f, 9);
+  pcl::PointNormal nan{};
+  nan.x = nan.y = nan.z = std::numeric_limits<float>::quiet_NaN();
+  cloud->push_back(nan);
+  const auto r = select(cloud, Eigen::Vector3f(50, 40, 300));
+  EXPECT_EQ(r.decided_by, "single surface");
+  EXPECT_EQ(r.kept.points, cloud->size() - 1);
+  EXPECT_EQ(r.non_finite, 1u);
+  EXPECT_TRUE(r.left_out.empty());
+  EXPECT_EQ(r.left_out_points, 0u);
+
+  const auto empty = select(std::make_shared<Cloud>());
+  EXPECT_EQ(empty.decided_by, "empty");
+  EXPECT_TRUE(empty.panel->empty());
+  EXPECT_THROW(filters::PanelSelection().compute(), InputError);
+}
+
+namespace {
+pipeline::RunContext contextWith(const CloudPtr& cloud) {
+  pipeline::RunContext context;
+  context.input_path = "scan.ply";
+  context.data.cloud = cloud;
+  context.viewpoint.position = Eigen::Vector3f(100, 75, 600);
+  context.viewpoint.source = "--viewpoint";
+  return context;
+}
+}  // namespace
+
+TEST(PanelStage, ReportNamesWhatWasLeftOutAndModeAllKeepsEverything) {
+  auto cloud = std::make_shared<Cloud>();
+  addSheet(*cloud, 0, 0, 200, 150, 0, 1.0f, 10);
+  addSheet(*cloud, 205, 0, 50, 150, 0, 1.0f, 11);
+  const std::size_t all = cloud->size();
+
+  auto context = contextWith(cloud);
+  const auto records = runChain(pipeline::loadChainText("- type: filters.panel\n", "c.yaml"), context, false);
+  ASSERT_EQ(records.size(), 1u);
+  const auto& report = records[0].extra;
+  EXPECT_EQ(report["mode"], "panel");
+  EXPECT_EQ(report["decided_by"], "largest");
+  EXPECT_EQ(report["left_out_surfaces"], 1);
+  EXPECT_EQ(report["left_out_points"].get<std::size_t>() + report["kept"]["points"].get<std::size_t>(), all);
+  ASSERT_EQ(report["left_out_largest"].size(), 1u);
+  EXPECT_NEAR(report["left_out_largest"][0]["extent_mm"][0].get<double>(), 50.0, 1.0);
+  EXPECT_GT(report["tolerance_mm"].get<double>(), 0.0);
+  EXPECT_LT(context.data.cloud->size(), all);
+
+  auto everything = contextWith(cloud);
+  runChain(pipeline::loadChainText("- type: filters.panel\n  mode: all\n", "c.yaml"), everything, false);
+  EXPECT_EQ(everything.data.cloud->size(), all);
+
+  auto seeded = contextWith(cloud);
+  const auto seeded_records =
+      runChain(pipeline::loadChainText("- type: filters.panel\n  seed: [230, 70, 0]\n", "c.yaml"), seeded, false);
+  EXPECT_EQ(seeded_records[0].extra["decided_by"], "seed");
+  EXPECT_EQ(seeded.data.cloud->size(), report["left_out_points"].get<std::size_t>());
+}
