@@ -20,7 +20,7 @@ configure_file(src/default_chain.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_chai
 
 add_library(dingdent_pipeline STATIC
   src/parameters.cpp src/data_kind.cpp src/run_context.cpp src/stage_registry.cpp src/chain.cpp
-  src/chain_runner.cpp src/scan_run.cpp src/builtin_stages.cpp src/memory_estimate.cpp
+  src/chain_runner.cpp src/scan_run.cpp src/outside.cpp src/builtin_stages.cpp src/memory_estimate.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_chain.cpp ${DINGDENT_STAGE_SOURCES})
 add_library(dingdent::pipeline ALIAS dingdent_pipeline)
 target_include_directories(dingdent_pipeline PUBLIC include PRIVATE stages)

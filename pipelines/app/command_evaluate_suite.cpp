@@ -40,6 +40,7 @@ struct SuiteArgs {
   std::vector<std::string> overrides;
   double tolerance_mm = 2.0;
   bool subprocess = false;
+  bool withhold_viewpoint = false;  // the runs decide the outside from the scan alone
   int jobs = 1;
 };
 
@@ -92,7 +93,7 @@ void runInProcess(const SuiteArgs& args, const fs::path& scan, const evaluation:
   options.input = scan.string();
   if (!args.config.empty()) options.config_path = args.config;
   options.output_dir = run_dir.string();
-  if (truth.viewpoint) options.viewpoint = truth.viewpoint->cast<float>();
+  if (truth.viewpoint && !args.withhold_viewpoint) options.viewpoint = truth.viewpoint->cast<float>();
   options.min_size_mm = minSize(truth);
   options.max_size_mm = maxSize(truth);
   options.unit_scale = truth.units == "m" ? 1000.0 : 1.0;
@@ -112,7 +113,7 @@ std::vector<std::string> runCommand(const SuiteArgs& args, const fs::path& self,
   std::vector<std::string> argv{self.string(), "-q", "run", scan.string(), "--output", run_dir.string(),
                                 "--min-size", text(minSize(truth)), "--max-size", text(maxSize(truth)),
                                 "--units", truth.units, "--no-html"};  // as in-process runs: no inspection page
-  if (truth.viewpoint) argv.insert(argv.end(), {"--viewpoint", formatVector(*truth.viewpoint)});
+  if (truth.viewpoint && !args.withhold_viewpoint) argv.insert(argv.end(), {"--viewpoint", formatVector(*truth.viewpoint)});
   if (!args.config.empty()) argv.insert(argv.end(), {"--config", args.config});
   for (const std::string& o : args.overrides) argv.insert(argv.end(), {"--set", o});
   return argv;
@@ -239,11 +240,18 @@ void writeText(const fs::path& path, const std::string& text) {
   if (ec) throw InputError(path.string(), "cannot write (" + ec.message() + ")");
 }
 
+// Says whether the runs were told the outside: type accuracy means something else without it.
+std::string viewpointNote(const SuiteArgs& args) {
+  return args.withhold_viewpoint ? " Viewpoint withheld (--withhold-viewpoint): each run found the outside from the scan."
+                                 : " Each run was given the truth's viewpoint.";
+}
+
 std::string suiteMarkdown(const SuiteArgs& args, const fs::path& dir, const evaluation::SuiteTable& table) {
   std::ostringstream md;
   md << "# dingdent evaluate-suite: " << dir.filename().string() << "\n\n"
      << "Chain: " << (args.config.empty() ? std::string("built-in default") : fs::path(args.config).filename().string())
-     << "; a detection matches a truth within radius + " << args.tolerance_mm << " mm of its centre.\n\n"
+     << "; a detection matches a truth within radius + " << args.tolerance_mm << " mm of its centre." << viewpointNote(args)
+     << "\n\n"
      << table.markdown() << "\n## Target scope\n\n"
      << "The issue's target (recall, precision >= 0.95, type accuracy >= 0.98) covers the truths whose diameter "
         "lies within the scan's operator range and whose depth is at least "
@@ -300,7 +308,7 @@ void writeScores(const SuiteArgs& args, const std::vector<std::string>& names, c
   std::ostringstream md;
   md << "# Scores with their uncertainty\n\n"
      << "Chain: " << (args.config.empty() ? std::string("built-in default") : fs::path(args.config).filename().string())
-     << ". Detection figures over the target scope (diameter within the operator's range, depth >= "
+     << "." << viewpointNote(args) << " Detection figures over the target scope (diameter within the operator's range, depth >= "
      << evaluation::kTargetDepthToNoise << " x the noise sigma); recall and precision with 95% Wilson intervals, F1 with a "
         "95% bootstrap over scenes; certainty: AUROC of true against false detections and the expected calibration "
         "error over 10 bins (the reliability diagram: "
@@ -351,6 +359,8 @@ void addEvaluateSuiteCommand(CLI::App& app, Action& action) {
   cmd->add_option("-o,--output", args->output, "where suite.md, suite.csv and runs/NAME/ go (default: out/suite-<DIR name>)");
   cmd->add_option("--set", args->overrides, "override a parameter for every run: stage.key=value; repeatable");
   cmd->add_option("--tolerance", args->tolerance_mm, "match radius beyond each truth's radius, mm")->capture_default_str();
+  cmd->add_flag("--withhold-viewpoint", args->withhold_viewpoint,
+                "do not pass the truth's viewpoint: each run finds the outside from the scan itself (measures that)");
   cmd->add_flag("--subprocess", args->subprocess, "run each scan in its own dingdent process (a crash stays one row)");
   cmd->add_option("-j,--jobs", args->jobs, "scans run at the same time, each in its own process (measures its memory)")->capture_default_str();
   cmd->callback([args, &action] { action = [args] { return runSuite(*args); }; });

@@ -15,6 +15,7 @@
 #include "dingdent/pipeline/chain.h"
 #include "dingdent/pipeline/chain_runner.h"
 #include "dingdent/pipeline/memory_estimate.h"
+#include "dingdent/pipeline/outside.h"
 #include "dingdent/pipeline/run_context.h"
 #include "dingdent/report/report_json.h"
 
@@ -46,8 +47,11 @@ void prepareInput(io::Scan& scan, const ScanRunOptions& options, RunContext& con
   context.data.has_normals = scan.has_normals;
   if (options.viewpoint) {
     context.viewpoint = {options.viewpoint, "--viewpoint"};
-  } else if (scan.viewpoint) {
+  } else if (scan.viewpoint && (!scan.viewpoint_default || scan.organized)) {
     context.viewpoint = {scan.viewpoint, "PCD VIEWPOINT"};
+  } else if (scan.viewpoint) {
+    // PCL writes 0 0 0 1 0 0 0 when it knows no sensor; on a loose cloud it says nothing.
+    log::detail("the PCD's VIEWPOINT is PCL's default (0 0 0, identity) on an unorganised cloud: not taken as the scanner");
   }
   if (scan.mesh) {
     auto mesh = scan.mesh;
@@ -58,6 +62,7 @@ void prepareInput(io::Scan& scan, const ScanRunOptions& options, RunContext& con
     } else {
       if (!mesh->hasVertexNormals()) geometry::computeVertexNormalsFromFaces(*mesh);
       context.viewpoint.source = "mesh winding";
+      checkWindingAgainstCrown(*mesh);
     }
     context.data.mesh = mesh;
     context.data.cloud = geometry::cloudFromMeshVertices(*mesh);
@@ -66,7 +71,8 @@ void prepareInput(io::Scan& scan, const ScanRunOptions& options, RunContext& con
     if (context.viewpoint.position) {
       context.data.cloud = filters::orientNormalsToward(*scan.cloud, *context.viewpoint.position);
     } else {
-      context.viewpoint.source = "file normals";
+      // Kept as they are; the point on their side is for stages that estimate normals again.
+      context.viewpoint = {viewpointFromFileNormals(*scan.cloud), "file normals"};
     }
   }
   if (context.viewpoint.position)
@@ -74,7 +80,7 @@ void prepareInput(io::Scan& scan, const ScanRunOptions& options, RunContext& con
   else if (!context.viewpoint.source.empty())
     log::info("outside: as given by the " + context.viewpoint.source);
   else
-    log::info("outside: no viewpoint, normals or winding in the input; the normals stage will use its heuristic");
+    log::info("outside: no viewpoint, normals or winding in the input; the normals stage will read the panel's crown");
 }
 
 // Moves `from` to `to`, replacing a previous run's folder there.

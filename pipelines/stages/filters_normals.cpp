@@ -39,7 +39,8 @@ struct Normals {
 
 void registerFiltersNormals(StageRegistry& registry) {
   ParamSpec viewpoint = ParamSpec::vector3("viewpoint", {}, "scanner position x,y,z (mm) the normals face; auto: --viewpoint, "
-                                                            "the file's VIEWPOINT, or the documented heuristic");
+                                                            "the file's VIEWPOINT or normals, the panel's crown, or "
+                                                            "the documented heuristic");
   viewpoint.default_value = std::monostate{};
   viewpoint.allow_auto = true;
   registry.add(makeStageInfo<Normals>(

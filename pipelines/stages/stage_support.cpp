@@ -10,7 +10,8 @@
 
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
-#include "dingdent/filters/normal_estimation.h"
+#include "dingdent/filters/panel_crown.h"
+#include "dingdent/pipeline/outside.h"
 
 namespace dingdent::pipeline::stages {
 
@@ -27,13 +28,11 @@ void setCloud(RunContext& context, CloudPtr cloud, bool has_normals) {
 
 Eigen::Vector3f resolveViewpoint(RunContext& context) {
   if (context.viewpoint.position) return *context.viewpoint.position;
-  const Eigen::Vector3f vp = filters::heuristicViewpoint(requireCloud(context));
-  std::ostringstream os;
-  os << "no viewpoint given: assuming the scanner at (" << vp.x() << ", " << vp.y() << ", " << vp.z()
-     << ") mm, on the +z side of the cloud's least principal axis (use --viewpoint X,Y,Z)";
-  log::warn(os.str());
-  context.viewpoint.position = vp;
-  context.viewpoint.source = "heuristic (least principal axis, +z side)";
+  // Decided on this stage's cloud (outliers gone, even density), once: later stages reuse it.
+  filters::PanelCrown crown;
+  const Eigen::Vector3f vp = viewpointFromShape(requireCloud(context), context.viewpoint, &crown);
+  context.stageReport()["crown"] = {{"sagitta_mm", crown.sagitta_mm}, {"noise_mm", crown.noise_mm},
+                                    {"extent_mm", crown.extent_mm}, {"decided", crown.decided}};
   return vp;
 }
 

@@ -23,8 +23,9 @@ const Cloud& requireCloud(const RunContext& context);
 // ("no points left").
 void setCloud(RunContext& context, CloudPtr cloud, bool has_normals);
 
-// Where the scanner stood: --viewpoint, the file's VIEWPOINT, or (logged once) the
-// documented heuristic, which is then remembered in the context.
+// Where the scanner stood: what the input said (--viewpoint, the file's VIEWPOINT, its
+// normals), else (logged once) the panel's crown or, when it is too flat, the documented
+// heuristic (dingdent/pipeline/outside.h), which is then remembered in the context.
 Eigen::Vector3f resolveViewpoint(RunContext& context);
 
 // A stage whose run() is a member function of a small parameter struct: keeps each

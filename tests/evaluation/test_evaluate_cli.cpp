@@ -87,10 +87,8 @@ TEST(EvaluateSuiteCommand, EmptyFolderIsAnError) {
   EXPECT_NE(r.err.find("truth"), std::string::npos) << r.err;
 }
 
-TEST(EvaluateSuiteCommand, RunsEveryScanWithATruthAndWritesTheTables) {
-  if (!haveBinary()) GTEST_SKIP() << "skipped: the dingdent binary is not built";
-  dingdent::test::TempDir dir;
-  writeTextFile(dir / "spec.yaml", R"(
+// An 80 x 60 mm panel with one 20 x 1.5 mm dent, scanned from 400 mm above (dingdent synth).
+const char* const kOneDentSpec = R"(
 defaults:
   panel: {size_mm: [80, 60]}
   scanner: {viewpoint: [0, 0, 400], spacing_mm: 1.5, noise_sigma_mm: 0.02}
@@ -98,8 +96,12 @@ defaults:
 scans:
   - name: one_dent
     deformations: [{type: dent, position: [5, 0], diameter_mm: 20, depth_mm: 1.5}]
-  - name: clean
-)");
+)";
+
+TEST(EvaluateSuiteCommand, RunsEveryScanWithATruthAndWritesTheTables) {
+  if (!haveBinary()) GTEST_SKIP() << "skipped: the dingdent binary is not built";
+  dingdent::test::TempDir dir;
+  writeTextFile(dir / "spec.yaml", std::string(kOneDentSpec) + "  - name: clean\n");
   const auto scans = dir / "scans";
   auto r = runCommand(bin() + " -q synth " + (dir / "spec.yaml").string() + " --output " + scans.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -138,6 +140,38 @@ scans:
     EXPECT_TRUE(fs::exists(out / "runs" / "one_dent" / "report.json"));
     EXPECT_TRUE(fs::exists(out / "runs" / "one_dent" / "evaluation.json"));
     EXPECT_NE(r.out.find("| one_dent | 1 |"), std::string::npos) << r.out;
+  }
+}
+
+// --withhold-viewpoint: the runs are not told the truth's viewpoint (in process and in child
+// processes alike), and the tables say so, so that type accuracy without it can be measured.
+TEST(EvaluateSuiteCommand, WithholdViewpointLeavesTheOutsideToTheScan) {
+  if (!haveBinary()) GTEST_SKIP() << "skipped: the dingdent binary is not built";
+  dingdent::test::TempDir dir;
+  writeTextFile(dir / "spec.yaml", kOneDentSpec);
+  const auto scans = dir / "scans";
+  auto r = runCommand(bin() + " -q synth " + (dir / "spec.yaml").string() + " --output " + scans.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto source = [](const fs::path& out) {
+    return nlohmann::json::parse(dingdent::test::readTextFile(out / "runs" / "one_dent" / "report.json"))
+        .value("viewpoint_source", "");
+  };
+  for (const char* mode : {"", " --jobs 2"}) {
+    SCOPED_TRACE(mode);
+    const auto given = dir / (std::string("given") + (*mode ? "-jobs" : ""));
+    r = runCommand(bin() + " -q evaluate-suite " + scans.string() + " --output " + given.string() + mode);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(source(given), "--viewpoint");
+    EXPECT_NE(dingdent::test::readTextFile(given / "scores.md").find("given the truth's viewpoint"), std::string::npos);
+    const auto withheld = dir / (std::string("withheld") + (*mode ? "-jobs" : ""));
+    r = runCommand(bin() + " -q evaluate-suite " + scans.string() + " --withhold-viewpoint --output " + withheld.string() + mode);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string decided = source(withheld);
+    EXPECT_NE(decided, "--viewpoint");
+    EXPECT_FALSE(decided.empty());
+    for (const char* table : {"scores.md", "suite.md"})
+      EXPECT_NE(dingdent::test::readTextFile(withheld / table).find("Viewpoint withheld (--withhold-viewpoint)"), std::string::npos)
+          << table;
   }
 }
 

@@ -76,6 +76,17 @@ TEST(ReadPcd, BinaryWithAndWithoutNormals) {
   EXPECT_FALSE(without.has_normals);
 }
 
+// PCL writes 0 0 0 1 0 0 0 when it knows no sensor: the run then trusts it only on an
+// organised grid (pipeline/outside.h), so the reader says that it was the default.
+TEST(ReadPcd, PclsDefaultViewpointIsMarkedAsSuch) {
+  TempDir dir;
+  const io::Scan def = io::readScan(writeFile(dir, "d.pcd", pcdAscii(samplePoints(), "VIEWPOINT 0 0 0 1 0 0 0\n")));
+  ASSERT_TRUE(def.viewpoint.has_value());
+  EXPECT_TRUE(def.viewpoint_default);
+  const io::Scan turned = io::readScan(writeFile(dir, "t.pcd", pcdAscii(samplePoints(), "VIEWPOINT 0 0 0 0 1 0 0\n")));
+  EXPECT_FALSE(turned.viewpoint_default) << "a rotated sensor at the origin is a real viewpoint";
+}
+
 TEST(ReadPcd, ViewpointLineIsReadAndScaled) {
   TempDir dir;
   const auto path = writeFile(dir, "v.pcd", pcdAscii(samplePoints(), "VIEWPOINT 0.5 -1 2 1 0 0 0\n"));
@@ -84,6 +95,7 @@ TEST(ReadPcd, ViewpointLineIsReadAndScaled) {
   EXPECT_FLOAT_EQ(scan.viewpoint->x(), 0.5f);
   EXPECT_FLOAT_EQ(scan.viewpoint->y(), -1.0f);
   EXPECT_FLOAT_EQ(scan.viewpoint->z(), 2.0f);
+  EXPECT_FALSE(scan.viewpoint_default);
   io::ScanReadOptions metres;
   metres.unit_scale = 1000.0;
   const io::Scan mm = io::readScan(path, metres);

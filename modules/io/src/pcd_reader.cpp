@@ -32,7 +32,10 @@ RawScan readPcd(const std::string& path, std::uintmax_t file_size) {
   if (raw.points.size() != header.points)
     throw InputError(path, "PCD data holds " + std::to_string(raw.points.size()) + " points, the header declares " +
                                std::to_string(header.points));
-  if (header.has_viewpoint) raw.viewpoint = origin.head<3>();
+  if (header.has_viewpoint) {
+    raw.viewpoint = origin.head<3>();
+    raw.viewpoint_default = origin.head<3>().isZero() && orientation.coeffs() == Eigen::Quaternionf::Identity().coeffs();
+  }
   return raw;
 }
 

@@ -23,6 +23,7 @@ struct RawScan {
   bool organized = false;
   std::uint32_t width = 0, height = 0;        // the file's layout (height 1 when unorganised)
   std::optional<Eigen::Vector3f> viewpoint;   // in file units
+  bool viewpoint_default = false;             // VIEWPOINT 0 0 0 1 0 0 0
 };
 
 }  // namespace dingdent::io::detail

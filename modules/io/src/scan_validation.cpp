@@ -182,6 +182,7 @@ Scan finalizeScan(const std::string& path, RawScan raw, const ScanReadOptions& o
     scan.mesh = mesh;
   }
   if (raw.viewpoint) scan.viewpoint = Eigen::Vector3f((raw.viewpoint->cast<double>() * s).cast<float>());
+  scan.viewpoint_default = raw.viewpoint_default;
   return scan;
 }
 

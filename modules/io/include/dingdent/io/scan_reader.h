@@ -30,6 +30,9 @@ struct Scan {
   bool has_normals = false;
   geometry::TriangleMesh::Ptr mesh;  // set when the file had faces
   std::optional<Eigen::Vector3f> viewpoint;  // a PCD file's VIEWPOINT line, scaled to mm
+  // The VIEWPOINT line was 0 0 0 1 0 0 0: what PCL's writers put there when they know no
+  // sensor, so a sensor origin only where the grid is a sensor's own (organised).
+  bool viewpoint_default = false;
   std::size_t dropped_nonfinite = 0;  // points with NaN/inf coordinates (or normals) removed
   // Faces of the file that used a dropped point or had fewer than 3 corners, plus triangles
   // (after fan triangulation of larger polygons) with a repeated vertex.

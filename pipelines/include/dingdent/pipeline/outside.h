@@ -1,0 +1,37 @@
+#pragma once
+// Which side of the panel is its outside (ding versus dent) when the operator did not say.
+// Order of evidence (docs/design.md, "Orientation: which side is outside"): --viewpoint; a PCD
+// VIEWPOINT (PCL's default 0 0 0 1 0 0 0 only on an organised grid, a sensor's own frame); the
+// file's normals or a mesh's winding, checked against the crown; the panel's crown
+// (dingdent/filters/panel_crown.h); the least-principal-axis heuristic only where the crown is
+// too flat to decide.
+#include <Eigen/Core>
+
+#include <string>
+
+#include "dingdent/filters/panel_crown.h"
+#include "dingdent/geometry/cloud_fwd.h"
+#include "dingdent/geometry/triangle_mesh.h"
+#include "dingdent/pipeline/run_context.h"
+
+namespace dingdent::pipeline {
+
+// The side the file's normals face (most of them, along the panel's normal axis), as a point
+// two extents out on that side. Warns in one line naming --viewpoint when the crown is
+// concave on that side; the normals' side is kept.
+Eigen::Vector3f viewpointFromFileNormals(const Cloud& cloud);
+
+// Warns in one line naming --viewpoint when the mesh's winding (its area-weighted facing)
+// makes the crown concave; the winding is kept.
+void checkWindingAgainstCrown(const geometry::TriangleMesh& mesh);
+
+// When nothing else said: the crown's convex side, or, where the crown is too flat to decide,
+// the heuristic's side (filters::heuristicViewpoint). Logs which decided and why, stores it in
+// `viewpoint` and returns the position; *crown_out receives the crown's figures when given.
+Eigen::Vector3f viewpointFromShape(const Cloud& cloud, Viewpoint& viewpoint, filters::PanelCrown* crown_out = nullptr);
+
+// The viewpoint_source of a crown decision and of the fallback (report.json, the log).
+inline const char* kCrownSource = "panel crown";
+inline const char* kHeuristicSource = "heuristic (least principal axis, +z side)";
+
+}  // namespace dingdent::pipeline
