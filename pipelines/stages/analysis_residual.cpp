@@ -67,8 +67,8 @@ void registerAnalysisResidual(StageRegistry& registry) {
                                          "least 10 mean mesh edges", 0.001, 1e6),
        ParamSpec::real("k", 4.0, "threshold in robust noise sigmas (1.4826 MAD of the residuals)", 0, 1000),
        ParamSpec::choice("noise", "local", {"local", "global"},
-                         "whose noise sigma a vertex is judged by: its own fit neighbourhood's (local; floored at a quarter "
-                         "of the whole mesh's) or the whole mesh's (global)"),
+                         "whose noise sigma a vertex is judged by: its own fit neighbourhood's (local; kept between a quarter "
+                         "of the whole mesh's and the whole mesh's) or the whole mesh's (global)"),
        ParamSpec::real("min_depth", 0.0, "flag only residuals at least this large as well, mm", 0, 1e6),
        ParamSpec::realAuto("cluster_tolerance", "Euclidean clustering distance, mm; auto: 2 mean mesh edges", 0.001, 1e6),
        ParamSpec::realAuto("min_cluster_size",

@@ -134,7 +134,8 @@ TEST(ResidualDetector, FindsTheDentAndNothingOnAFlatNoisyGrid) {
 
 // A 0.12 mm dent on the quiet third of a panel whose rest is ten times as noisy (a rough
 // background, a noisier part of the scan): the whole mesh's sigma hides it; the dent's own
-// neighbourhood's finds it, and the rough part flags no more than before.
+// neighbourhood's finds it, and the rough part, whose own sigma is above the mesh's, keeps
+// the mesh's threshold (about as many flagged as with one figure, not more).
 TEST(ResidualDetector, EachPartOfTheScanIsJudgedByItsOwnNoise) {
   auto mesh = std::make_shared<geometry::TriangleMesh>(makeDeformedGrid(241, kH, {Bump{40.0f, 120.0f, 24.0f, -0.12f}}, 0.01f));
   std::mt19937 rng(11);
@@ -158,7 +159,8 @@ TEST(ResidualDetector, EachPartOfTheScanIsJudgedByItsOwnNoise) {
   const auto global = flaggedNearDent(false), local = flaggedNearDent(true);
   EXPECT_EQ(global.first, 0u) << "the whole mesh's sigma should hide a dent 12 x the quiet part's noise";
   EXPECT_GE(local.first, 20u) << "the dent's own neighbourhood's noise should find it";
-  EXPECT_LE(local.second, global.second + 5u) << "the rough half is judged by its own, larger noise";
+  EXPECT_LE(static_cast<double>(local.second), 1.1 * static_cast<double>(global.second) + 5.0)
+      << "the rough part should keep the whole mesh's threshold";
 }
 
 TEST(ResidualDetector, ASharedAdjacencyGivesTheSameSegments) {

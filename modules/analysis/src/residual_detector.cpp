@@ -165,10 +165,13 @@ void ResidualDetector::compute(std::vector<std::uint32_t>& above, std::vector<st
 }
 
 // A vertex is flagged when its residual exceeds k sigmas of the noise: its own neighbourhood's
-// (local, the default: a quiet panel beside a rough background, or fine and coarse parts of
-// one scan, each judged by their own noise) or the whole mesh's. The local sigma is floored at
-// a quarter of the whole mesh's so that an exact, noiseless neighbourhood does not flag the
-// chain's own resampling pattern.
+// (local, the default: a quiet panel beside a rough background, or a fine part of a scan beside
+// a coarse one, each judged by its own noise) or the whole mesh's. The local sigma is kept
+// between a quarter of the whole mesh's (an exact, noiseless neighbourhood must not flag the
+// chain's own resampling pattern) and the whole mesh's: a neighbourhood scattering more than
+// the scan as a whole mostly holds what a quadric cannot follow (a design line, a recess; on
+// the Ferrari panels the neighbourhoods' median sigma read 0.14 mm against 0.12 mm for the
+// mesh), and judging it by that would hide the dents beside them.
 void ResidualDetector::flagVertices(std::vector<std::uint32_t>& above, std::vector<std::uint32_t>& below) {
   const RobustSpread spread = robustSpread(residuals_);
   stats_ = {};
@@ -180,7 +183,8 @@ void ResidualDetector::flagVertices(std::vector<std::uint32_t>& above, std::vect
   for (std::size_t i = 0; i < residuals_.size(); ++i) {
     const double r = residuals_[i] - spread.median;
     if (!std::isfinite(r)) continue;
-    const double sigma = local_noise_ && std::isfinite(local_sigma_[i]) ? std::max(local_sigma_[i], 0.25 * spread.sigma) : spread.sigma;
+    const double sigma =
+        local_noise_ && std::isfinite(local_sigma_[i]) ? std::clamp(local_sigma_[i], 0.25 * spread.sigma, spread.sigma) : spread.sigma;
     const double threshold = std::max(k_ * sigma, min_depth_mm_);
     if (r > threshold) above.push_back(static_cast<std::uint32_t>(i));
     if (r < -threshold) below.push_back(static_cast<std::uint32_t>(i));

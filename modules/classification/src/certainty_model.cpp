@@ -11,12 +11,20 @@ double logRatio(double a, double b) {
   constexpr double kFloor = 1e-6;
   return std::log(std::max(a, kFloor) / std::max(b, kFloor));
 }
+// The samples above half its depth against those a disc of half its width holds at this
+// spacing (pi/16 x (width / spacing)^2): how much of its upper half the scan actually sampled.
+// A count alone would say "few" of every deformation on a coarse scan, and would repeat
+// samples_across; the ratio means the same at every density.
+double footprintCoverage(const SegmentMeasurement& m, double spacing_mm) {
+  const double across = m.width_mm / std::max(spacing_mm, 1e-6);
+  return std::log((1.0 + static_cast<double>(m.footprint_points)) / (1.0 + M_PI / 16.0 * across * across));
+}
 }  // namespace
 
 const std::vector<std::string>& evidenceNames() {
   static const std::vector<std::string> names = {
       "depth_to_noise", "depth_to_scatter", "samples_across",  "width_to_min_size", "footprint_fill",   "compactness",
-      "surround_coverage", "dominance",     "steepness",       "depth_to_height",   "footprint_points", "is_ding"};
+      "surround_coverage", "dominance",     "steepness",       "depth_to_height",   "footprint_coverage", "is_ding"};
   return names;
 }
 
@@ -26,7 +34,7 @@ Eigen::VectorXd measureEvidence(const SegmentMeasurement& m, double spacing_mm, 
   x << logRatio(m.depth_mm, m.noise_mm), logRatio(m.depth_mm, m.surface_noise_mm), logRatio(m.width_mm, spacing_mm),
       logRatio(m.width_mm, min_size_mm), m.footprint_fill, m.width_mm > 0.0 ? m.height_mm / m.width_mm : 0.0,
       m.surround_coverage, 2.0 * m.weighted_certainty - 1.0, logRatio(m.steepness, 1.0), logRatio(m.depth_mm, narrower),
-      std::log1p(static_cast<double>(m.footprint_points)), m.weighted_type == report::DeformationType::Ding ? 1.0 : 0.0;
+      footprintCoverage(m, spacing_mm), m.weighted_type == report::DeformationType::Ding ? 1.0 : 0.0;
   return x;
 }
 

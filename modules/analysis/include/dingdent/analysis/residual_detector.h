@@ -3,8 +3,9 @@
 // surface, a local quadric z = q(x, y) fitted (in the neighbourhood's PCA frame) over a
 // radius larger than the largest expected deformation, refitted twice without the points
 // beyond 2.5 robust sigmas so a deformation does not pull its own reference; a robust noise
-// estimate (1.4826 MAD of the residuals: of each fit's own neighbourhood by default, of the
-// whole mesh with setLocalNoise(false)), vertices beyond k sigma flagged, per sign (they
+// estimate (1.4826 MAD of the residuals: of each fit's own neighbourhood by default, kept
+// between a quarter of the whole mesh's and the whole mesh's; of the whole mesh with
+// setLocalNoise(false)), vertices beyond k sigma flagged, per sign (they
 // become segments in segmentation/vertex_clusters.h, Euclidean clusters per sign, as the
 // analysis.residual stage does). The approach of Doring et al. 2004 and of commercial
 // surface-defect maps. Quadrics are fitted at the centres of a grid of cells (fit radius / 4)

@@ -14,7 +14,8 @@
 //   dominance          2 x weighted certainty - 1: how much its side outweighs the other
 //   steepness          log(wall slope / a cosine bell's of its depth and width)
 //   depth_to_height    log(depth / narrower extent): a pocket is deep for its width
-//   footprint_points   log(1 + samples above half its depth)
+//   footprint_coverage log((1 + samples above half its depth) / (1 + those a disc of half its
+//                      width holds at the spacing)): how much of its upper half was sampled
 //   is_ding            1 for a ding, 0 for a dent (stray points make dings, holes dents)
 // and the probability is a logistic function of them,
 //   p = 1 / (1 + exp(-(b + sum_i w_i (x_i - mean_i) / scale_i))),
