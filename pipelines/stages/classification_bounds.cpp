@@ -137,12 +137,10 @@ classification::CertaintyModel certaintyModel(const Parameters& p) {
 }
 
 ParamSpec certaintyModelParam() {
-  ParamSpec spec = ParamSpec::text("certainty_model", "",
-                                   "YAML file of a certainty model (dingdent fit-certainty); auto: the built-in one, fitted on "
-                                   "the corpus's train split");
-  spec.default_value = std::monostate{};
-  spec.allow_auto = true;
-  return spec;
+  return ParamSpec::text("certainty_model", "",
+                         "YAML file of a certainty model (dingdent fit-certainty); auto: the built-in one, fitted on the "
+                         "corpus's train split")
+      .orAuto();
 }
 
 struct Bounds {

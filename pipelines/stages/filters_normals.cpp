@@ -40,9 +40,8 @@ struct Normals {
 void registerFiltersNormals(StageRegistry& registry) {
   ParamSpec viewpoint = ParamSpec::vector3("viewpoint", {}, "scanner position x,y,z (mm) the normals face; auto: --viewpoint, "
                                                             "the file's VIEWPOINT or normals, the panel's crown, or "
-                                                            "the documented heuristic");
-  viewpoint.default_value = std::monostate{};
-  viewpoint.allow_auto = true;
+                                                            "the documented heuristic")
+                            .orAuto();
   registry.add(makeStageInfo<Normals>(
       "filters.normals",
       "Estimates normals by PCA of each point's neighbourhood (pcl::NormalEstimationOMP), by radius or k, and orients "

@@ -100,9 +100,8 @@ struct Panel {
 
 void registerFiltersPanel(StageRegistry& registry) {
   ParamSpec seed = ParamSpec::vector3("seed", {}, "a point x,y,z (mm) on the panel: its connected surface is kept "
-                                                  "(dingdent run --panel); auto: the largest surface facing the scanner");
-  seed.default_value = std::monostate{};
-  seed.allow_auto = true;
+                                                  "(dingdent run --panel); auto: the largest surface facing the scanner")
+                       .orAuto();
   registry.add(makeStageInfo<Panel>(
       "filters.panel",
       "Keeps the panel: the largest connected surface facing the scanner, or the one holding the seed point; a wall "

@@ -46,6 +46,12 @@ struct ParamSpec {
   static ParamSpec vector3(std::string name, std::vector<double> def, std::string help);
   static ParamSpec realList(std::string name, std::vector<double> def, std::string help,
                             std::optional<double> min = {}, std::optional<double> max = {});
+  // This spec with `auto` as its default (its help says what auto means).
+  ParamSpec orAuto() && {
+    default_value = std::monostate{};
+    allow_auto = true;
+    return std::move(*this);
+  }
 };
 
 // The values of one stage, after defaults were filled in and every value was checked
