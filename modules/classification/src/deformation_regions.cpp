@@ -277,23 +277,21 @@ void describeRegion(const LocalSurface& s, const Region& region, const std::vect
   const double z = peak / m.noise_mm;
   m.weighted_certainty = 0.5 + 0.5 * dominance * (1.0 - std::exp(-0.5 * z * z));
 }
-}  // namespace
 
-std::vector<SegmentMeasurement> DeformationClassifier::measureRegions(const segmentation::Segment& segment,
-                                                                      const geometry::VertexAdjacency& adjacency,
-                                                                      RegionScratch& scratch) const {
-  const geometry::TriangleMesh& mesh = *mesh_;
-  SegmentMeasurement base;
-  base.weighted = true;
-  base.segment_id = segment.id;
-  base.touches_mesh_border = segment.touches_mesh_border;
-  if (segment.vertices.empty()) {
-    base.problem = "no mesh inside the segment";
-    return {base};
-  }
+// What the weighted measurement's helpers below take from the classifier's settings.
+struct RegionSettings {
+  double noise_band = 3.0;
+  std::size_t min_boundary_points = 8;
+  ReferenceKind reference = ReferenceKind::Quadric;
+  double max_width_mm = 1e9;
+  int rounds = 0;  // smoothing rounds of smooth()
+};
+
+// The segment's vertices and its ring's (`ring`: ascending) with the mesh edges among them:
+// the surface pass 1 measures the segment on, against its ring.
+LocalSurface segmentWithRing(const geometry::TriangleMesh& mesh, const geometry::VertexAdjacency& adjacency,
+                             const segmentation::Segment& segment, const std::vector<std::uint32_t>& ring) {
   LocalSurface s;
-  std::vector<std::uint32_t> ring(segment.boundary_vertices);
-  std::sort(ring.begin(), ring.end());
   std::set_union(segment.vertices.begin(), segment.vertices.end(), ring.begin(), ring.end(), std::back_inserter(s.ids));
   const std::size_t n = s.size();
   s.inside.assign(n, 0);
@@ -308,6 +306,14 @@ std::vector<SegmentMeasurement> DeformationClassifier::measureRegions(const segm
     }
     s.start[i + 1] = static_cast<std::uint32_t>(s.nbr.size());
   }
+  return s;
+}
+
+// The segment's area, box and centre (reported even when it cannot be measured further) and
+// the scale of its triangulation (s.vertex_area, s.mean_edge). Returns the sum of its wound
+// face normals: the outside the reference is oriented toward.
+Eigen::Vector3d measureSegmentExtent(const geometry::TriangleMesh& mesh, const segmentation::Segment& segment,
+                                     LocalSurface& s, SegmentMeasurement& base) {
   Eigen::Vector3d outside = Eigen::Vector3d::Zero();
   for (std::uint32_t t : segment.triangles) {
     const Eigen::Vector3f fn = mesh.faceNormalScaled(t);  // wound toward the outside; |fn| = 2 area
@@ -323,6 +329,180 @@ std::vector<SegmentMeasurement> DeformationClassifier::measureRegions(const segm
     base.bbox_max = base.bbox_max.cwiseMax(mesh.vertices[v].cast<double>());
   }
   base.centroid = 0.5 * (base.bbox_min + base.bbox_max);
+  return outside;
+}
+
+// Noise of smoothed heights that should be zero (the points a reference was fitted to);
+// `fallback` when fewer than `min_points` were.
+double noiseOf(const std::vector<double>& hs, const std::vector<std::uint8_t>& fitted, double fallback,
+               std::size_t min_points) {
+  std::vector<double> values;
+  for (std::size_t i = 0; i < hs.size(); ++i)
+    if (fitted[i]) values.push_back(hs[i]);
+  return std::max(values.size() >= min_points ? robustSigmaAboutZero(values) : fallback, 1e-6);
+}
+
+// Pass 1's field: the heights of the segment and its ring against the ring's reference (raw
+// and smoothed), the noise band read on the ring, and the regions inside the segment standing
+// out of it (the seeds of pass 2).
+struct RingPass {
+  std::vector<double> h, hs;
+  double band = 0.0;
+  std::vector<Region> seeds;
+};
+
+// Pass 1, the segment against its ring: where the regions are. Sets base's noise and the
+// chapter's point counts over the whole segment.
+RingPass measureAgainstRing(const LocalSurface& s, const ReferenceSurface& reference, const RegionSettings& settings,
+                            SegmentMeasurement& base) {
+  const std::size_t n = s.size();
+  RingPass pass;
+  pass.h.resize(n);
+  for (std::size_t i = 0; i < n; ++i) pass.h[i] = reference.height(s.p[i]);
+  pass.hs = smooth(s, pass.h, std::vector<std::uint8_t>(n, 1), settings.rounds);
+  std::vector<std::uint8_t> ring_only(n);
+  for (std::size_t i = 0; i < n; ++i) ring_only[i] = !s.inside[i];
+  base.noise_mm = noiseOf(pass.hs, ring_only, reference.robust_sigma, settings.min_boundary_points);
+  base.surface_noise_mm = reference.robust_sigma;
+  pass.band = settings.noise_band * base.noise_mm;
+  for (std::size_t i = 0; i < n; ++i)
+    if (s.inside[i]) (pass.h[i] > 0.0 ? base.points_above : base.points_below) += pass.h[i] != 0.0 ? 1 : 0;
+  pass.seeds = floodRegions(s, pass.hs, s.inside, pass.band);
+  return pass;
+}
+
+// No region stands out of the noise band: the segment is reported with its highest smoothed
+// point (depth, type, centroid) and the reason.
+SegmentMeasurement nothingStandsOut(const LocalSurface& s, const RingPass& pass, SegmentMeasurement base) {
+  std::size_t highest = kNone;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.inside[i] && (highest == kNone || std::abs(pass.hs[i]) > std::abs(pass.hs[highest]))) highest = i;
+  base.depth_mm = std::abs(pass.hs[highest]);
+  base.weighted_type = pass.hs[highest] > 0.0 ? report::DeformationType::Ding : report::DeformationType::Dent;
+  base.point_count_type = base.weighted_type;
+  base.centroid = s.p[highest];
+  char text[160];
+  std::snprintf(text, sizeof text, "nothing stands out of the noise: highest %.3f mm, band %.3f mm", base.depth_mm,
+                pass.band);
+  base.problem = text;
+  return base;
+}
+
+// One measurement of a seed (m: as last measured, of sign `up`) against the surface just
+// around it: a reference fitted to an annulus beyond its rim, so a character line or the
+// panel's roll elsewhere in a large segment does not bend it, the noise and the coverage read
+// there, and the region of its sign found again inside the rim. Returns true when m grew
+// past 1.2x its width (its rim lay inside the annulus: measure once more, wider); m stays as
+// it was when the annulus is too sparse or spans no plane.
+bool remeasureAroundRim(const geometry::TriangleMesh& mesh, const geometry::VertexAdjacency& adjacency,
+                        const LocalSurface& s, const Region& seed, bool up, const SegmentMeasurement& base,
+                        const RegionSettings& settings, RegionScratch& scratch, SegmentMeasurement& m) {
+  const Eigen::Vector3d u = base.plane.normal.unitOrthogonal(), w = base.plane.normal.cross(u);
+  const Eigen::Vector3d c = m.centroid;
+  const double rim = std::max(0.6 * m.width_mm, 2.0 * s.mean_edge);
+  const double outer = rim + std::max(0.4 * m.width_mm, 4.0 * s.mean_edge);
+  // Start from the seed's vertex nearest the centre.
+  std::size_t from = seed.peak;
+  for (std::size_t i : seed.members)
+    if ((s.p[i] - c).squaredNorm() < (s.p[from] - c).squaredNorm()) from = i;
+  const LocalSurface a = surfaceAround(mesh, adjacency, s.ids[from], c, outer, s.vertex_area, s.mean_edge, scratch);
+  const std::size_t na = a.size();
+  std::vector<std::uint8_t> annulus(na, 0), inner(na, 0);
+  const std::vector<std::uint8_t> disk(na, 1);
+  std::vector<Eigen::Vector3d> fit;
+  for (std::size_t i = 0; i < na; ++i) {
+    const Eigen::Vector3d d = a.p[i] - c;
+    const double r2 = d.dot(u) * d.dot(u) + d.dot(w) * d.dot(w);
+    inner[i] = r2 < rim * rim;
+    annulus[i] = !inner[i];
+    if (annulus[i]) fit.push_back(a.p[i]);
+  }
+  if (fit.size() < settings.min_boundary_points) return false;  // keep the measurement against the ring
+  const ReferenceSurface local = fitReferenceSurfaceTrimmed(fit, base.plane.normal, settings.reference);
+  if (!local.plane.valid) return false;
+  std::vector<double> h2(na);
+  for (std::size_t i = 0; i < na; ++i) h2[i] = local.height(a.p[i]);
+  const std::vector<double> hs2 = smooth(a, h2, disk, settings.rounds);
+  SegmentMeasurement again = base;
+  again.plane = local.plane;
+  again.reference = local.kind;
+  {
+    std::vector<double> values;
+    // On the points the trimmed fit kept: a character line crossing the annulus is not noise.
+    for (std::size_t i = 0; i < na; ++i)
+      if (annulus[i] && std::abs(h2[i]) <= 3.0 * local.robust_sigma) values.push_back(hs2[i]);
+    again.noise_mm = std::max(robustSigmaAboutZero(values), 1e-6);
+  }
+  again.surface_noise_mm = local.robust_sigma;
+  const double band2 = settings.noise_band * again.noise_mm;
+  again.surround_coverage = surroundCoverage(fit, c, local.plane);
+  const std::vector<Region> found = floodRegions(a, hs2, inner, band2);
+  const Region* same = nullptr;
+  for (const Region& f : found)
+    if ((hs2[f.peak] > 0.0) == up) {
+      same = &f;
+      break;
+    }
+  if (!same) {
+    char text[160];
+    std::snprintf(text, sizeof text, "nothing stands out of the noise of the surface around it (band %.3f mm)", band2);
+    again.problem = text;
+    again.centroid = c;
+    m = again;
+    return false;
+  }
+  describeRegion(a, *same, h2, hs2, disk, band2, again);
+  const bool grew = again.width_mm > 1.2 * m.width_mm;
+  m = again;
+  return grew;
+}
+
+// Pass 2 for one seed: its shape against the ring, then its measurement against the surface
+// just around it (at most twice).
+SegmentMeasurement measureSeed(const geometry::TriangleMesh& mesh, const geometry::VertexAdjacency& adjacency,
+                               const LocalSurface& s, const RingPass& pass, const Region& seed,
+                               const SegmentMeasurement& base, const RegionSettings& settings, RegionScratch& scratch) {
+  SegmentMeasurement m = base;
+  describeRegion(s, seed, pass.h, pass.hs, s.inside, pass.band, m, true);
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    // A region wider than any deformation asked for stays as seen against the ring (and is
+    // rejected for its width): the surface around it would be most of the scan.
+    if (m.width_mm > settings.max_width_mm) {
+      describeRegion(s, seed, pass.h, pass.hs, s.inside, pass.band, m);
+      break;
+    }
+    if (!remeasureAroundRim(mesh, adjacency, s, seed, pass.hs[seed.peak] > 0.0, base, settings, scratch, m)) break;
+  }
+  return m;
+}
+
+// The same deformation seen from two seeds: the first (larger) one kept answers for both.
+bool keptAlready(const std::vector<SegmentMeasurement>& kept, const SegmentMeasurement& m) {
+  bool duplicate = false;
+  for (const auto& k : kept) {
+    const double reach = 0.5 * std::min(k.width_mm, m.width_mm);
+    if (k.weighted_type == m.weighted_type && (k.centroid - m.centroid).squaredNorm() < reach * reach) duplicate = true;
+  }
+  return duplicate;
+}
+}  // namespace
+
+std::vector<SegmentMeasurement> DeformationClassifier::measureRegions(const segmentation::Segment& segment,
+                                                                      const geometry::VertexAdjacency& adjacency,
+                                                                      RegionScratch& scratch) const {
+  const geometry::TriangleMesh& mesh = *mesh_;
+  SegmentMeasurement base;
+  base.weighted = true;
+  base.segment_id = segment.id;
+  base.touches_mesh_border = segment.touches_mesh_border;
+  if (segment.vertices.empty()) {
+    base.problem = "no mesh inside the segment";
+    return {base};
+  }
+  std::vector<std::uint32_t> ring(segment.boundary_vertices);
+  std::sort(ring.begin(), ring.end());
+  LocalSurface s = segmentWithRing(mesh, adjacency, segment, ring);
+  const Eigen::Vector3d outside = measureSegmentExtent(mesh, segment, s, base);
 
   std::vector<Eigen::Vector3d> around;
   around.reserve(ring.size());
@@ -340,128 +520,25 @@ std::vector<SegmentMeasurement> DeformationClassifier::measureRegions(const segm
   }
   base.surround_coverage = surroundCoverage(around, base.centroid, base.plane);
 
-  int rounds = 0;
+  RegionSettings settings;
+  settings.noise_band = noise_band_;
+  settings.min_boundary_points = min_boundary_points_;
+  settings.reference = reference_;
+  settings.max_width_mm = max_width_mm_;
   if (smoothing_mm_ > 0.0 && s.mean_edge > 0.0)
-    rounds = static_cast<int>(std::lround(std::min(40.0, smoothing_mm_ * smoothing_mm_ / (0.43 * s.mean_edge * s.mean_edge))));
-  const std::vector<std::uint8_t> all(n, 1);
-  // Noise of smoothed heights that should be zero (the points a reference was fitted to).
-  auto noiseOf = [&](const std::vector<double>& hs, const std::vector<std::uint8_t>& fitted, double fallback) {
-    std::vector<double> values;
-    for (std::size_t i = 0; i < n; ++i)
-      if (fitted[i]) values.push_back(hs[i]);
-    return std::max(values.size() >= min_boundary_points_ ? robustSigmaAboutZero(values) : fallback, 1e-6);
-  };
+    settings.rounds =
+        static_cast<int>(std::lround(std::min(40.0, smoothing_mm_ * smoothing_mm_ / (0.43 * s.mean_edge * s.mean_edge))));
+  const RingPass pass = measureAgainstRing(s, reference, settings, base);
+  if (pass.seeds.empty()) return {nothingStandsOut(s, pass, base)};
 
-  // Pass 1, the segment against its ring: where the regions are (seeds).
-  std::vector<double> h(n);
-  for (std::size_t i = 0; i < n; ++i) h[i] = reference.height(s.p[i]);
-  const std::vector<double> hs = smooth(s, h, all, rounds);
-  std::vector<std::uint8_t> ring_only(n);
-  for (std::size_t i = 0; i < n; ++i) ring_only[i] = !s.inside[i];
-  base.noise_mm = noiseOf(hs, ring_only, reference.robust_sigma);
-  base.surface_noise_mm = reference.robust_sigma;
-  const double band = noise_band_ * base.noise_mm;
-  for (std::size_t i = 0; i < n; ++i)
-    if (s.inside[i]) (h[i] > 0.0 ? base.points_above : base.points_below) += h[i] != 0.0 ? 1 : 0;
-  const std::vector<Region> seeds = floodRegions(s, hs, s.inside, band);
-  if (seeds.empty()) {
-    std::size_t highest = kNone;
-    for (std::size_t i = 0; i < n; ++i)
-      if (s.inside[i] && (highest == kNone || std::abs(hs[i]) > std::abs(hs[highest]))) highest = i;
-    base.depth_mm = std::abs(hs[highest]);
-    base.weighted_type = hs[highest] > 0.0 ? report::DeformationType::Ding : report::DeformationType::Dent;
-    base.point_count_type = base.weighted_type;
-    base.centroid = s.p[highest];
-    char text[160];
-    std::snprintf(text, sizeof text, "nothing stands out of the noise: highest %.3f mm, band %.3f mm", base.depth_mm, band);
-    base.problem = text;
-    return {base};
-  }
-
-  // Pass 2, each seed against the surface just around it: a reference fitted to an annulus
-  // beyond its rim, so a character line or the panel's roll elsewhere in a large segment
-  // does not bend it, and the noise and the coverage read there.
-  const Eigen::Vector3d u = base.plane.normal.unitOrthogonal(), w = base.plane.normal.cross(u);
+  // Pass 2, each seed against the surface just around it (remeasureAroundRim).
   std::vector<SegmentMeasurement> out;
-  for (std::size_t r = 0; r < seeds.size(); ++r) {
-    const Region& seed = seeds[r];
-    const bool up = hs[seed.peak] > 0.0;
+  for (std::size_t r = 0; r < pass.seeds.size(); ++r) {
+    const Region& seed = pass.seeds[r];
     // Beside the largest region, only those clearly out of the noise are answers of their own.
-    if (r > 0 && (std::abs(hs[seed.peak]) < 2.0 * band || seed.members.size() < 3)) continue;
-    SegmentMeasurement m = base;
-    describeRegion(s, seed, h, hs, s.inside, band, m, true);
-    for (int attempt = 0; attempt < 2; ++attempt) {
-      // A region wider than any deformation asked for stays as seen against the ring (and is
-      // rejected for its width): the surface around it would be most of the scan.
-      if (m.width_mm > max_width_mm_) {
-        describeRegion(s, seed, h, hs, s.inside, band, m);
-        break;
-      }
-      const Eigen::Vector3d c = m.centroid;
-      const double rim = std::max(0.6 * m.width_mm, 2.0 * s.mean_edge);
-      const double outer = rim + std::max(0.4 * m.width_mm, 4.0 * s.mean_edge);
-      // Start from the seed's vertex nearest the centre.
-      std::size_t from = seed.peak;
-      for (std::size_t i : seed.members)
-        if ((s.p[i] - c).squaredNorm() < (s.p[from] - c).squaredNorm()) from = i;
-      const LocalSurface a = surfaceAround(mesh, adjacency, s.ids[from], c, outer, s.vertex_area, s.mean_edge, scratch);
-      const std::size_t na = a.size();
-      std::vector<std::uint8_t> annulus(na, 0), inner(na, 0);
-      const std::vector<std::uint8_t> disk(na, 1);
-      std::vector<Eigen::Vector3d> fit;
-      for (std::size_t i = 0; i < na; ++i) {
-        const Eigen::Vector3d d = a.p[i] - c;
-        const double r2 = d.dot(u) * d.dot(u) + d.dot(w) * d.dot(w);
-        inner[i] = r2 < rim * rim;
-        annulus[i] = !inner[i];
-        if (annulus[i]) fit.push_back(a.p[i]);
-      }
-      if (fit.size() < min_boundary_points_) break;  // keep the measurement against the ring
-      const ReferenceSurface local = fitReferenceSurfaceTrimmed(fit, base.plane.normal, reference_);
-      if (!local.plane.valid) break;
-      std::vector<double> h2(na);
-      for (std::size_t i = 0; i < na; ++i) h2[i] = local.height(a.p[i]);
-      const std::vector<double> hs2 = smooth(a, h2, disk, rounds);
-      SegmentMeasurement again = base;
-      again.plane = local.plane;
-      again.reference = local.kind;
-      {
-        std::vector<double> values;
-        // On the points the trimmed fit kept: a character line crossing the annulus is not noise.
-        for (std::size_t i = 0; i < na; ++i)
-          if (annulus[i] && std::abs(h2[i]) <= 3.0 * local.robust_sigma) values.push_back(hs2[i]);
-        again.noise_mm = std::max(robustSigmaAboutZero(values), 1e-6);
-      }
-      again.surface_noise_mm = local.robust_sigma;
-      const double band2 = noise_band_ * again.noise_mm;
-      again.surround_coverage = surroundCoverage(fit, c, local.plane);
-      const std::vector<Region> found = floodRegions(a, hs2, inner, band2);
-      const Region* same = nullptr;
-      for (const Region& f : found)
-        if ((hs2[f.peak] > 0.0) == up) {
-          same = &f;
-          break;
-        }
-      if (!same) {
-        char text[160];
-        std::snprintf(text, sizeof text, "nothing stands out of the noise of the surface around it (band %.3f mm)", band2);
-        again.problem = text;
-        again.centroid = c;
-        m = again;
-        break;
-      }
-      describeRegion(a, *same, h2, hs2, disk, band2, again);
-      const bool grew = again.width_mm > 1.2 * m.width_mm;
-      m = again;
-      if (!grew) break;  // otherwise its rim lay inside the annulus: once more, wider
-    }
-    // The same deformation seen from two seeds: keep the first (larger) one.
-    bool duplicate = false;
-    for (const auto& kept : out) {
-      const double reach = 0.5 * std::min(kept.width_mm, m.width_mm);
-      if (kept.weighted_type == m.weighted_type && (kept.centroid - m.centroid).squaredNorm() < reach * reach) duplicate = true;
-    }
-    if (!duplicate) out.push_back(std::move(m));
+    if (r > 0 && (std::abs(pass.hs[seed.peak]) < 2.0 * pass.band || seed.members.size() < 3)) continue;
+    SegmentMeasurement m = measureSeed(mesh, adjacency, s, pass, seed, base, settings, scratch);
+    if (!keptAlready(out, m)) out.push_back(std::move(m));
   }
   return out;
 }
