@@ -48,6 +48,163 @@ CameraPose currentPose(vtkCamera* cam) {
   return p;
 }
 
+// The key help, in the top-right corner (h hides it); fonts scale with the window's height.
+vtkSmartPointer<vtkTextActor> helpOverlay(int height) {
+  auto help = vtkSmartPointer<vtkTextActor>::New();
+  help->SetInput(kHelp);
+  help->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  help->GetPositionCoordinate()->SetValue(0.79, 0.985);
+  help->GetTextProperty()->SetJustificationToLeft();
+  help->GetTextProperty()->SetVerticalJustificationToTop();
+  help->GetTextProperty()->SetFontFamilyToCourier();
+  help->GetTextProperty()->SetFontSize(static_cast<int>(12 * height / 800.0));
+  help->GetTextProperty()->SetColor(0.08, 0.08, 0.1);
+  help->GetTextProperty()->SetBackgroundColor(1, 1, 1);
+  help->GetTextProperty()->SetBackgroundOpacity(0.8);
+  return help;
+}
+
+// The status line at the bottom: what the last key did.
+vtkSmartPointer<vtkTextActor> statusLine(int height) {
+  auto status = vtkSmartPointer<vtkTextActor>::New();
+  status->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  status->GetPositionCoordinate()->SetValue(0.5, 0.012);
+  status->GetTextProperty()->SetJustificationToCentered();
+  status->GetTextProperty()->SetFontSize(static_cast<int>(15 * height / 800.0));
+  status->GetTextProperty()->SetBold(true);
+  status->GetTextProperty()->SetColor(0.05, 0.05, 0.1);
+  status->GetTextProperty()->SetBackgroundColor(1, 1, 0.85);
+  status->GetTextProperty()->SetBackgroundOpacity(0.85);
+  return status;
+}
+
+// Camera flights: from the current pose to the target over a few frames, so that the eye
+// follows where a key moved the view.
+struct CameraFlight {
+  static constexpr int kFrames = 24;
+  CameraPose from, to;
+  int frame = 0;  // the next frame to show; 0: not flying
+
+  void start(vtkCamera* camera, const CameraPose& target) {
+    from = currentPose(camera);
+    to = target;
+    frame = 1;
+  }
+  // One frame of the flight: eased interpolation from `from` to `to`.
+  void step(pcl::visualization::PCLVisualizer& viewer) {
+    const double t = static_cast<double>(frame) / kFrames;
+    const double s = t * t * (3.0 - 2.0 * t);
+    CameraPose p;
+    p.focal = (1 - s) * from.focal + s * to.focal;
+    p.position = (1 - s) * from.position + s * to.position;
+    p.up = ((1 - s) * from.up + s * to.up).normalized();
+    p.view_angle_deg = (1 - s) * from.view_angle_deg + s * to.view_angle_deg;
+    InspectionScene::applyCamera(viewer, p);
+    frame = frame >= kFrames ? 0 : frame + 1;
+  }
+};
+
+// What the keys do: step through the kept deformations (the camera flies to each) and
+// switch the scene's layers, saying so in the status line.
+class KeyControls {
+public:
+  KeyControls(pcl::visualization::PCLVisualizer& viewer, InspectionScene& scene, const RunFolder& run,
+              vtkTextActor* status, vtkTextActor* help, CameraFlight& flight)
+      : viewer_(viewer), scene_(scene), run_(run), status_(status), help_(help), flight_(flight) {
+    for (std::size_t i = 0; i < run.deformations.size(); ++i)
+      if (run.deformations[i].kept) kept_.push_back(static_cast<int>(i));
+  }
+
+  void say(const std::string& text) { status_->SetInput(text.c_str()); }
+
+  void press(const std::string& key) {
+    if (key == "n" || key == "b") {
+      if (kept_.empty()) {
+        say("no deformations in this run");
+        return;
+      }
+      const int n = static_cast<int>(kept_.size());
+      focus(key == "n" ? (current_ + 1) % n : (current_ <= 0 ? n - 1 : current_ - 1));
+    } else if (key == "z") {
+      focus(-1);
+    } else if (key == "m") {
+      toggle(Layer::Surface);
+    } else if (key == "i") {
+      toggleRawCloud();
+    } else if (key == "v") {
+      toggle(Layer::FeatureVoxels);
+    } else if (key == "d") {
+      toggle(Layer::Deformations);
+    } else if (key == "k") {
+      toggle(Layer::Rejected);
+    } else if (key == "l") {
+      toggle(Layer::ProfileLine);
+    } else if (key == "y") {
+      toggle(Layer::Legend);
+    } else if (key == "h") {
+      help_->SetVisibility(!help_->GetVisibility());
+    }
+  }
+
+private:
+  double aspect() const {
+    const int* size = viewer_.getRenderWindow()->GetSize();
+    return size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 1.5;
+  }
+  std::string describe(int index) const {
+    const auto& d = run_.deformations[static_cast<std::size_t>(index)].d;
+    char text[256];
+    std::snprintf(text, sizeof text, "#%d %s  certainty %.3f  %.1f x %.1f mm  depth %.2f mm", d.id, report::toString(d.type),
+                  d.certainty, d.width_mm, d.height_mm, d.depth_mm);
+    return std::string(text);
+  }
+  void toggle(Layer layer) {
+    if (!scene_.hasLayer(layer)) {
+      say(std::string(layerName(layer)) + ": not in this run" +
+          (layer == Layer::RawCloud && !scene_.rawCloudProblem().empty() ? " (" + scene_.rawCloudProblem() + ")" : ""));
+      return;
+    }
+    scene_.setVisible(layer, !scene_.visible(layer));
+    say(std::string(layerName(layer)) + (scene_.visible(layer) ? ": on" : ": off"));
+  }
+  // The raw cloud replaces the surface and the rejected segments, and back.
+  void toggleRawCloud() {
+    if (!scene_.hasLayer(Layer::RawCloud)) {
+      toggle(Layer::RawCloud);
+      return;
+    }
+    const bool raw = !scene_.visible(Layer::RawCloud);
+    scene_.setVisible(Layer::RawCloud, raw);
+    scene_.setVisible(Layer::Surface, !raw);
+    scene_.setVisible(Layer::Rejected, !raw);
+    say(raw ? "raw input cloud (i: back to the surface)" : "surface coloured by s");
+  }
+  // k: index into the kept deformations; -1: the whole panel.
+  void focus(int k) {
+    vtkRenderer* renderer = viewer_.getRendererCollection()->GetFirstRenderer();
+    current_ = k;
+    if (current_ < 0) {
+      scene_.setFocus(-1);
+      flight_.start(renderer->GetActiveCamera(), scene_.overviewCamera(aspect()));
+      say("whole panel: " + std::to_string(kept_.size()) + " deformations");
+    } else {
+      scene_.setFocus(kept_[static_cast<std::size_t>(current_)]);
+      scene_.setVisible(Layer::ProfileLine, true);
+      flight_.start(renderer->GetActiveCamera(), scene_.closeUpCamera(kept_[static_cast<std::size_t>(current_)], aspect()));
+      say(describe(kept_[static_cast<std::size_t>(current_)]));
+    }
+  }
+
+  pcl::visualization::PCLVisualizer& viewer_;
+  InspectionScene& scene_;
+  const RunFolder& run_;
+  vtkTextActor* status_;
+  vtkTextActor* help_;
+  CameraFlight& flight_;
+  std::vector<int> kept_;
+  int current_ = -1;  // index into kept_; -1 = overview
+};
+
 }  // namespace
 
 void InspectionViewer::spin() {
@@ -62,147 +219,35 @@ void InspectionViewer::spin() {
   scene.addTo(viewer);
   if (!scene.rawCloudProblem().empty()) log::warn("raw cloud not shown: " + scene.rawCloudProblem());
   vtkRenderer* renderer = viewer.getRendererCollection()->GetFirstRenderer();
-
-  auto help = vtkSmartPointer<vtkTextActor>::New();
-  help->SetInput(kHelp);
-  help->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  help->GetPositionCoordinate()->SetValue(0.79, 0.985);
-  help->GetTextProperty()->SetJustificationToLeft();
-  help->GetTextProperty()->SetVerticalJustificationToTop();
-  help->GetTextProperty()->SetFontFamilyToCourier();
-  help->GetTextProperty()->SetFontSize(static_cast<int>(12 * height_ / 800.0));
-  help->GetTextProperty()->SetColor(0.08, 0.08, 0.1);
-  help->GetTextProperty()->SetBackgroundColor(1, 1, 1);
-  help->GetTextProperty()->SetBackgroundOpacity(0.8);
+  const auto help = helpOverlay(height_);
   renderer->AddViewProp(help);
-  auto status = vtkSmartPointer<vtkTextActor>::New();
-  status->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  status->GetPositionCoordinate()->SetValue(0.5, 0.012);
-  status->GetTextProperty()->SetJustificationToCentered();
-  status->GetTextProperty()->SetFontSize(static_cast<int>(15 * height_ / 800.0));
-  status->GetTextProperty()->SetBold(true);
-  status->GetTextProperty()->SetColor(0.05, 0.05, 0.1);
-  status->GetTextProperty()->SetBackgroundColor(1, 1, 0.85);
-  status->GetTextProperty()->SetBackgroundOpacity(0.85);
+  const auto status = statusLine(height_);
   renderer->AddViewProp(status);
 
-  std::vector<int> kept;
-  for (std::size_t i = 0; i < run_->deformations.size(); ++i)
-    if (run_->deformations[i].kept) kept.push_back(static_cast<int>(i));
-  int current = -1;  // index into kept; -1 = overview
-
-  // Camera flights: from the current pose to the target over a few frames.
-  CameraPose from, to;
-  int frame = 0;
-  constexpr int kFrames = 24;
-  auto aspect = [&] {
-    const int* size = viewer.getRenderWindow()->GetSize();
-    return size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 1.5;
-  };
-  auto flyTo = [&](const CameraPose& target) {
-    from = currentPose(renderer->GetActiveCamera());
-    to = target;
-    frame = 1;
-  };
-  // One frame of the flight: eased interpolation from `from` to `to`.
-  auto stepFlight = [&] {
-    const double t = static_cast<double>(frame) / kFrames;
-    const double s = t * t * (3.0 - 2.0 * t);
-    CameraPose p;
-    p.focal = (1 - s) * from.focal + s * to.focal;
-    p.position = (1 - s) * from.position + s * to.position;
-    p.up = ((1 - s) * from.up + s * to.up).normalized();
-    p.view_angle_deg = (1 - s) * from.view_angle_deg + s * to.view_angle_deg;
-    InspectionScene::applyCamera(viewer, p);
-    frame = frame >= kFrames ? 0 : frame + 1;
-  };
-  auto say = [&](const std::string& text) { status->SetInput(text.c_str()); };
-  auto describe = [&](int index) {
-    const auto& d = run_->deformations[static_cast<std::size_t>(index)].d;
-    char text[256];
-    std::snprintf(text, sizeof text, "#%d %s  certainty %.3f  %.1f x %.1f mm  depth %.2f mm", d.id, report::toString(d.type),
-                  d.certainty, d.width_mm, d.height_mm, d.depth_mm);
-    return std::string(text);
-  };
-  auto toggle = [&](Layer layer) {
-    if (!scene.hasLayer(layer)) {
-      say(std::string(layerName(layer)) + ": not in this run" +
-          (layer == Layer::RawCloud && !scene.rawCloudProblem().empty() ? " (" + scene.rawCloudProblem() + ")" : ""));
-      return;
-    }
-    scene.setVisible(layer, !scene.visible(layer));
-    say(std::string(layerName(layer)) + (scene.visible(layer) ? ": on" : ": off"));
-  };
-  auto focus = [&](int k) {
-    current = k;
-    if (current < 0) {
-      scene.setFocus(-1);
-      flyTo(scene.overviewCamera(aspect()));
-      say("whole panel: " + std::to_string(kept.size()) + " deformations");
-    } else {
-      scene.setFocus(kept[static_cast<std::size_t>(current)]);
-      scene.setVisible(Layer::ProfileLine, true);
-      flyTo(scene.closeUpCamera(kept[static_cast<std::size_t>(current)], aspect()));
-      say(describe(kept[static_cast<std::size_t>(current)]));
-    }
-  };
-
+  CameraFlight flight;
+  KeyControls controls(viewer, scene, *run_, status, help, flight);
   viewer.registerKeyboardCallback([&](const pcl::visualization::KeyboardEvent& e) {
-    if (!e.keyDown()) return;
-    const std::string key = e.getKeySym();
-    if (key == "n" || key == "b") {
-      if (kept.empty()) {
-        say("no deformations in this run");
-        return;
-      }
-      const int n = static_cast<int>(kept.size());
-      focus(key == "n" ? (current + 1) % n : (current <= 0 ? n - 1 : current - 1));
-    } else if (key == "z") {
-      focus(-1);
-    } else if (key == "m") {
-      toggle(Layer::Surface);
-    } else if (key == "i") {
-      if (!scene.hasLayer(Layer::RawCloud)) {
-        toggle(Layer::RawCloud);
-        return;
-      }
-      const bool raw = !scene.visible(Layer::RawCloud);
-      scene.setVisible(Layer::RawCloud, raw);
-      scene.setVisible(Layer::Surface, !raw);
-      scene.setVisible(Layer::Rejected, !raw);
-      say(raw ? "raw input cloud (i: back to the surface)" : "surface coloured by s");
-    } else if (key == "v") {
-      toggle(Layer::FeatureVoxels);
-    } else if (key == "d") {
-      toggle(Layer::Deformations);
-    } else if (key == "k") {
-      toggle(Layer::Rejected);
-    } else if (key == "l") {
-      toggle(Layer::ProfileLine);
-    } else if (key == "y") {
-      toggle(Layer::Legend);
-    } else if (key == "h") {
-      help->SetVisibility(!help->GetVisibility());
-    }
+    if (e.keyDown()) controls.press(e.getKeySym());
   });
 
   InspectionScene::applyCamera(viewer, scene.overviewCamera(static_cast<double>(width_) / height_));
-  say("n: next deformation   h: keys");
+  controls.say("n: next deformation   h: keys");
   if (!screenshot_.empty()) {
+    // Scripted: each key's flight to its end, then the window to the PNG.
     vtkRenderWindowInteractor* interactor = viewer.getRenderWindow()->GetInteractor();
     viewer.spinOnce(1, true);
     for (const auto& key : script_) {
       interactor->SetKeyEventInformation(0, 0, key.size() == 1 ? key[0] : 0, 1, key.c_str());
       interactor->InvokeEvent(vtkCommand::KeyPressEvent);
       interactor->InvokeEvent(vtkCommand::KeyReleaseEvent);
-      while (frame > 0) stepFlight();
+      while (flight.frame > 0) flight.step(viewer);
     }
     detail::writeBinaryFile(screenshot_, detail::windowToPng(viewer.getRenderWindow()));
     return;
   }
   while (!viewer.wasStopped()) {
-    viewer.spinOnce(frame > 0 ? 15 : 50, frame > 0);
-    if (frame > 0) stepFlight();
+    viewer.spinOnce(flight.frame > 0 ? 15 : 50, flight.frame > 0);
+    if (flight.frame > 0) flight.step(viewer);
   }
 }
 
