@@ -65,6 +65,187 @@ void catmullRom(double t, double w[4]) {
   w[3] = 0.5 * (t3 - t2);
 }
 
+// The node lattice (row-major, x fastest): node (i, j) at corner + (i, j) g in the panel's xy.
+struct Lattice {
+  int nx = 0, ny = 0;
+  Eigen::Vector2d corner = Eigen::Vector2d::Zero();
+  double g = 1.0;
+  std::size_t index(int i, int j) const { return static_cast<std::size_t>(j) * nx + i; }
+  Eigen::Vector2d node(int i, int j) const { return corner + Eigen::Vector2d(i, j) * g; }
+};
+
+// The panel frame's rotation (model -> panel): x = up x outside, y = up made orthogonal to
+// outside, z = outside.
+Eigen::Matrix3d panelRotation(const ModelView& view, const std::string& where) {
+  if (view.outside.norm() < 1e-9) throw InputError(where, "model outside must be a non-zero direction");
+  const Eigen::Vector3d z = view.outside.normalized();
+  Eigen::Vector3d y = view.up - view.up.dot(z) * z;
+  if (y.norm() < 1e-6) throw InputError(where, "model up must not be parallel to outside");
+  y.normalize();
+  const Eigen::Vector3d x = y.cross(z);
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  rotation.row(0) = x.transpose();
+  rotation.row(1) = y.transpose();
+  rotation.row(2) = z.transpose();
+  return rotation;
+}
+
+// Rasterize one flat sub-triangle (panel frame): every node inside it takes its height if higher.
+void rasterize(const Lattice& grid, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& d,
+               std::vector<float>& z) {
+  const double g = grid.g;
+  const double area = (b.x() - a.x()) * (d.y() - a.y()) - (b.y() - a.y()) * (d.x() - a.x());
+  if (std::abs(area) < 1e-12) return;
+  const int i0 = std::max(0, static_cast<int>(std::ceil((std::min({a.x(), b.x(), d.x()}) - grid.corner.x()) / g)));
+  const int i1 = std::min(grid.nx - 1, static_cast<int>(std::floor((std::max({a.x(), b.x(), d.x()}) - grid.corner.x()) / g)));
+  const int j0 = std::max(0, static_cast<int>(std::ceil((std::min({a.y(), b.y(), d.y()}) - grid.corner.y()) / g)));
+  const int j1 = std::min(grid.ny - 1, static_cast<int>(std::floor((std::max({a.y(), b.y(), d.y()}) - grid.corner.y()) / g)));
+  const double eps = -1e-9;
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      const double px = grid.corner.x() + i * g, py = grid.corner.y() + j * g;
+      const double wb = ((px - a.x()) * (d.y() - a.y()) - (py - a.y()) * (d.x() - a.x())) / area;
+      const double wd = ((b.x() - a.x()) * (py - a.y()) - (b.y() - a.y()) * (px - a.x())) / area;
+      const double wa = 1.0 - wb - wd;
+      if (wa < eps || wb < eps || wd < eps) continue;
+      const float h = static_cast<float>(wa * a.z() + wb * b.z() + wd * d.z());
+      float& cell = z[grid.index(i, j)];
+      if (h > cell) cell = h;
+    }
+}
+
+// One model face (corners p, vertex normals n, panel frame) as a Phong-tessellated patch on an
+// s x s barycentric grid of flat sub-triangles, each rasterized; `pts` is scratch.
+void rasterizePhongPatch(const Lattice& grid, const Eigen::Vector3d p[3], const Eigen::Vector3d n[3], int s,
+                         std::vector<Eigen::Vector3d>& pts, std::vector<float>& z) {
+  auto phong = [&](double u, double v) {
+    const double w = 1.0 - u - v;
+    const Eigen::Vector3d q = w * p[0] + u * p[1] + v * p[2];
+    Eigen::Vector3d proj = Eigen::Vector3d::Zero();
+    const double bw[3] = {w, u, v};
+    for (int k = 0; k < 3; ++k) proj += bw[k] * (q - (q - p[k]).dot(n[k]) * n[k]);
+    return ((1.0 - kPhongAlpha) * q + kPhongAlpha * proj).eval();
+  };
+  pts.resize(static_cast<std::size_t>(s + 1) * (s + 2) / 2);
+  auto id = [s](int a, int b) { return static_cast<std::size_t>(a) * (2 * s + 3 - a) / 2 + b; };  // row a, column b <= s - a
+  for (int a = 0; a <= s; ++a)
+    for (int b = 0; b <= s - a; ++b) pts[id(a, b)] = phong(static_cast<double>(b) / s, static_cast<double>(a) / s);
+  for (int a = 0; a < s; ++a)
+    for (int b = 0; b < s - a; ++b) {
+      rasterize(grid, pts[id(a, b)], pts[id(a, b + 1)], pts[id(a + 1, b)], z);
+      if (b + 1 < s - a) rasterize(grid, pts[id(a, b + 1)], pts[id(a + 1, b + 1)], pts[id(a + 1, b)], z);
+    }
+}
+
+// The wanted parts' faces over the lattice, in the panel frame (rotation about c): each node
+// takes the highest surface above it. Returns the number of faces drawn.
+std::size_t rasterizeModel(const TriangleModel& model, const std::vector<int>& parts, const Eigen::Matrix3d& rotation,
+                           const Eigen::Vector3d& c, const Lattice& grid, std::vector<float>& z) {
+  std::vector<char> wanted(model.part_names.size(), 0);
+  for (int p : parts) wanted[p] = 1;
+  const Eigen::Vector2d lo = grid.corner, hi = grid.corner + Eigen::Vector2d((grid.nx - 1) * grid.g, (grid.ny - 1) * grid.g);
+  std::size_t triangles = 0;
+  std::vector<Eigen::Vector3d> pts;
+  for (std::size_t f = 0; f < model.faces.size(); ++f) {
+    if (!wanted[model.face_part[f]]) continue;
+    Eigen::Vector3d p[3], n[3];
+    for (int k = 0; k < 3; ++k) p[k] = rotation * (model.positions[model.faces[f][k]] - c);
+    if (std::max({p[0].x(), p[1].x(), p[2].x()}) < lo.x() || std::min({p[0].x(), p[1].x(), p[2].x()}) > hi.x() ||
+        std::max({p[0].y(), p[1].y(), p[2].y()}) < lo.y() || std::min({p[0].y(), p[1].y(), p[2].y()}) > hi.y())
+      continue;
+    const Eigen::Vector3d face_n = (p[1] - p[0]).cross(p[2] - p[0]);
+    if (face_n.norm() < 1e-12) continue;
+    ++triangles;
+    const Eigen::Vector3d fn = face_n.normalized();
+    for (int k = 0; k < 3; ++k) {
+      n[k] = rotation * model.normals[model.faces[f][k]].cast<double>();
+      // A vertex normal far off its face (a hard edge shared by an averaged normal, or none):
+      // the face's plane instead, so the patch does not bulge.
+      if (n[k].norm() < 0.5 || std::abs(n[k].dot(fn)) < 0.5) n[k] = fn;
+    }
+    const double edge = std::max({(p[1] - p[0]).norm(), (p[2] - p[1]).norm(), (p[0] - p[2]).norm()});
+    const int s = std::clamp(static_cast<int>(std::ceil(edge / grid.g)), 1, kMaxSubdivision);
+    rasterizePhongPatch(grid, p, n, s, pts, z);
+  }
+  return triangles;
+}
+
+// Uncovered nodes take their nearest covered neighbour's height (breadth first), so the
+// interpolation is defined everywhere; the sheet itself stops at the coverage edge.
+void fillUncovered(const Lattice& grid, const std::vector<std::uint8_t>& covered, std::vector<float>& z) {
+  std::deque<std::size_t> queue;
+  for (std::size_t k = 0; k < z.size(); ++k)
+    if (covered[k]) queue.push_back(k);
+  while (!queue.empty()) {
+    const std::size_t k = queue.front();
+    queue.pop_front();
+    const int i = static_cast<int>(k % grid.nx), j = static_cast<int>(k / grid.nx);
+    const int di[4] = {1, -1, 0, 0}, dj[4] = {0, 0, 1, -1};
+    for (int e = 0; e < 4; ++e) {
+      const int a = i + di[e], b = j + dj[e];
+      if (a < 0 || b < 0 || a >= grid.nx || b >= grid.ny) continue;
+      float& cell = z[grid.index(a, b)];
+      if (cell == kEmpty) {
+        cell = z[k];
+        queue.push_back(grid.index(a, b));
+      }
+    }
+  }
+}
+
+// The light Gaussian of sigma (in nodes), normalized over covered nodes (separable).
+void smoothCovered(const Lattice& grid, const std::vector<std::uint8_t>& covered, double sigma, std::vector<float>& z) {
+  const std::vector<double> k = gaussianKernel(sigma);
+  const int r = static_cast<int>(k.size() / 2);
+  std::vector<double> num(z.size()), den(z.size());
+  for (int j = 0; j < grid.ny; ++j)
+    for (int i = 0; i < grid.nx; ++i) {
+      double sn = 0.0, sd = 0.0;
+      for (int o = -r; o <= r; ++o) {
+        const int a = std::clamp(i + o, 0, grid.nx - 1);
+        const double w = covered[grid.index(a, j)] ? k[o + r] : 0.0;
+        sn += w * z[grid.index(a, j)];
+        sd += w;
+      }
+      num[grid.index(i, j)] = sn;
+      den[grid.index(i, j)] = sd;
+    }
+  for (int j = 0; j < grid.ny; ++j)
+    for (int i = 0; i < grid.nx; ++i) {
+      double sn = 0.0, sd = 0.0;
+      for (int o = -r; o <= r; ++o) {
+        const int b = std::clamp(j + o, 0, grid.ny - 1);
+        sn += k[o + r] * num[grid.index(i, b)];
+        sd += k[o + r] * den[grid.index(i, b)];
+      }
+      if (sd > 1e-12) z[grid.index(i, j)] = static_cast<float>(sn / sd);
+    }
+}
+
+// Whether node (i, j) lies in the crop (half its size each way from the centre).
+bool inCrop(const Lattice& grid, const Eigen::Vector2d& half_crop, int i, int j) {
+  const Eigen::Vector2d q = grid.node(i, j);
+  return std::abs(q.x()) <= half_crop.x() && std::abs(q.y()) <= half_crop.y();
+}
+
+// How much of a height field it is: the steepest slope and the layer jumps in the crop.
+void measureShape(const Lattice& grid, const std::vector<std::uint8_t>& covered, const std::vector<float>& z,
+                  const Eigen::Vector2d& half_crop, ModelHeightStats& stats) {
+  const double g = grid.g;
+  double max_slope = 0.0;
+  for (int j = 1; j + 1 < grid.ny; ++j)
+    for (int i = 1; i + 1 < grid.nx; ++i) {
+      if (!inCrop(grid, half_crop, i, j) || !covered[grid.index(i, j)]) continue;
+      const double gx = (z[grid.index(i + 1, j)] - z[grid.index(i - 1, j)]) / (2 * g);
+      const double gy = (z[grid.index(i, j + 1)] - z[grid.index(i, j - 1)]) / (2 * g);
+      max_slope = std::max(max_slope, std::hypot(gx, gy));
+      if (std::abs(z[grid.index(i + 1, j)] - z[grid.index(i, j)]) > kJumpMm ||
+          std::abs(z[grid.index(i, j + 1)] - z[grid.index(i, j)]) > kJumpMm)
+        ++stats.jumps;
+    }
+  stats.max_slope_deg = std::atan(max_slope) * 180.0 / M_PI;
+}
+
 }  // namespace
 
 ModelHeightField::ModelHeightField(const TriangleModel& model, const ModelView& view) : view_(view) {
@@ -74,17 +255,7 @@ ModelHeightField::ModelHeightField(const TriangleModel& model, const ModelView& 
   if (!(view.size_mm.x() > 0.0 && view.size_mm.y() > 0.0)) throw InputError(where, "model size_mm must be positive");
   const std::vector<int> parts = model.partIds(view.part);
   if (parts.empty()) throw InputError(where, "no part named '" + view.part + "'");
-
-  // The panel frame.
-  if (view.outside.norm() < 1e-9) throw InputError(where, "model outside must be a non-zero direction");
-  const Eigen::Vector3d z = view.outside.normalized();
-  Eigen::Vector3d y = view.up - view.up.dot(z) * z;
-  if (y.norm() < 1e-6) throw InputError(where, "model up must not be parallel to outside");
-  y.normalize();
-  const Eigen::Vector3d x = y.cross(z);
-  rotation_.row(0) = x.transpose();
-  rotation_.row(1) = y.transpose();
-  rotation_.row(2) = z.transpose();
+  rotation_ = panelRotation(view, where);
 
   // The grid: the crop plus a margin for the smoothing.
   const double g = view.grid_mm;
@@ -99,87 +270,19 @@ ModelHeightField::ModelHeightField(const TriangleModel& model, const ModelView& 
   ny_ = static_cast<int>(gy);
   corner_ = -0.5 * Eigen::Vector2d((nx_ - 1) * g, (ny_ - 1) * g);
   z_.assign(static_cast<std::size_t>(nx_) * ny_, kEmpty);
-
-  std::vector<char> wanted(model.part_names.size(), 0);
-  for (int p : parts) wanted[p] = 1;
+  const Lattice grid{nx_, ny_, corner_, g};
   const Eigen::Vector3d c = view.center_mm;
-  const Eigen::Vector2d lo = corner_, hi = corner_ + Eigen::Vector2d((nx_ - 1) * g, (ny_ - 1) * g);
-
-  // Rasterize one flat sub-triangle: every node inside it takes its height if higher.
-  auto rasterize = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& d) {
-    const double area = (b.x() - a.x()) * (d.y() - a.y()) - (b.y() - a.y()) * (d.x() - a.x());
-    if (std::abs(area) < 1e-12) return;
-    const int i0 = std::max(0, static_cast<int>(std::ceil((std::min({a.x(), b.x(), d.x()}) - corner_.x()) / g)));
-    const int i1 = std::min(nx_ - 1, static_cast<int>(std::floor((std::max({a.x(), b.x(), d.x()}) - corner_.x()) / g)));
-    const int j0 = std::max(0, static_cast<int>(std::ceil((std::min({a.y(), b.y(), d.y()}) - corner_.y()) / g)));
-    const int j1 = std::min(ny_ - 1, static_cast<int>(std::floor((std::max({a.y(), b.y(), d.y()}) - corner_.y()) / g)));
-    const double eps = -1e-9;
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) {
-        const double px = corner_.x() + i * g, py = corner_.y() + j * g;
-        const double wb = ((px - a.x()) * (d.y() - a.y()) - (py - a.y()) * (d.x() - a.x())) / area;
-        const double wd = ((b.x() - a.x()) * (py - a.y()) - (b.y() - a.y()) * (px - a.x())) / area;
-        const double wa = 1.0 - wb - wd;
-        if (wa < eps || wb < eps || wd < eps) continue;
-        const float h = static_cast<float>(wa * a.z() + wb * b.z() + wd * d.z());
-        float& cell = z_[index(i, j)];
-        if (h > cell) cell = h;
-      }
-  };
-
-  std::vector<Eigen::Vector3d> pts;
-  for (std::size_t f = 0; f < model.faces.size(); ++f) {
-    if (!wanted[model.face_part[f]]) continue;
-    Eigen::Vector3d p[3], n[3];
-    for (int k = 0; k < 3; ++k) p[k] = rotation_ * (model.positions[model.faces[f][k]] - c);
-    if (std::max({p[0].x(), p[1].x(), p[2].x()}) < lo.x() || std::min({p[0].x(), p[1].x(), p[2].x()}) > hi.x() ||
-        std::max({p[0].y(), p[1].y(), p[2].y()}) < lo.y() || std::min({p[0].y(), p[1].y(), p[2].y()}) > hi.y())
-      continue;
-    const Eigen::Vector3d face_n = (p[1] - p[0]).cross(p[2] - p[0]);
-    if (face_n.norm() < 1e-12) continue;
-    ++stats_.triangles;
-    const Eigen::Vector3d fn = face_n.normalized();
-    for (int k = 0; k < 3; ++k) {
-      n[k] = rotation_ * model.normals[model.faces[f][k]].cast<double>();
-      // A vertex normal far off its face (a hard edge shared by an averaged normal, or none):
-      // the face's plane instead, so the patch does not bulge.
-      if (n[k].norm() < 0.5 || std::abs(n[k].dot(fn)) < 0.5) n[k] = fn;
-    }
-    const double edge = std::max({(p[1] - p[0]).norm(), (p[2] - p[1]).norm(), (p[0] - p[2]).norm()});
-    const int s = std::clamp(static_cast<int>(std::ceil(edge / g)), 1, kMaxSubdivision);
-    // Phong tessellation on an s x s barycentric grid.
-    auto phong = [&](double u, double v) {
-      const double w = 1.0 - u - v;
-      const Eigen::Vector3d q = w * p[0] + u * p[1] + v * p[2];
-      Eigen::Vector3d proj = Eigen::Vector3d::Zero();
-      const double bw[3] = {w, u, v};
-      for (int k = 0; k < 3; ++k) proj += bw[k] * (q - (q - p[k]).dot(n[k]) * n[k]);
-      return ((1.0 - kPhongAlpha) * q + kPhongAlpha * proj).eval();
-    };
-    pts.resize(static_cast<std::size_t>(s + 1) * (s + 2) / 2);
-    auto id = [s](int a, int b) { return static_cast<std::size_t>(a) * (2 * s + 3 - a) / 2 + b; };  // row a, column b <= s - a
-    for (int a = 0; a <= s; ++a)
-      for (int b = 0; b <= s - a; ++b) pts[id(a, b)] = phong(static_cast<double>(b) / s, static_cast<double>(a) / s);
-    for (int a = 0; a < s; ++a)
-      for (int b = 0; b < s - a; ++b) {
-        rasterize(pts[id(a, b)], pts[id(a, b + 1)], pts[id(a + 1, b)]);
-        if (b + 1 < s - a) rasterize(pts[id(a, b + 1)], pts[id(a + 1, b + 1)], pts[id(a + 1, b)]);
-      }
-  }
+  stats_.triangles += rasterizeModel(model, parts, rotation_, c, grid, z_);
 
   // Coverage inside the crop.
   const Eigen::Vector2d crop = 0.5 * view.size_mm;
-  auto inCrop = [&](int i, int j) {
-    const Eigen::Vector2d q = nodePosition(i, j);
-    return std::abs(q.x()) <= crop.x() && std::abs(q.y()) <= crop.y();
-  };
   std::size_t in_crop = 0, hit = 0;
   covered_.assign(z_.size(), 0);
   for (int j = 0; j < ny_; ++j)
     for (int i = 0; i < nx_; ++i) {
       const bool c_ok = z_[index(i, j)] != kEmpty;
       covered_[index(i, j)] = c_ok;
-      if (inCrop(i, j)) {
+      if (inCrop(grid, crop, i, j)) {
         ++in_crop;
         hit += c_ok;
       }
@@ -192,62 +295,13 @@ ModelHeightField::ModelHeightField(const TriangleModel& model, const ModelView& 
     throw InputError(where, m.str());
   }
 
-  // Uncovered nodes take their nearest covered neighbour's height (breadth first), so the
-  // interpolation is defined everywhere; the sheet itself stops at the coverage edge.
-  {
-    std::deque<std::size_t> queue;
-    for (std::size_t k = 0; k < z_.size(); ++k)
-      if (covered_[k]) queue.push_back(k);
-    while (!queue.empty()) {
-      const std::size_t k = queue.front();
-      queue.pop_front();
-      const int i = static_cast<int>(k % nx_), j = static_cast<int>(k / nx_);
-      const int di[4] = {1, -1, 0, 0}, dj[4] = {0, 0, 1, -1};
-      for (int e = 0; e < 4; ++e) {
-        const int a = i + di[e], b = j + dj[e];
-        if (a < 0 || b < 0 || a >= nx_ || b >= ny_) continue;
-        float& cell = z_[index(a, b)];
-        if (cell == kEmpty) {
-          cell = z_[k];
-          queue.push_back(index(a, b));
-        }
-      }
-    }
-  }
+  fillUncovered(grid, covered_, z_);
+  if (view.smoothing_mm > 0.0) smoothCovered(grid, covered_, view.smoothing_mm / g, z_);
 
-  // The light Gaussian, normalized over covered nodes (separable).
-  if (view.smoothing_mm > 0.0) {
-    const std::vector<double> k = gaussianKernel(view.smoothing_mm / g);
-    const int r = static_cast<int>(k.size() / 2);
-    std::vector<double> num(z_.size()), den(z_.size()), num2(z_.size()), den2(z_.size());
-    for (int j = 0; j < ny_; ++j)
-      for (int i = 0; i < nx_; ++i) {
-        double sn = 0.0, sd = 0.0;
-        for (int o = -r; o <= r; ++o) {
-          const int a = std::clamp(i + o, 0, nx_ - 1);
-          const double w = covered_[index(a, j)] ? k[o + r] : 0.0;
-          sn += w * z_[index(a, j)];
-          sd += w;
-        }
-        num[index(i, j)] = sn;
-        den[index(i, j)] = sd;
-      }
-    for (int j = 0; j < ny_; ++j)
-      for (int i = 0; i < nx_; ++i) {
-        double sn = 0.0, sd = 0.0;
-        for (int o = -r; o <= r; ++o) {
-          const int b = std::clamp(j + o, 0, ny_ - 1);
-          sn += k[o + r] * num[index(i, b)];
-          sd += k[o + r] * den[index(i, b)];
-        }
-        if (sd > 1e-12) z_[index(i, j)] = static_cast<float>(sn / sd);
-      }
-  }
-
-  // The origin on the surface above the crop centre.
+  // The origin on the surface above the crop centre (rotation_'s last row: the outside).
   const double h0 = height(Eigen::Vector2d::Zero());
   for (float& v : z_) v -= static_cast<float>(h0);
-  origin_ = c + h0 * z;
+  origin_ = c + h0 * rotation_.row(2).transpose();
 
   // Distance to the nearest uncovered node (two-pass chamfer, 1 and sqrt 2), minus half a
   // node, so that the coverage edge lies halfway between a covered and an uncovered node; and
@@ -255,19 +309,7 @@ ModelHeightField::ModelHeightField(const TriangleModel& model, const ModelView& 
   distance_ = chamferDistance(covered_, nx_, ny_, g, false);
   for (float& v : distance_) v -= 0.5f * static_cast<float>(g);
   gap_ = chamferDistance(covered_, nx_, ny_, g, true);
-
-  // How much of a height field it is: the steepest slope and the layer jumps in the crop.
-  double max_slope = 0.0;
-  for (int j = 1; j + 1 < ny_; ++j)
-    for (int i = 1; i + 1 < nx_; ++i) {
-      if (!inCrop(i, j) || !covered_[index(i, j)]) continue;
-      const double gx = (z_[index(i + 1, j)] - z_[index(i - 1, j)]) / (2 * g);
-      const double gy = (z_[index(i, j + 1)] - z_[index(i, j - 1)]) / (2 * g);
-      max_slope = std::max(max_slope, std::hypot(gx, gy));
-      if (std::abs(z_[index(i + 1, j)] - z_[index(i, j)]) > kJumpMm || std::abs(z_[index(i, j + 1)] - z_[index(i, j)]) > kJumpMm)
-        ++stats_.jumps;
-    }
-  stats_.max_slope_deg = std::atan(max_slope) * 180.0 / M_PI;
+  measureShape(grid, covered_, z_, crop, stats_);
 }
 
 double ModelHeightField::at(int i, int j) const {

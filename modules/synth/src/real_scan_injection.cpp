@@ -213,82 +213,93 @@ void checkOptions(const RealScanInjection& o, const std::string& path) {
   if (!why.str().empty()) throw InputError(path, "cannot inject defects: " + why.str());
 }
 
-}  // namespace
-
-InjectedScan injectIntoRealScan(const RealScanInjection& o, std::uint64_t seed) {
-  const std::string path = resolveDataFile(o.file).string();
-  checkOptions(o, path);
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "scan file does not exist");
-
+// The PCD as PCL reads it (its complaints kept quiet: the caller gets InputErrors).
+XyzCloud readPcd(const std::string& path) {
   XyzCloud file;
   int status = -1;
   try {
-    io::QuietLibraries quiet;  // PCL prints its complaints; the caller gets InputErrors
+    io::QuietLibraries quiet;
     status = pcl::io::loadPCDFile(path, file);
   } catch (const std::exception& e) {
     throw InputError(path, std::string("cannot read the PCD: ") + e.what());
   }
   if (status < 0) throw InputError(path, "cannot read the PCD (PCL's reader failed with code " + std::to_string(status) + ")");
+  return file;
+}
 
-  InjectedScan out;
-  out.source = path;
-  out.viewpoint = file.sensor_origin_.head<3>().cast<double>() * o.unit_scale;
+// The file's points in mm (every one, organised as in the file), and the indices of the
+// finite ones.
+std::vector<Eigen::Vector3f> pointsInMm(const XyzCloud& file, double unit_scale, std::vector<std::uint32_t>& finite) {
   std::vector<Eigen::Vector3f> mm(file.size());
-  std::vector<std::uint32_t> finite;
   for (std::size_t i = 0; i < file.size(); ++i) {
     const pcl::PointXYZ& p = file[i];
-    mm[i] = Eigen::Vector3f(static_cast<float>(static_cast<double>(p.x) * o.unit_scale),
-                            static_cast<float>(static_cast<double>(p.y) * o.unit_scale),
-                            static_cast<float>(static_cast<double>(p.z) * o.unit_scale));
+    mm[i] = Eigen::Vector3f(static_cast<float>(static_cast<double>(p.x) * unit_scale),
+                            static_cast<float>(static_cast<double>(p.y) * unit_scale),
+                            static_cast<float>(static_cast<double>(p.z) * unit_scale));
     if (isFinite(mm[i])) finite.push_back(static_cast<std::uint32_t>(i));
   }
-  if (finite.size() < 3) throw InputError(path, "the scan has fewer than 3 finite points");
+  return mm;
+}
 
-  // The plane, its normal toward the sensor, an in-plane frame (u, v).
-  Plane plane = dominantPlane(mm, finite, o.plane_threshold_mm, path);
-  if (plane.normal.dot(out.viewpoint - plane.point) < 0.0) plane.normal = -plane.normal;
-  const std::vector<std::uint32_t> inliers = planeInliers(mm, finite, plane, o.plane_threshold_mm);
-  const Eigen::Vector3d& n = plane.normal;
+// The dominant plane with its normal toward the sensor, an in-plane frame (u, v), and its
+// inliers in that frame: in-plane coordinates st and heights off the plane (the residual).
+struct PlaneFrame {
+  Plane plane;
+  std::vector<std::uint32_t> inliers;
+  Eigen::Vector3d u, v;
+  std::vector<Eigen::Vector2d> st;
+  std::vector<double> residual;
+};
+
+PlaneFrame planeFrame(const std::vector<Eigen::Vector3f>& mm, const std::vector<std::uint32_t>& finite,
+                      const RealScanInjection& o, const std::string& path, InjectedScan& out) {
+  PlaneFrame f;
+  f.plane = dominantPlane(mm, finite, o.plane_threshold_mm, path);
+  if (f.plane.normal.dot(out.viewpoint - f.plane.point) < 0.0) f.plane.normal = -f.plane.normal;
+  f.inliers = planeInliers(mm, finite, f.plane, o.plane_threshold_mm);
+  const Eigen::Vector3d& n = f.plane.normal;
   Eigen::Index axis = 0;
   n.cwiseAbs().minCoeff(&axis);
-  const Eigen::Vector3d u = (Eigen::Vector3d::Unit(axis) - n * n[axis]).normalized();
-  const Eigen::Vector3d v = n.cross(u);
-  std::vector<Eigen::Vector2d> st(inliers.size());
-  std::vector<double> residual(inliers.size());
+  f.u = (Eigen::Vector3d::Unit(axis) - n * n[axis]).normalized();
+  f.v = n.cross(f.u);
+  f.st.resize(f.inliers.size());
+  f.residual.resize(f.inliers.size());
   double ripple = 0.0;
-  for (std::size_t k = 0; k < inliers.size(); ++k) {
-    const Eigen::Vector3d d = mm[inliers[k]].cast<double>() - plane.point;
-    st[k] = Eigen::Vector2d(d.dot(u), d.dot(v));
-    residual[k] = d.dot(n);
-    ripple += residual[k] * residual[k];
+  for (std::size_t k = 0; k < f.inliers.size(); ++k) {
+    const Eigen::Vector3d d = mm[f.inliers[k]].cast<double>() - f.plane.point;
+    f.st[k] = Eigen::Vector2d(d.dot(f.u), d.dot(f.v));
+    f.residual[k] = d.dot(n);
+    ripple += f.residual[k] * f.residual[k];
   }
   out.plane_normal = n;
-  out.plane_point = plane.point;
-  out.plane_inliers = inliers.size();
-  out.ripple_rms_mm = std::sqrt(ripple / static_cast<double>(inliers.size()));
+  out.plane_point = f.plane.point;
+  out.plane_inliers = f.inliers.size();
+  out.ripple_rms_mm = std::sqrt(ripple / static_cast<double>(f.inliers.size()));
+  return f;
+}
 
-  const PlaneGrid grid(st, o.probe_reach_mm);
-
-  // Noise: 8 x 8 pixel blocks of an organised file, else 8 x 8 mm in-plane cells.
-  {
-    const bool organised_file = file.height > 1;
-    const std::uint32_t w = file.width;
-    const PlaneGrid& cells = grid;
-    const int bx = organised_file ? static_cast<int>((w + 7) / 8) : static_cast<int>((cells.hi().x() - cells.lo().x()) / 8.0) + 1;
-    const int by = organised_file ? static_cast<int>((file.height + 7) / 8) : static_cast<int>((cells.hi().y() - cells.lo().y()) / 8.0) + 1;
-    std::vector<std::vector<std::uint32_t>> groups(static_cast<std::size_t>(bx) * by);
-    for (std::size_t k = 0; k < inliers.size(); ++k) {
-      const int x = organised_file ? static_cast<int>(inliers[k] % w / 8) : static_cast<int>((st[k].x() - cells.lo().x()) / 8.0);
-      const int y = organised_file ? static_cast<int>(inliers[k] / w / 8) : static_cast<int>((st[k].y() - cells.lo().y()) / 8.0);
-      groups[static_cast<std::size_t>(std::min(y, by - 1)) * bx + std::min(x, bx - 1)].push_back(inliers[k]);
-    }
-    out.pixel_noise_mm = blockNoise(mm, groups);
+// Noise: of 8 x 8 pixel blocks of an organised file, else of 8 x 8 mm in-plane cells.
+double pixelNoise(const XyzCloud& file, const std::vector<Eigen::Vector3f>& mm, const PlaneFrame& f,
+                  const PlaneGrid& cells) {
+  const bool organised_file = file.height > 1;
+  const std::uint32_t w = file.width;
+  const int bx = organised_file ? static_cast<int>((w + 7) / 8) : static_cast<int>((cells.hi().x() - cells.lo().x()) / 8.0) + 1;
+  const int by = organised_file ? static_cast<int>((file.height + 7) / 8) : static_cast<int>((cells.hi().y() - cells.lo().y()) / 8.0) + 1;
+  std::vector<std::vector<std::uint32_t>> groups(static_cast<std::size_t>(bx) * by);
+  for (std::size_t k = 0; k < f.inliers.size(); ++k) {
+    const int x = organised_file ? static_cast<int>(f.inliers[k] % w / 8) : static_cast<int>((f.st[k].x() - cells.lo().x()) / 8.0);
+    const int y = organised_file ? static_cast<int>(f.inliers[k] / w / 8) : static_cast<int>((f.st[k].y() - cells.lo().y()) / 8.0);
+    groups[static_cast<std::size_t>(std::min(y, by - 1)) * bx + std::min(x, bx - 1)].push_back(f.inliers[k]);
   }
+  return blockNoise(mm, groups);
+}
 
-  // Placement.
+// Placement: o.count defects of random size, depth, type and profile, each at a random place
+// on the plane's well-covered data, apart from the others. Throws when one finds no place.
+std::vector<Deformation> placeDefects(const RealScanInjection& o, const PlaneGrid& grid, Random& rng,
+                                      const std::string& path) {
   const ProbeRaster probes(grid, o.probe_step_mm, o.probe_reach_mm);
-  Random rng(seed);
+  std::vector<Deformation> placed_defects;
   for (int k = 0; k < o.count; ++k) {
     Deformation d;
     d.diameter_mm = rng.uniform(o.diameter_min_mm, o.diameter_max_mm);
@@ -299,7 +310,7 @@ InjectedScan injectIntoRealScan(const RealScanInjection& o, std::uint64_t seed) 
     for (int attempt = 0; attempt < o.max_attempts && !placed; ++attempt) {
       const Eigen::Vector2d c(rng.uniform(grid.lo().x(), grid.hi().x()), rng.uniform(grid.lo().y(), grid.hi().y()));
       bool apart = true;
-      for (const Deformation& e : out.deformations)
+      for (const Deformation& e : placed_defects)
         apart = apart && (c - e.position).norm() >= d.majorRadius() + e.majorRadius() + o.min_gap_mm;
       if (!apart || !grid.anyNear(c, 1.0) || !probes.wellCovered(c, d.majorRadius(), o.margin_mm, o.min_coverage)) continue;
       d.position = c;
@@ -312,21 +323,31 @@ InjectedScan injectIntoRealScan(const RealScanInjection& o, std::uint64_t seed) 
           << " fitted (min_gap_mm " << o.min_gap_mm << ", margin_mm " << o.margin_mm << ")";
       throw InputError(path, why.str());
     }
-    out.deformations.push_back(d);
+    placed_defects.push_back(d);
   }
+  return placed_defects;
+}
 
-  // Displacement of the plane's inliers inside the footprints, along the plane's normal.
+// Displacement of the plane's inliers inside the footprints, along the plane's normal.
+// Returns which points moved (indexed like mm).
+std::vector<std::uint8_t> displaceInliers(const PlaneFrame& f, const std::vector<Deformation>& deformations,
+                                          std::vector<Eigen::Vector3f>& mm) {
   std::vector<std::uint8_t> displaced(mm.size(), 0);
-  for (std::size_t k = 0; k < inliers.size(); ++k)
-    for (const Deformation& d : out.deformations) {
-      const Eigen::Vector2d off = st[k] - d.position;
+  for (std::size_t k = 0; k < f.inliers.size(); ++k)
+    for (const Deformation& d : deformations) {
+      const Eigen::Vector2d off = f.st[k] - d.position;
       if (off.norm() >= d.majorRadius()) continue;
-      const Eigen::Vector3f p = mm[inliers[k]];
-      mm[inliers[k]] = (p.cast<double>() + n * d.displacement(off)).cast<float>();
-      displaced[inliers[k]] = 1;
+      const Eigen::Vector3f p = mm[f.inliers[k]];
+      mm[f.inliers[k]] = (p.cast<double>() + f.plane.normal * d.displacement(off)).cast<float>();
+      displaced[f.inliers[k]] = 1;
     }
+  return displaced;
+}
 
-  // Truth, in mm.
+// Truth, in mm: each defect's centre on the scanned surface (the plane lifted by the mean
+// residual within 1.5 mm of it, plus the defect's own displacement there).
+void writeTruth(const RealScanInjection& o, const PlaneFrame& f, const PlaneGrid& grid, InjectedScan& out) {
+  const Eigen::Vector3d& n = f.plane.normal;
   out.truth.min_size_mm = 0.8 * o.diameter_min_mm;
   out.truth.max_size_mm = 1.2 * o.diameter_max_mm;
   out.truth.viewpoint = out.viewpoint;
@@ -334,10 +355,10 @@ InjectedScan injectIntoRealScan(const RealScanInjection& o, std::uint64_t seed) 
   for (const Deformation& d : out.deformations) {
     double lift = 0.0;
     int near = 0;
-    grid.forEachNear(d.position, 1.5, [&](std::uint32_t k) { lift += residual[k], ++near; });
+    grid.forEachNear(d.position, 1.5, [&](std::uint32_t k) { lift += f.residual[k], ++near; });
     evaluation::TruthDeformation t;
     t.type = deformationTypeName(d.type);
-    t.center = plane.point + u * d.position.x() + v * d.position.y() +
+    t.center = f.plane.point + f.u * d.position.x() + f.v * d.position.y() +
                n * (lift / std::max(near, 1) + d.displacement(Eigen::Vector2d::Zero()));
     t.radius_mm = d.majorRadius();
     t.depth_mm = d.depth_mm;
@@ -347,8 +368,11 @@ InjectedScan injectIntoRealScan(const RealScanInjection& o, std::uint64_t seed) 
     t.normal = n;
     out.truth.deformations.push_back(t);
   }
+}
 
-  // Output points.
+// Output points: every one, organised as in the file, or only the finite ones.
+void outputPoints(const RealScanInjection& o, const XyzCloud& file, const std::vector<std::uint32_t>& finite,
+                  std::vector<Eigen::Vector3f> mm, std::vector<std::uint8_t> displaced, InjectedScan& out) {
   if (o.organised) {
     out.points = std::move(mm);
     out.displaced = std::move(displaced);
@@ -365,6 +389,32 @@ InjectedScan injectIntoRealScan(const RealScanInjection& o, std::uint64_t seed) 
     out.width = static_cast<std::uint32_t>(out.points.size());
     out.height = 1;
   }
+}
+
+}  // namespace
+
+InjectedScan injectIntoRealScan(const RealScanInjection& o, std::uint64_t seed) {
+  const std::string path = resolveDataFile(o.file).string();
+  checkOptions(o, path);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "scan file does not exist");
+  const XyzCloud file = readPcd(path);
+
+  InjectedScan out;
+  out.source = path;
+  out.viewpoint = file.sensor_origin_.head<3>().cast<double>() * o.unit_scale;
+  std::vector<std::uint32_t> finite;
+  std::vector<Eigen::Vector3f> mm = pointsInMm(file, o.unit_scale, finite);
+  if (finite.size() < 3) throw InputError(path, "the scan has fewer than 3 finite points");
+
+  const PlaneFrame frame = planeFrame(mm, finite, o, path, out);
+  const PlaneGrid grid(frame.st, o.probe_reach_mm);
+  out.pixel_noise_mm = pixelNoise(file, mm, frame, grid);
+  Random rng(seed);
+  out.deformations = placeDefects(o, grid, rng, path);
+  std::vector<std::uint8_t> displaced = displaceInliers(frame, out.deformations, mm);
+  writeTruth(o, frame, grid, out);
+  outputPoints(o, file, finite, std::move(mm), std::move(displaced), out);
   return out;
 }
 

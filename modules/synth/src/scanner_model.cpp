@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -65,62 +66,82 @@ private:
   std::vector<double> phase_;
 };
 
-}  // namespace
+// The scanner's camera: at the viewpoint, looking at look_at (the panel's centre by default).
+struct Camera {
+  Eigen::Vector3d vp, target, forward, right, up;
+};
 
-RangeGrid ScannerModel::scanWithSpacing(const PanelSurface& surface, std::uint64_t seed, double spacing_mm) const {
-  const ScannerParams& p = params_;
-  const Eigen::Vector3d vp = p.viewpoint;
-  const Eigen::Vector3d target = p.look_at ? *p.look_at : surface.point(Eigen::Vector2d::Zero());
-  const Eigen::Vector3d forward = (target - vp).normalized();
-  if (!forward.allFinite()) throw std::invalid_argument("scanner viewpoint and look_at coincide");
+Camera cameraFor(const ScannerParams& p, const PanelSurface& surface) {
+  Camera c;
+  c.vp = p.viewpoint;
+  c.target = p.look_at ? *p.look_at : surface.point(Eigen::Vector2d::Zero());
+  c.forward = (c.target - c.vp).normalized();
+  if (!c.forward.allFinite()) throw std::invalid_argument("scanner viewpoint and look_at coincide");
   Eigen::Vector3d up_hint = Eigen::Vector3d::UnitY();
-  if (std::abs(forward.dot(up_hint)) > 0.99) up_hint = Eigen::Vector3d::UnitX();
-  const Eigen::Vector3d right = forward.cross(up_hint).normalized();
-  const Eigen::Vector3d up = right.cross(forward);
+  if (std::abs(c.forward.dot(up_hint)) > 0.99) up_hint = Eigen::Vector3d::UnitX();
+  c.right = c.forward.cross(up_hint).normalized();
+  c.up = c.right.cross(c.forward);
+  return c;
+}
 
-  // Angular extent (as tangents on the image plane) of the outline, at the heights it can take.
+// The rays: tangents on the image plane from (tx_min, ty_min) in steps of the pitch.
+struct RayLattice {
   double tx_min = 1e300, tx_max = -1e300, ty_min = 1e300, ty_max = -1e300;
+  double pitch_x = 0.0, pitch_y = 0.0;
+  int nx = 0, ny = 0;
+};
+
+// The rays covering the outline at every height it can take: rays_x x rays_y across it when
+// given, otherwise a pitch of spacing_mm at the target's distance with a margin.
+RayLattice rayLattice(const ScannerParams& p, const PanelSurface& surface, const Camera& cam, double spacing_mm) {
+  RayLattice g;
   const PanelOutline& outline = surface.outline();
   const double perimeter = 2.0 * (outline.size_mm.x() + outline.size_mm.y());
   for (int k = 0; k < 512; ++k) {
     const Eigen::Vector2d xy = perimeterPoint(outline, perimeter * k / 512.0);
     for (double z : {surface.minHeight(), surface.maxHeight(), surface.undeformedHeight(xy)}) {
-      const Eigen::Vector3d d = Eigen::Vector3d(xy.x(), xy.y(), z) - vp;
-      const double depth = d.dot(forward);
+      const Eigen::Vector3d d = Eigen::Vector3d(xy.x(), xy.y(), z) - cam.vp;
+      const double depth = d.dot(cam.forward);
       if (depth <= 0.0) throw std::invalid_argument("the panel is not entirely in front of the scanner");
-      tx_min = std::min(tx_min, d.dot(right) / depth);
-      tx_max = std::max(tx_max, d.dot(right) / depth);
-      ty_min = std::min(ty_min, d.dot(up) / depth);
-      ty_max = std::max(ty_max, d.dot(up) / depth);
+      g.tx_min = std::min(g.tx_min, d.dot(cam.right) / depth);
+      g.tx_max = std::max(g.tx_max, d.dot(cam.right) / depth);
+      g.ty_min = std::min(g.ty_min, d.dot(cam.up) / depth);
+      g.ty_max = std::max(g.ty_max, d.dot(cam.up) / depth);
     }
   }
-  const double distance = (target - vp).norm();
-  double pitch_x = spacing_mm / distance, pitch_y = pitch_x;
-  int nx, ny;
+  const double distance = (cam.target - cam.vp).norm();
+  g.pitch_x = spacing_mm / distance;
+  g.pitch_y = g.pitch_x;
   if (p.rays_x > 1 && p.rays_y > 1) {
-    nx = p.rays_x;
-    ny = p.rays_y;
-    pitch_x = (tx_max - tx_min) / (nx - 1);
-    pitch_y = (ty_max - ty_min) / (ny - 1);
+    g.nx = p.rays_x;
+    g.ny = p.rays_y;
+    g.pitch_x = (g.tx_max - g.tx_min) / (g.nx - 1);
+    g.pitch_y = (g.ty_max - g.ty_min) / (g.ny - 1);
   } else {
     if (!(spacing_mm > 0.0)) throw std::invalid_argument("scanner spacing_mm must be positive");
-    const double mx = 0.01 * (tx_max - tx_min) + pitch_x, my = 0.01 * (ty_max - ty_min) + pitch_y;
-    tx_min -= mx; tx_max += mx; ty_min -= my; ty_max += my;
-    nx = static_cast<int>(std::floor((tx_max - tx_min) / pitch_x)) + 1;
-    ny = static_cast<int>(std::floor((ty_max - ty_min) / pitch_y)) + 1;
+    const double mx = 0.01 * (g.tx_max - g.tx_min) + g.pitch_x, my = 0.01 * (g.ty_max - g.ty_min) + g.pitch_y;
+    g.tx_min -= mx; g.tx_max += mx; g.ty_min -= my; g.ty_max += my;
+    g.nx = static_cast<int>(std::floor((g.tx_max - g.tx_min) / g.pitch_x)) + 1;
+    g.ny = static_cast<int>(std::floor((g.ty_max - g.ty_min) / g.pitch_y)) + 1;
   }
-  if (static_cast<double>(nx) * ny > 4.0e7)
-    throw std::invalid_argument("scanner ray grid of " + std::to_string(nx) + " x " + std::to_string(ny) +
+  if (static_cast<double>(g.nx) * g.ny > 4.0e7)
+    throw std::invalid_argument("scanner ray grid of " + std::to_string(g.nx) + " x " + std::to_string(g.ny) +
                                 " rays is too large; raise spacing_mm");
+  return g;
+}
 
-  RangeGrid grid;
-  grid.resize(nx, ny);
-  grid.origin = vp;
-  grid.footprint_per_mm = std::max(pitch_x, pitch_y);
+// What the scan's layout stream draws before any ray: holes (clear of the deformations),
+// sparse patches, the data edge's roughness and the ripple's phase.
+struct ScanLayout {
+  std::vector<Circle> holes, patches;
+  WaveField roughness;
+  Eigen::Vector2d ripple_k;
+  double ripple_phase;
+};
 
-  Random rng(seed);
-  Random layout = rng.fork(1), measure = rng.fork(2), extra = rng.fork(3);
-
+ScanLayout drawLayout(const ScannerParams& p, const PanelSurface& surface, Random& layout) {
+  const PanelOutline& outline = surface.outline();
+  const double perimeter = 2.0 * (outline.size_mm.x() + outline.size_mm.y());
   std::vector<Circle> holes, patches;
   for (int k = 0; k < p.holes; ++k) {
     for (int attempt = 0; attempt < 200; ++attempt) {
@@ -141,72 +162,101 @@ RangeGrid ScannerModel::scanWithSpacing(const PanelSurface& surface, std::uint64
   const Eigen::Vector2d ripple_k = Eigen::Vector2d(std::cos(ripple_angle), std::sin(ripple_angle)) *
                                    (2.0 * M_PI / std::max(p.ripple_wavelength_mm, 1e-6));
   const double ripple_phase = layout.uniform(0.0, 2.0 * M_PI);
+  return ScanLayout{std::move(holes), std::move(patches), roughness, ripple_k, ripple_phase};
+}
 
-  for (const Circle& h : holes) grid.holes.push_back({h.center, h.radius});
-  for (const Circle& c : patches) grid.sparse_patches.push_back({c.center, c.radius});
+// The measured range along `ray` of a hit at incidence cos_inc, or none when the point is
+// not measured: dropped at grazing incidence, in a hole, in a sparse patch, or eaten by the
+// rough data edge. Noise grows with incidence and near the edge (with mixed pixels there);
+// the ripple is added last.
+std::optional<double> measuredRange(const ScannerParams& p, const PanelSurface& surface, const ScanLayout& layout,
+                                    Random& measure, const SurfaceHit& hit, double cos_inc) {
+  const double incidence_deg = std::acos(std::min(1.0, cos_inc)) * 180.0 / M_PI;
+  if (incidence_deg > p.dropout_start_deg) {
+    const double f = (incidence_deg - p.dropout_start_deg) / (p.dropout_full_deg - p.dropout_start_deg);
+    if (measure.chance(f)) return std::nullopt;
+  }
+  const Eigen::Vector2d xy(hit.point.x(), hit.point.y());
+  bool in_hole = false;
+  for (const Circle& h : layout.holes) in_hole = in_hole || (xy - h.center).norm() < h.radius;
+  if (in_hole) return std::nullopt;
+  bool dropped = false;
+  for (const Circle& c : layout.patches)
+    if ((xy - c.center).norm() < c.radius && !measure.chance(p.patch_keep_fraction)) dropped = true;
+  if (dropped) return std::nullopt;
+
+  double range = hit.range;
+  double sigma = p.noise_sigma_mm * (1.0 + p.noise_incidence_gain * (1.0 / std::max(cos_inc, 0.05) - 1.0));
+  if (p.border_roughness_mm > 0.0 || p.border_band_mm > 0.0) {
+    const double edge = surface.edgeDistance(xy);
+    const double eaten = p.border_roughness_mm * (0.8 * layout.roughness(xy) + 0.2 * measure.uniform());
+    if (edge < eaten) return std::nullopt;
+    const double inside = edge - eaten;
+    if (p.border_band_mm > 0.0 && inside < p.border_band_mm) {
+      const double closeness = 1.0 - inside / p.border_band_mm;  // 1 at the data edge
+      if (measure.chance(p.border_dropout * closeness)) return std::nullopt;
+      sigma = std::hypot(sigma, p.border_sigma_mm * closeness);
+      if (measure.chance(p.mixed_pixel_fraction)) range += measure.uniform(0.0, p.mixed_pixel_mm) * closeness;
+    }
+  }
+  if (sigma > 0.0) range += measure.normal(0.0, sigma);
+  if (p.ripple_amplitude_mm > 0.0) range += p.ripple_amplitude_mm * std::sin(layout.ripple_k.dot(xy) + layout.ripple_phase);
+  return range;
+}
+
+// Outliers: `p.outliers` distinct valid points pushed along their ray by a random offset.
+void addOutliers(const ScannerParams& p, Random& extra, RangeGrid& grid) {
+  std::vector<std::size_t> candidates;
+  for (std::size_t k = 0; k < grid.size(); ++k)
+    if (grid.valid[k]) candidates.push_back(k);
+  const int n = std::min<int>(p.outliers, static_cast<int>(candidates.size()));
+  for (int k = 0; k < n; ++k) {
+    // Partial Fisher-Yates: a distinct point each time.
+    const std::size_t pick = k + extra.index(candidates.size() - k);
+    std::swap(candidates[k], candidates[pick]);
+    const std::size_t idx = candidates[k];
+    const double offset = extra.uniform(p.outlier_min_mm, p.outlier_max_mm) * (extra.chance(0.5) ? 1.0 : -1.0);
+    grid.points[idx] += offset * grid.rays[idx];
+    grid.outlier[idx] = 1;
+  }
+}
+
+}  // namespace
+
+RangeGrid ScannerModel::scanWithSpacing(const PanelSurface& surface, std::uint64_t seed, double spacing_mm) const {
+  const ScannerParams& p = params_;
+  const Camera cam = cameraFor(p, surface);
+  const RayLattice rays = rayLattice(p, surface, cam, spacing_mm);
+  RangeGrid grid;
+  grid.resize(rays.nx, rays.ny);
+  grid.origin = cam.vp;
+  grid.footprint_per_mm = std::max(rays.pitch_x, rays.pitch_y);
+
+  Random rng(seed);
+  Random layout_rng = rng.fork(1), measure = rng.fork(2), extra = rng.fork(3);
+  const ScanLayout layout = drawLayout(p, surface, layout_rng);
+  for (const Circle& h : layout.holes) grid.holes.push_back({h.center, h.radius});
+  for (const Circle& c : layout.patches) grid.sparse_patches.push_back({c.center, c.radius});
 
   const double cos_full = std::cos(p.dropout_full_deg * M_PI / 180.0);
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
+  for (int j = 0; j < rays.ny; ++j)
+    for (int i = 0; i < rays.nx; ++i) {
       const std::size_t idx = grid.index(i, j);
-      const double tx = tx_min + i * pitch_x, ty = ty_min + j * pitch_y;
-      const Eigen::Vector3d ray = (forward + tx * right + ty * up).normalized();
+      const double tx = rays.tx_min + i * rays.pitch_x, ty = rays.ty_min + j * rays.pitch_y;
+      const Eigen::Vector3d ray = (cam.forward + tx * cam.right + ty * cam.up).normalized();
       grid.rays[idx] = ray;
-      const auto hit = surface.intersect(vp, ray);
+      const auto hit = surface.intersect(cam.vp, ray);
       if (!hit) continue;
       grid.ideal[idx] = hit->point;
       grid.normals[idx] = hit->normal;
       const double cos_inc = std::abs(hit->normal.dot(ray));
       if (cos_inc <= cos_full) continue;
-      const double incidence_deg = std::acos(std::min(1.0, cos_inc)) * 180.0 / M_PI;
-      if (incidence_deg > p.dropout_start_deg) {
-        const double f = (incidence_deg - p.dropout_start_deg) / (p.dropout_full_deg - p.dropout_start_deg);
-        if (measure.chance(f)) continue;
-      }
-      const Eigen::Vector2d xy(hit->point.x(), hit->point.y());
-      bool in_hole = false;
-      for (const Circle& h : holes) in_hole = in_hole || (xy - h.center).norm() < h.radius;
-      if (in_hole) continue;
-      bool dropped = false;
-      for (const Circle& c : patches)
-        if ((xy - c.center).norm() < c.radius && !measure.chance(p.patch_keep_fraction)) dropped = true;
-      if (dropped) continue;
-
-      double range = hit->range;
-      double sigma = p.noise_sigma_mm * (1.0 + p.noise_incidence_gain * (1.0 / std::max(cos_inc, 0.05) - 1.0));
-      if (p.border_roughness_mm > 0.0 || p.border_band_mm > 0.0) {
-        const double edge = surface.edgeDistance(xy);
-        const double eaten = p.border_roughness_mm * (0.8 * roughness(xy) + 0.2 * measure.uniform());
-        if (edge < eaten) continue;
-        const double inside = edge - eaten;
-        if (p.border_band_mm > 0.0 && inside < p.border_band_mm) {
-          const double closeness = 1.0 - inside / p.border_band_mm;  // 1 at the data edge
-          if (measure.chance(p.border_dropout * closeness)) continue;
-          sigma = std::hypot(sigma, p.border_sigma_mm * closeness);
-          if (measure.chance(p.mixed_pixel_fraction)) range += measure.uniform(0.0, p.mixed_pixel_mm) * closeness;
-        }
-      }
-      if (sigma > 0.0) range += measure.normal(0.0, sigma);
-      if (p.ripple_amplitude_mm > 0.0) range += p.ripple_amplitude_mm * std::sin(ripple_k.dot(xy) + ripple_phase);
-      grid.points[idx] = vp + range * ray;
+      const std::optional<double> range = measuredRange(p, surface, layout, measure, *hit, cos_inc);
+      if (!range) continue;
+      grid.points[idx] = cam.vp + *range * ray;
       grid.valid[idx] = 1;
     }
-
-  if (p.outliers > 0) {
-    std::vector<std::size_t> candidates;
-    for (std::size_t k = 0; k < grid.size(); ++k)
-      if (grid.valid[k]) candidates.push_back(k);
-    const int n = std::min<int>(p.outliers, static_cast<int>(candidates.size()));
-    for (int k = 0; k < n; ++k) {
-      // Partial Fisher-Yates: a distinct point each time.
-      const std::size_t pick = k + extra.index(candidates.size() - k);
-      std::swap(candidates[k], candidates[pick]);
-      const std::size_t idx = candidates[k];
-      const double offset = extra.uniform(p.outlier_min_mm, p.outlier_max_mm) * (extra.chance(0.5) ? 1.0 : -1.0);
-      grid.points[idx] += offset * grid.rays[idx];
-      grid.outlier[idx] = 1;
-    }
-  }
+  if (p.outliers > 0) addOutliers(p, extra, grid);
   return grid;
 }
 
