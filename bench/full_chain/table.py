@@ -32,19 +32,28 @@ def main(args):
         kind, path = a.split(":", 1)
         runs[kind].append(read_run(path))
     kinds = [(k, label) for k, label in KINDS if runs[k]]
-    first = runs[kinds[-1][0]][0]
-    names = [n for n, _ in first["stages"]]
+    # Stages by name, in our chain's order then any only the baseline has: the two chains need
+    # not have the same stages (a stage added or removed shows as "-" on the other side).
+    names = []
+    for k, _ in sorted(kinds, key=lambda kl: not kl[0].startswith("ours")):
+        names += [n for n, _ in runs[k][0]["stages"] if n not in names]
 
     def med(kind, f):
         return statistics.median(f(r) for r in runs[kind])
 
+    def stage_seconds(r, name):
+        return sum(t for n, t in r["stages"] if n == name)
+
     header = "| stage |" + "".join(f" {label} s | share |" for _, label in kinds)
     print(header)
     print("|---|" + "---:|---:|" * len(kinds))
-    for i, name in enumerate(names):
+    for name in names:
         row = f"| {name} |"
         for k, _ in kinds:
-            s = med(k, lambda r: r["stages"][i][1])
+            if not any(n == name for n, _ in runs[k][0]["stages"]):
+                row += " - | |"
+                continue
+            s = med(k, lambda r: stage_seconds(r, name))
             row += f" {s:.3f} | {100 * s / med(k, lambda r: r['wall']):.0f} % |"
         print(row)
     row = "| outside the stages (start, read, report) |"
