@@ -17,8 +17,7 @@ struct CurvatureStage {
   Parameters p;
   explicit CurvatureStage(const Parameters& params) : p(params) {}
   void run(RunContext& context) {
-    if (!context.data.mesh || context.data.mesh->triangles.empty()) throw InputError("analysis.curvature", "there is no mesh to analyse");
-    const double edge = geometry::meanEdgeLength(*context.data.mesh);
+    const double edge = geometry::meanEdgeLength(requireMesh(context, "analysis.curvature", "to analyse"));
     const double radius = p.isAuto("radius") ? std::max(0.5 * context.min_size_mm, 2.5 * edge) : p.getDouble("radius");
     const double min_points = p.isAuto("min_cluster_size") ? autoMinClusterSize(context, edge) : p.getDouble("min_cluster_size");
     analysis::CurvatureDetector detector;

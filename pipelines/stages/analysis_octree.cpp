@@ -22,8 +22,7 @@ struct OctreeAnalysisStage {
   explicit OctreeAnalysisStage(const Parameters& params) : p(params) {}
 
   void run(RunContext& context) {
-    if (!context.data.mesh || context.data.mesh->triangles.empty())
-      throw InputError("analysis.octree", "there is no mesh to analyse");
+    requireMesh(context, "analysis.octree", "to analyse");
     analysis::OctreeAnalysis a;
     a.setInputMesh(context.data.mesh);
     a.setVariant(analysis::parseVariant(p.getString("variant")));

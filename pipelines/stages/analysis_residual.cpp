@@ -17,8 +17,7 @@ struct ResidualStage {
   Parameters p;
   explicit ResidualStage(const Parameters& params) : p(params) {}
   void run(RunContext& context) {
-    if (!context.data.mesh || context.data.mesh->triangles.empty()) throw InputError("analysis.residual", "there is no mesh to analyse");
-    const double edge = geometry::meanEdgeLength(*context.data.mesh);
+    const double edge = geometry::meanEdgeLength(requireMesh(context, "analysis.residual", "to analyse"));
     const double radius = p.isAuto("fit_radius") ? std::max(context.max_size_mm, 10.0 * edge) : p.getDouble("fit_radius");
     const double min_points = p.isAuto("min_cluster_size") ? autoMinClusterSize(context, edge) : p.getDouble("min_cluster_size");
     analysis::ResidualDetector detector;

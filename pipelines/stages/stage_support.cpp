@@ -20,6 +20,12 @@ const Cloud& requireCloud(const RunContext& context) {
   return *context.data.cloud;
 }
 
+const geometry::TriangleMesh& requireMesh(const RunContext& context, const char* stage, const char* purpose) {
+  if (!context.data.mesh || context.data.mesh->triangles.empty())
+    throw InputError(stage, std::string("there is no mesh ") + purpose);
+  return *context.data.mesh;
+}
+
 void setCloud(RunContext& context, CloudPtr cloud, bool has_normals) {
   if (!cloud || cloud->empty()) throw InputError(context.input_path, "no points left");
   context.data.cloud = std::move(cloud);

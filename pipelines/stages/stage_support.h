@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "dingdent/geometry/cloud_fwd.h"
+#include "dingdent/geometry/triangle_mesh.h"
 #include "dingdent/pipeline/stage.h"
 #include "dingdent/pipeline/stage_registry.h"
 
@@ -18,6 +19,10 @@ namespace dingdent::pipeline::stages {
 
 // The context's cloud; throws InputError when there is none or it is empty.
 const Cloud& requireCloud(const RunContext& context);
+
+// The context's mesh; throws InputError(stage, "there is no mesh " + purpose) when there is
+// none or it has no triangles (purpose: "to analyse", "to smooth: ...").
+const geometry::TriangleMesh& requireMesh(const RunContext& context, const char* stage, const char* purpose);
 
 // Puts a stage's result cloud into the context; an empty result is an InputError
 // ("no points left").

@@ -14,8 +14,7 @@ struct LaplacianStage {
   Parameters p;
   explicit LaplacianStage(const Parameters& params) : p(params) {}
   void run(RunContext& context) {
-    if (!context.data.mesh || context.data.mesh->triangles.empty())
-      throw InputError("surface.laplacian", "no mesh to smooth: put a mesher (surface.ball_pivoting) before this stage");
+    requireMesh(context, "surface.laplacian", "to smooth: put a mesher (surface.ball_pivoting) before this stage");
     surface::LaplacianSmoothing smoothing;
     smoothing.setInputMesh(context.data.mesh);
     const bool taubin = p.getString("method") == "taubin";
