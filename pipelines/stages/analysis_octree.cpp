@@ -10,13 +10,6 @@
 namespace dingdent::pipeline::stages {
 namespace {
 
-ParamSpec autoInteger(std::string name, std::string help, double min, double max) {
-  ParamSpec s = ParamSpec::integer(std::move(name), 0, std::move(help), min, max);
-  s.default_value = std::monostate{};
-  s.allow_auto = true;
-  return s;
-}
-
 struct OctreeAnalysisStage {
   Parameters p;
   explicit OctreeAnalysisStage(const Parameters& params) : p(params) {}
@@ -82,8 +75,8 @@ void registerAnalysisOctree(StageRegistry& registry) {
                          "triangle_area: triangle normals, area weights (the chapter); triangle_uniform: equal "
                          "weights; point_uniform: averaged vertex normals, equal weights (Woo et al. 2002)"),
        ParamSpec::choice("metric", "s", {"s", "sigma"}, "s: aggregate of parent, node and children sigma (eq. 7); sigma: the node alone"),
-       autoInteger("level", "analysis level L (2^L cells per axis); auto: the coarsest level whose cell edge is <= "
-                            "cell_fraction * --min-size, lowered until a cell spans >= 4 mean triangle edges", 0, 20),
+       ParamSpec::integerAuto("level", "analysis level L (2^L cells per axis); auto: the coarsest level whose cell edge is <= "
+                                       "cell_fraction * --min-size, lowered until a cell spans >= 4 mean triangle edges", 0, 20),
        ParamSpec::real("cell_fraction", analysis::OctreeAnalysis::kDefaultCellFraction,
                        "cell edge at the derived level, as a fraction of --min-size", 0.01, 100),
        ParamSpec::choice("threshold", "auto", {"value", "bin", "percentile", "auto"},
