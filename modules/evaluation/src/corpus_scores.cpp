@@ -6,6 +6,8 @@
 #include <set>
 #include <sstream>
 
+#include "dingdent/common/format.h"
+
 namespace dingdent::evaluation {
 namespace {
 
@@ -26,13 +28,6 @@ std::string rateText(const RateWithInterval& r) {
   const Interval i = r.interval();
   return number(r.value()) + " [" + number(i.low, "%.2f") + ", " + number(i.high, "%.2f") + "] (" +
          std::to_string(r.successes) + "/" + std::to_string(r.trials) + ")";
-}
-
-std::string csvCell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 
 // The match of each detection, by detection index (null: a false detection).

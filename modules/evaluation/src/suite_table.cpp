@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "dingdent/common/format.h"
+
 namespace dingdent::evaluation {
 
 std::string formatRatio(double value, bool for_csv) {
@@ -30,12 +32,6 @@ std::string seconds(double s) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.1f", s);
   return buffer;
-}
-std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 }  // namespace
 
@@ -105,7 +101,7 @@ std::string SuiteTable::csv() const {
   auto line = [&](const std::string& name, const std::string& status, const EvaluationMetrics& m,
                   const TargetScopeMetrics& target, double secs) {
     const EvaluationMetrics& t = target.metrics;
-    out << csvField(name) << "," << csvField(status) << "," << m.truths << "," << m.detections << "," << m.true_positives
+    out << csvCell(name) << "," << csvCell(status) << "," << m.truths << "," << m.detections << "," << m.true_positives
         << "," << m.falsePositives() << "," << m.falseNegatives() << "," << formatRatio(m.recall(), true) << ","
         << formatRatio(m.precision(), true) << "," << formatRatio(m.f1(), true) << ","
         << formatRatio(m.typeAccuracy(), true) << "," << formatRatio(m.meanLocalizationError(), true) << ","
@@ -120,7 +116,7 @@ std::string SuiteTable::csv() const {
     if (r.ran)
       line(r.scan, "ok", r.metrics, r.target, r.seconds);
     else
-      out << csvField(r.scan) << "," << csvField("failed: " + r.error) << "," << r.metrics.truths << ",,,,,,,,,,"
+      out << csvCell(r.scan) << "," << csvCell("failed: " + r.error) << "," << r.metrics.truths << ",,,,,,,,,,"
           << seconds(r.seconds) << "," << r.target.metrics.truths << ",,,,,,," << r.target.out_of_scope_truths << ",\n";
   }
   line("total", "ok", total(), targetTotal(), total_seconds);

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "dingdent/common/format.h"
 #include "dingdent/evaluation/score_statistics.h"
 #include "dingdent/evaluation/suite_table.h"
 
@@ -23,12 +24,6 @@ std::string shortest(double v) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.6g", v);
   return buffer;
-}
-std::string csvCell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 std::string mdCell(const std::string& s) {
   std::string out;
