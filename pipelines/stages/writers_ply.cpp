@@ -26,7 +26,7 @@ std::array<unsigned char, 3> ramp(double t) {
 }
 
 // The mesh with what the analysis and segmentation found on it, for viewers: per-vertex s,
-// the segment id (0: none) and colours by s from 0 to twice the threshold.
+// the segment id (an int property; 0: none) and colours by s from 0 to twice the threshold.
 io::MeshExtras meshExtras(const RunContext& context) {
   io::MeshExtras extras;
   const auto& mesh = *context.data.mesh;
@@ -43,7 +43,7 @@ io::MeshExtras meshExtras(const RunContext& context) {
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
       if (const int s = context.data.segments->triangle_segment[t])
         for (int k = 0; k < 3; ++k) label[static_cast<std::size_t>(mesh.triangles[t][k])] = static_cast<float>(s);
-    extras.scalars.push_back({"segment", std::move(label)});
+    extras.scalars.push_back({"segment", std::move(label), /*integer=*/true});
   }
   return extras;
 }
@@ -72,7 +72,7 @@ void registerWritersPly(StageRegistry& registry) {
   registry.add(makeStageInfo<WritePly>(
       "writers.ply",
       "Writes the current mesh (or cloud) as binary PLY into the output folder. After the analysis, the mesh carries "
-      "per-vertex s, the segment id (0: none) and colours by s (blue 0 .. red 2 x the threshold).",
+      "per-vertex s, the segment id (an int property; 0: none) and colours by s (blue 0 .. red 2 x the threshold).",
       {ParamSpec::text("filename", "processed.ply", "file name inside the output folder"),
        ParamSpec::choice("what", "auto", {"auto", "cloud", "mesh"}, "auto: the mesh when there is one, else the cloud")},
       bits(DataKind::Points), 0, false));

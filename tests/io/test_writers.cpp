@@ -4,6 +4,7 @@
 #include <pcl/point_types.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <limits>
@@ -120,7 +121,7 @@ TEST(WriteMesh, PlyCarriesScalarsAndColours) {
   TempDir dir;
   const geometry::TriangleMesh mesh = sampleMesh(true);
   io::MeshExtras extras;
-  io::VertexScalar s{"s", {}}, label{"segment", {}};
+  io::VertexScalar s{"s", {}}, label{"segment", {}, /*integer=*/true};
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     s.values.push_back(0.25f * float(i));
     label.values.push_back(float(i % 3));
@@ -134,13 +135,14 @@ TEST(WriteMesh, PlyCarriesScalarsAndColours) {
   ASSERT_NE(end, std::string::npos);
   const std::string header = bytes.substr(0, end);
   for (const char* line : {"format binary_little_endian 1.0", "element vertex 16", "property float nx",
-                           "property uchar red", "property uchar blue", "property float s\n", "property float segment\n",
+                           "property uchar red", "property uchar blue", "property float s\n", "property int segment\n",
                            "element face 18", "property list uchar int vertex_indices"})
     EXPECT_NE(header.find(line), std::string::npos) << line;
   // Vertex 5's record: x y z nx ny nz r g b s segment.
   const std::size_t record = 4 * 6 + 3 + 4 * 2;
   const char* v5 = bytes.data() + end + 11 + 5 * record;
-  float x, sv, seg;
+  float x, sv;
+  std::int32_t seg;
   std::memcpy(&x, v5, 4);
   EXPECT_EQ(x, mesh.vertices[5].x());
   EXPECT_EQ(static_cast<unsigned char>(v5[24]), 5);
@@ -149,7 +151,7 @@ TEST(WriteMesh, PlyCarriesScalarsAndColours) {
   std::memcpy(&sv, v5 + 27, 4);
   std::memcpy(&seg, v5 + 31, 4);
   EXPECT_FLOAT_EQ(sv, 1.25f);
-  EXPECT_FLOAT_EQ(seg, 2.0f);
+  EXPECT_EQ(seg, 2);
   EXPECT_EQ(bytes.size(), end + 11 + 16 * record + 18 * 13);
   // PCL's reader takes it back, extras and all.
   expectSameMesh(mesh, io::readScan(path), true, 0.0f);

@@ -1,6 +1,7 @@
 #include "ply_mesh_writer.h"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -50,7 +51,7 @@ void writePlyMesh(const std::string& path, const geometry::TriangleMesh& mesh, c
   header += "property float x\nproperty float y\nproperty float z\n";
   if (normals) header += "property float nx\nproperty float ny\nproperty float nz\n";
   if (colors) header += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
-  for (const auto& s : extras.scalars) header += "property float " + s.name + "\n";
+  for (const auto& s : extras.scalars) header += (s.integer ? "property int " : "property float ") + s.name + "\n";
   header += "element face " + std::to_string(mesh.triangles.size()) + "\n";
   header += "property list uchar int vertex_indices\nend_header\n";
 
@@ -62,7 +63,12 @@ void writePlyMesh(const std::string& path, const geometry::TriangleMesh& mesh, c
       for (int k = 0; k < 3; ++k) body.put<float>(mesh.vertex_normals[i][k]);
     if (colors)
       for (int k = 0; k < 3; ++k) body.put<std::uint8_t>(extras.colors[i][k]);
-    for (const auto& s : extras.scalars) body.put<float>(s.values[i]);
+    for (const auto& s : extras.scalars) {
+      if (s.integer)
+        body.put<std::int32_t>(static_cast<std::int32_t>(std::lround(s.values[i])));
+      else
+        body.put<float>(s.values[i]);
+    }
   }
   for (const auto& t : mesh.triangles) {
     body.put<std::uint8_t>(3);

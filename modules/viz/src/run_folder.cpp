@@ -5,6 +5,7 @@
 #include <pcl/io/ply_io.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -78,6 +79,7 @@ std::optional<AnalysisSummary> parseAnalysis(const nlohmann::json& stages) {
 }
 
 // Reads x y z [nx ny nz] [s] [segment] and the faces of a PLY mesh; false when it has no faces.
+// segment is an int property (a float one in runs written before writers.ply wrote ints).
 bool readMeshFile(const fs::path& path, RunFolder& run) {
   pcl::PolygonMesh blob;
   if (pcl::io::loadPLYFile(path.string(), blob) < 0 || blob.polygons.empty()) return false;
@@ -86,6 +88,11 @@ bool readMeshFile(const fs::path& path, RunFolder& run) {
   auto field = [&](const char* name) -> const pcl::PCLPointField* {
     for (const auto& f : cloud.fields)
       if (f.name == name && f.datatype == pcl::PCLPointField::FLOAT32 && f.count == 1) return &f;
+    return nullptr;
+  };
+  auto intField = [&](const char* name) -> const pcl::PCLPointField* {
+    for (const auto& f : cloud.fields)
+      if (f.name == name && f.datatype == pcl::PCLPointField::INT32 && f.count == 1) return &f;
     return nullptr;
   };
   auto value = [&](const pcl::PCLPointField* f, std::size_t i) {
@@ -119,6 +126,13 @@ bool readMeshFile(const fs::path& path, RunFolder& run) {
   if (const auto* fg = field("segment")) {
     run.vertex_segment.resize(n);
     for (std::size_t i = 0; i < n; ++i) run.vertex_segment[i] = value(fg, i);
+  } else if (const auto* fi = intField("segment")) {
+    run.vertex_segment.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::int32_t v;
+      std::memcpy(&v, &cloud.data[i * cloud.point_step + fi->offset], sizeof v);
+      run.vertex_segment[i] = static_cast<float>(v);
+    }
   }
   run.mesh = mesh;
   run.mesh_file = path;

@@ -18,6 +18,7 @@ void writeCloud(const std::string& path, const Cloud& cloud, bool with_normals);
 struct VertexScalar {
   std::string name;            // PLY property name, e.g. "s" or "segment"
   std::vector<float> values;   // one per vertex
+  bool integer = false;        // written as "property int" (values rounded), for labels; else float
 };
 struct MeshExtras {
   std::vector<VertexScalar> scalars;
