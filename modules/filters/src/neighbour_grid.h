@@ -113,6 +113,12 @@ private:
   std::int64_t coord(int axis, double v) const;
   // nearestK over the occupied cells ranked by distance: for a query far from every point.
   void nearestKByCells(const float* q, std::size_t want, std::vector<std::pair<float, int>>& out) const;
+  // How many cells around a query's cell a radius search of squared radius r2 must visit: the
+  // radius, padded for rounding and by the points' distance from their cell centres (slack_).
+  std::int64_t searchRing(float r2) const {
+    const double pad = std::sqrt(static_cast<double>(r2)) * (1.0 + 1e-5) + slack_;
+    return static_cast<std::int64_t>(std::ceil(pad / cell_));
+  }
   // The non-empty runs of points in the cells within `ring` cells of cell c (a cube).
   void block(std::size_t c, std::int64_t ring, std::vector<std::pair<std::uint32_t, std::uint32_t>>& runs) const;
   // Whether every point outside block(c, ring) is farther than sqrt(d2) from q.
@@ -146,8 +152,7 @@ private:
 template <class F>
 void NeighbourGrid::radiusForAll(float r2, int threads, F&& f) const {
   if (!(r2 > 0.0f)) return;
-  const double pad = std::sqrt(static_cast<double>(r2)) * (1.0 + 1e-5) + slack_;
-  const auto ring = static_cast<std::int64_t>(std::ceil(pad / cell_));
+  const std::int64_t ring = searchRing(r2);
   parallelFor(static_cast<std::int64_t>(cell_key_.size()), threads, [&](std::int64_t c) {
     thread_local std::vector<std::pair<std::uint32_t, std::uint32_t>> runs;
     thread_local std::vector<std::pair<float, int>> out;
@@ -180,8 +185,7 @@ void NeighbourGrid::radiusForAll(float r2, int threads, F&& f) const {
 template <class W, class F>
 void NeighbourGrid::unsortedRadiusForSome(float r2, int threads, W&& want, F&& f) const {
   if (!(r2 > 0.0f)) return;
-  const double pad = std::sqrt(static_cast<double>(r2)) * (1.0 + 1e-5) + slack_;
-  const auto ring = static_cast<std::int64_t>(std::ceil(pad / cell_));
+  const std::int64_t ring = searchRing(r2);
   parallelFor(static_cast<std::int64_t>(cell_key_.size()), threads, [&](std::int64_t c) {
     thread_local std::vector<std::pair<std::uint32_t, std::uint32_t>> runs;
     thread_local std::vector<std::pair<float, int>> out;
