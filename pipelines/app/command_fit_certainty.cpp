@@ -32,9 +32,9 @@ struct FitArgs {
 
 // AUROC on the rows fitted: how well the model separates what it was fitted on (not evidence
 // of how it does on unseen scans: evaluate-suite on a test split says that).
-double fittedAuroc(const classification::CertaintyModel& model, const evaluation::CandidateEvidence& evidence) {
+double fittedAuroc(const classification::CertaintyModel& model, const Eigen::MatrixXd& rows,
+                   const evaluation::CandidateEvidence& evidence) {
   std::vector<double> real, other;
-  const Eigen::MatrixXd rows = evidence.matrix();
   for (Eigen::Index r = 0; r < rows.rows(); ++r)
     (evidence.labels[static_cast<std::size_t>(r)] ? real : other).push_back(model.probability(rows.row(r).transpose()));
   return evaluation::auroc(real, other);
@@ -52,10 +52,10 @@ std::vector<int> sceneGroups(const evaluation::CandidateEvidence& evidence) {
 }
 
 // The out-of-fold figures: how the model does on the runs' scenes it was not fitted on.
-void printCrossValidation(const FitArgs& args, const evaluation::CandidateEvidence& evidence,
+void printCrossValidation(const FitArgs& args, const Eigen::MatrixXd& rows, const evaluation::CandidateEvidence& evidence,
                           const classification::CertaintyFitSettings& settings) {
   if (args.folds < 2) return;
-  const auto p = classification::crossValidatedProbabilities(evidence.matrix(), evidence.labels, sceneGroups(evidence),
+  const auto p = classification::crossValidatedProbabilities(rows, evidence.labels, sceneGroups(evidence),
                                                              args.folds, evidence.features, settings);
   std::vector<double> real, other, certainty;
   std::vector<bool> correct;
@@ -72,10 +72,11 @@ void printCrossValidation(const FitArgs& args, const evaluation::CandidateEviden
               fixed(evaluation::calibration(certainty, correct).expected_calibration_error, 3).c_str(), kept, kept_real);
 }
 
-void printModel(const classification::CertaintyFitResult& fit, const evaluation::CandidateEvidence& evidence) {
+void printModel(const classification::CertaintyFitResult& fit, const Eigen::MatrixXd& rows,
+                const evaluation::CandidateEvidence& evidence) {
   std::printf("candidates: %zu (%zu real)\n", evidence.rows.size(), evidence.positives());
   std::printf("iterations: %d, mean log loss %s, AUROC on the rows fitted %s\n", fit.iterations, fixed(fit.log_loss, 4).c_str(),
-              fixed(fittedAuroc(fit.model, evidence), 3).c_str());
+              fixed(fittedAuroc(fit.model, rows, evidence), 3).c_str());
   std::printf("%-20s %9s %9s %9s\n", "feature", "weight", "mean", "scale");
   for (std::size_t i = 0; i < fit.model.features.size(); ++i) {
     const auto k = static_cast<Eigen::Index>(i);
@@ -86,23 +87,26 @@ void printModel(const classification::CertaintyFitResult& fit, const evaluation:
 
 int runFit(const FitArgs& args) {
   if (!(args.ridge >= 0.0) || !std::isfinite(args.ridge)) throw InputError("--ridge", "must be a non-negative number");
+  if (!(args.tolerance_mm >= 0.0) || !std::isfinite(args.tolerance_mm))
+    throw InputError("--tolerance", "must be a non-negative number of mm");
   evaluation::CandidateEvidence evidence;
   for (const auto& suite : args.suites) evaluation::addSuiteEvidence(suite, args.tolerance_mm, evidence);
   if (evidence.features != classification::evidenceNames())
     throw InputError(args.suites.front(), "its runs' evidence was measured by another version of dingdent (rerun evaluate-suite)");
+  const Eigen::MatrixXd rows = evidence.matrix();
   classification::CertaintyFitSettings settings;
   settings.ridge = args.ridge;
   classification::CertaintyFitResult fit;
   try {
-    fit = classification::fitCertaintyModel(evidence.matrix(), evidence.labels, evidence.features, settings);
+    fit = classification::fitCertaintyModel(rows, evidence.labels, evidence.features, settings);
   } catch (const std::invalid_argument& e) {
     throw InputError(args.suites.front(), e.what());
   }
   fit.model.fitted_on = args.fitted_on.empty() ? std::to_string(evidence.rows.size()) + " candidates of " +
                                                      std::to_string(args.suites.size()) + " evaluate-suite folder(s)"
                                                : args.fitted_on;
-  printModel(fit, evidence);
-  printCrossValidation(args, evidence, settings);
+  printModel(fit, rows, evidence);
+  printCrossValidation(args, rows, evidence, settings);
   writeTextAtomically(args.output, pipeline::certaintyModelYaml(fit.model));
   std::printf("model: %s\n", args.output.c_str());
   return 0;

@@ -4,20 +4,14 @@
 #include <pcl/point_types.h>
 
 #include <cmath>
-#include <sstream>
 
+#include "dingdent/common/format.h"
 #include "dingdent/common/log.h"
 #include "dingdent/filters/normal_estimation.h"
 #include "dingdent/geometry/pcl_conversion.h"
 
 namespace dingdent::pipeline {
 namespace {
-
-std::string vecText(const Eigen::Vector3f& v) {
-  std::ostringstream os;
-  os << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
-  return os.str();
-}
 
 // One line, because a file whose normals face the concave side may be right (a sill, a
 // panel seen from inside on purpose): the operator is told how to overrule it, not stopped.
@@ -55,14 +49,15 @@ Eigen::Vector3f viewpointFromShape(const Cloud& cloud, Viewpoint& viewpoint, fil
   if (crown_out) *crown_out = crown;
   if (crown.decided) {
     viewpoint = {crown.viewpoint(), kCrownSource};
+    const Eigen::Vector3f& toward = *viewpoint.position;
     log::info("no viewpoint given: the outside is the panel's convex side (" + crown.describe() + "), toward " +
-              vecText(*viewpoint.position) + " (use --viewpoint X,Y,Z if the panel is seen from inside)");
+              pointText(toward.x(), toward.y(), toward.z()) + " (use --viewpoint X,Y,Z if the panel is seen from inside)");
     return *viewpoint.position;
   }
   const Eigen::Vector3f vp = filters::heuristicViewpoint(cloud);
   viewpoint = {vp, kHeuristicSource};
   log::warn("no viewpoint given and the panel too flat to tell its outside (" + crown.describe() +
-            "): assuming the scanner at " + vecText(vp) +
+            "): assuming the scanner at " + pointText(vp.x(), vp.y(), vp.z()) +
             " mm, on the +z side of the cloud's least principal axis (use --viewpoint X,Y,Z)");
   return vp;
 }

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "dingdent/common/error.h"
+#include "dingdent/common/format.h"
 #include "dingdent/common/log.h"
 #include "dingdent/filters/normal_estimation.h"
 #include "dingdent/geometry/pcl_conversion.h"
@@ -23,12 +24,6 @@ namespace dingdent::pipeline {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string vecText(const Eigen::Vector3f& v) {
-  std::ostringstream os;
-  os << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
-  return os.str();
-}
 
 // Makes the mesh's outside face the viewpoint: triangles are flipped all together when
 // most of the area faces away (a consistently wound mesh stays consistent).
@@ -75,8 +70,8 @@ void prepareInput(io::Scan& scan, const ScanRunOptions& options, RunContext& con
       context.viewpoint = {viewpointFromFileNormals(*scan.cloud), "file normals"};
     }
   }
-  if (context.viewpoint.position)
-    log::info("outside: facing the viewpoint " + vecText(*context.viewpoint.position) + " from " + context.viewpoint.source);
+  if (const auto& at = context.viewpoint.position)
+    log::info("outside: facing the viewpoint " + pointText(at->x(), at->y(), at->z()) + " from " + context.viewpoint.source);
   else if (!context.viewpoint.source.empty())
     log::info("outside: as given by the " + context.viewpoint.source);
   else

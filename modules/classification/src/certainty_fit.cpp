@@ -18,8 +18,6 @@ void checkInput(const Eigen::MatrixXd& rows, const std::vector<int>& labels, con
     throw std::invalid_argument("the candidates are all real or all false: nothing to tell apart");
 }
 
-double sigmoid(double z) { return z >= 0.0 ? 1.0 / (1.0 + std::exp(-z)) : std::exp(z) / (1.0 + std::exp(z)); }
-
 // Standardisation: a constant feature gets scale 1 (its standardised value is then 0).
 void standardise(const Eigen::MatrixXd& rows, CertaintyModel& model) {
   model.mean = rows.colwise().mean().transpose();
@@ -33,7 +31,7 @@ void standardise(const Eigen::MatrixXd& rows, CertaintyModel& model) {
 double meanLogLoss(const Eigen::VectorXd& z, const std::vector<int>& labels) {
   double loss = 0.0;
   for (Eigen::Index i = 0; i < z.size(); ++i) {
-    const double p = std::clamp(sigmoid(z(i)), 1e-15, 1.0 - 1e-15);
+    const double p = std::clamp(logistic(z(i)), 1e-15, 1.0 - 1e-15);
     loss -= labels[static_cast<std::size_t>(i)] ? std::log(p) : std::log(1.0 - p);
   }
   return loss / static_cast<double>(z.size());
@@ -59,7 +57,7 @@ CertaintyFitResult fitCertaintyModel(const Eigen::MatrixXd& rows, const std::vec
 
   Eigen::VectorXd beta = Eigen::VectorXd::Zero(k);
   for (result.iterations = 1; result.iterations <= settings.max_iterations; ++result.iterations) {
-    const Eigen::VectorXd p = (design * beta).unaryExpr([](double z) { return sigmoid(z); });
+    const Eigen::VectorXd p = (design * beta).unaryExpr([](double z) { return logistic(z); });
     const Eigen::VectorXd w = (p.array() * (1.0 - p.array())).max(1e-12).matrix();
     const Eigen::VectorXd gradient = design.transpose() * (y - p) - ridge.cwiseProduct(beta);
     Eigen::MatrixXd hessian = design.transpose() * w.asDiagonal() * design;

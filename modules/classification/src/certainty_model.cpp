@@ -42,11 +42,9 @@ double CertaintyModel::logit(const Eigen::VectorXd& x) const {
   return intercept + (weights.array() * (x - mean).array() / scale.array()).sum();
 }
 
-double CertaintyModel::probability(const Eigen::VectorXd& x) const {
-  const double z = logit(x);
-  // Written so that neither branch overflows for |z| in the hundreds.
-  return z >= 0.0 ? 1.0 / (1.0 + std::exp(-z)) : std::exp(z) / (1.0 + std::exp(z));
-}
+double logistic(double z) { return z >= 0.0 ? 1.0 / (1.0 + std::exp(-z)) : std::exp(z) / (1.0 + std::exp(z)); }
+
+double CertaintyModel::probability(const Eigen::VectorXd& x) const { return logistic(logit(x)); }
 
 std::size_t CertaintyModel::weakestEvidence(const Eigen::VectorXd& x) const {
   const Eigen::VectorXd contribution = weights.array() * (x - mean).array() / scale.array();

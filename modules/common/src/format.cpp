@@ -1,6 +1,7 @@
 #include "dingdent/common/format.h"
 
 #include <cstdio>
+#include <sstream>
 
 namespace dingdent {
 
@@ -8,6 +9,12 @@ std::string fixed(double v, int digits) {
   char text[64];
   std::snprintf(text, sizeof text, "%.*f", digits, v);
   return text;
+}
+
+std::string pointText(double x, double y, double z) {
+  std::ostringstream os;
+  os << "(" << x << ", " << y << ", " << z << ")";
+  return os.str();
 }
 
 std::string csvCell(const std::string& s) {

@@ -33,6 +33,9 @@
 
 namespace dingdent::classification {
 
+// 1 / (1 + exp(-z)), written so that neither branch overflows for |z| in the hundreds.
+double logistic(double z);
+
 // The quantities above for one measurement, in the order of evidenceNames().
 const std::vector<std::string>& evidenceNames();
 Eigen::VectorXd measureEvidence(const SegmentMeasurement& m, double spacing_mm, double min_size_mm);

@@ -1,0 +1,94 @@
+// classification.bounds' two decisions on one clear dent (a 24 x 1 mm cosine dent on a 1 mm
+// grid): by probability (the default) the certainty is the model's and a rejection names the
+// probability and the weakest evidence; a model file given by certainty_model is the one used;
+// decision: bounds keeps the classifier's own certainty.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+
+#include "dented_grid.h"
+#include "dingdent/common/error.h"
+#include "dingdent/classification/certainty_model.h"
+#include "dingdent/pipeline/certainty_model_file.h"
+#include "dingdent/pipeline/chain.h"
+#include "dingdent/pipeline/chain_runner.h"
+#include "dingdent/pipeline/run_context.h"
+#include "test_support.h"
+
+using namespace dingdent;
+
+namespace {
+struct Decided {
+  report::DeformationList kept, rejected;
+};
+
+Decided decide(const std::string& bounds_settings) {
+  const pipeline::Chain chain = pipeline::loadChainText(
+      "- type: analysis.residual\n- type: classification.weighted\n- type: classification.bounds\n" + bounds_settings,
+      "bounds.yaml");
+  pipeline::RunContext context;
+  context.input_path = "grid.ply";
+  context.data.mesh = std::make_shared<geometry::TriangleMesh>(
+      test::makeDeformedGrid(121, 1.0f, {test::Bump{60.0f, 60.0f, 24.0f, -1.0f}}, 0.02f));
+  context.min_size_mm = 10.0;
+  context.max_size_mm = 40.0;
+  context.viewpoint.position = Eigen::Vector3f(60.0f, 60.0f, 500.0f);
+  context.viewpoint.source = "--viewpoint";
+  pipeline::runChain(chain, context, true);
+  return {context.data.deformations ? *context.data.deformations : report::DeformationList{},
+          context.data.rejected ? *context.data.rejected : report::DeformationList{}};
+}
+
+// The built-in model with its intercept moved: every candidate then reads near 0 or near 1.
+std::string modelFileWithIntercept(const test::TempDir& dir, double intercept) {
+  classification::CertaintyModel model = pipeline::builtinCertaintyModel();
+  model.intercept = intercept;
+  const auto path = dir.path() / ("model" + std::to_string(static_cast<int>(intercept)) + ".yaml");
+  test::writeTextFile(path, pipeline::certaintyModelYaml(model));
+  return path.string();
+}
+
+bool anyReasonHas(const report::DeformationList& list, const std::string& text) {
+  for (const auto& d : list)
+    if (d.reason.find(text) != std::string::npos) return true;
+  return false;
+}
+}  // namespace
+
+TEST(BoundsDecision, ByProbabilityTheCertaintyIsTheModelsAndARejectionNamesItsEvidence) {
+  const Decided built_in = decide("");
+  ASSERT_EQ(built_in.kept.size(), 1u);
+  EXPECT_GE(built_in.kept[0].certainty, 0.5);
+  EXPECT_LE(built_in.kept[0].certainty, 1.0);
+
+  test::TempDir dir;
+  const Decided sure = decide("  certainty_model: " + modelFileWithIntercept(dir, 60.0) + "\n");
+  ASSERT_EQ(sure.kept.size(), 1u) << "the model file given should be the one used";
+  EXPECT_GT(sure.kept[0].certainty, 0.999);
+  EXPECT_GT(sure.kept[0].certainty, built_in.kept[0].certainty) << "the built-in model was used instead";
+
+  const Decided doubtful = decide("  certainty_model: " + modelFileWithIntercept(dir, -60.0) + "\n");
+  EXPECT_TRUE(doubtful.kept.empty());
+  EXPECT_TRUE(anyReasonHas(doubtful.rejected, "that it is real, below 0.50 (weakest evidence: "));
+}
+
+TEST(BoundsDecision, TheHandSetBoundsKeepTheClassifiersOwnCertainty) {
+  const Decided by_bounds = decide("  decision: bounds\n");
+  ASSERT_EQ(by_bounds.kept.size(), 1u);
+  const Decided by_probability = decide("");
+  ASSERT_EQ(by_probability.kept.size(), 1u);
+  EXPECT_NE(by_bounds.kept[0].certainty, by_probability.kept[0].certainty);
+  EXPECT_FALSE(anyReasonHas(by_bounds.rejected, "that it is real"));
+}
+
+TEST(BoundsDecision, AModelFileThatIsNotOneIsBadInputNamingIt) {
+  test::TempDir dir;
+  test::writeTextFile(dir.path() / "bad.yaml", "intercept: 1\nfeatures: []\n");
+  try {
+    decide("  certainty_model: " + (dir.path() / "bad.yaml").string() + "\n");
+    FAIL() << "a model file without its features was used";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.yaml"), std::string::npos) << e.what();
+  }
+}
