@@ -26,6 +26,7 @@ struct ResidualStage {
     detector.setThresholdSigmas(p.getDouble("k"));
     detector.setMinDepth(p.getDouble("min_depth"));
     detector.setLocalNoise(p.getString("noise") == "local");
+    detector.setFineScale(p.getDouble("fine_scale"));
     std::vector<std::uint32_t> above, below;
     detector.compute(above, below);
     const double tolerance = p.isAuto("cluster_tolerance") ? 2.0 * edge : p.getDouble("cluster_tolerance");
@@ -42,6 +43,7 @@ struct ResidualStage {
     report["noise"] = p.getString("noise");
     report["local_noise_sigma_median_mm"] = s.local_sigma_median_mm;
     report["flagged_vertices"] = s.flagged;
+    report["fine_reference_vertices"] = s.fine_vertices;
     report["min_cluster_size"] = min_points;
     report["segments"] = segments->segments.size();
     if (p.getBool("add") && context.data.segments) {
@@ -65,6 +67,9 @@ void registerAnalysisResidual(StageRegistry& registry) {
       {ParamSpec::realAuto("fit_radius", "radius of the reference fit, mm; auto: --max-size (twice the largest radius), at "
                                          "least 10 mean mesh edges", 0.001, 1e6),
        ParamSpec::real("k", 4.0, "threshold in robust noise sigmas (1.4826 MAD of the residuals)", 0, 1000),
+       ParamSpec::real("fine_scale", 0.5,
+                       "a second reference over this fraction of fit_radius, used where the large one scatters more than "
+                       "twice as much (it does not follow the panel there: a design line, a recess); 0: none", 0, 1),
        ParamSpec::choice("noise", "local", {"local", "global"},
                          "whose noise sigma a vertex is judged by: its own fit neighbourhood's (local; kept between a quarter "
                          "of the whole mesh's and the whole mesh's) or the whole mesh's (global)"),

@@ -257,3 +257,36 @@ TEST(BaselineStages, EndInTheSameClassificationAndBounds) {
     EXPECT_TRUE(runThroughClassification(stage, flatNoisyGrid()).empty());
   }
 }
+
+// A character line (a step 3 mm high over 20 mm) with a shallow dent beside it: a quadric over
+// 40 mm cannot follow the step, so the fits that reach it leave a band of misfit along it and
+// the dent's flagged vertices join that band into one region far wider than any deformation
+// (rejected as too wide: the dent is lost). The fine reference (20 mm) follows the step where
+// the large one scatters twice as much: the dent stands alone, its own size.
+TEST(ResidualDetector, BesideADesignLineTheFineReferenceKeepsTheDentApart) {
+  auto mesh = std::make_shared<geometry::TriangleMesh>(makeDeformedGrid(241, kH, {Bump{75.0f, 60.0f, 14.0f, -0.4f}}, 0.01f));
+  for (auto& v : mesh->vertices) {
+    const float t = std::clamp((v.x() - 45.0f) / 20.0f, 0.0f, 1.0f);
+    v.z() += 3.0f * t * t * (3.0f - 2.0f * t);
+  }
+  const std::uint32_t centre = vertexNear(*mesh, 75.0f, 60.0f);
+  auto dentRegionExtent = [&](double fine_scale) {
+    analysis::ResidualDetector d;
+    d.setInputMesh(mesh);
+    d.setFitRadius(40.0);
+    d.setFineScale(fine_scale);
+    std::vector<std::uint32_t> above, below;
+    d.compute(above, below);
+    for (const auto& cluster : segmentation::clusterVertexSets(*mesh, {above, below}, 2.0, 5))
+      if (std::binary_search(cluster.begin(), cluster.end(), centre)) {
+        Eigen::AlignedBox3f box;
+        for (std::uint32_t v : cluster) box.extend(mesh->vertices[v]);
+        return static_cast<double>(box.sizes().maxCoeff());
+      }
+    return -1.0;
+  };
+  const double coarse = dentRegionExtent(0.0), fine = dentRegionExtent(0.5);
+  EXPECT_GT(coarse, 60.0) << "with the large reference alone the dent should merge with the step's misfit";
+  EXPECT_GT(fine, 8.0) << "the fine reference should still flag the dent";
+  EXPECT_LT(fine, 20.0) << "with the fine reference the dent should stand alone";
+}

@@ -80,66 +80,78 @@ bool fitQuadric(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3
   return true;
 }
 
-}  // namespace
-
-void ResidualDetector::compute(std::vector<std::uint32_t>& above, std::vector<std::uint32_t>& below) {
-  if (!mesh_ || mesh_->vertices.empty()) throw InputError("analysis.residual", "needs a non-empty mesh");
-  if (!(fit_radius_mm_ > 0.0)) throw InputError("analysis.residual", "fit radius must be positive");
-  const geometry::TriangleMesh& mesh = *mesh_;
-  const std::size_t nv = mesh.vertices.size();
-  // Outward vertex normals from the winding (the sum of the incident unnormalised face normals).
-  std::vector<Eigen::Vector3d> normal(nv, Eigen::Vector3d::Zero());
+// Outward vertex normals from the winding (the sum of the incident unnormalised face normals).
+std::vector<Eigen::Vector3d> outwardVertexNormals(const geometry::TriangleMesh& mesh) {
+  std::vector<Eigen::Vector3d> normal(mesh.vertices.size(), Eigen::Vector3d::Zero());
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const Eigen::Vector3d fn = mesh.faceNormalScaled(t).cast<double>();
     for (int k = 0; k < 3; ++k) normal[static_cast<std::size_t>(mesh.triangles[t][k])] += fn;
   }
-  // The fits search a subsample: one vertex per cube sized so that a fit disc holds about
-  // max_fit_points of them. Searching all vertices and thinning each answer cost a radius
-  // search of ~8 000 points per fit at 1 mm spacing (three quarters of the stage's time).
-  const double mean_edge = geometry::meanEdgeLength(mesh);
-  const double thin = std::max(mean_edge, std::sqrt(M_PI * fit_radius_mm_ * fit_radius_mm_ / static_cast<double>(std::max<std::size_t>(1, max_fit_points_))));
-  std::vector<std::uint32_t> sample;
-  {
-    std::unordered_map<std::uint64_t, std::uint32_t> taken;
-    taken.reserve(nv / 4 + 16);
-    for (std::size_t i = 0; i < nv; ++i) {
-      const auto& p = mesh.vertices[i];
-      const auto q = [&](float x) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x / thin)) & 0x1fffff); };
-      if (taken.emplace((q(p.x()) << 42) | (q(p.y()) << 21) | q(p.z()), static_cast<std::uint32_t>(i)).second)
-        sample.push_back(static_cast<std::uint32_t>(i));
-    }
-  }
-  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-  cloud->reserve(sample.size());
-  for (std::uint32_t i : sample) cloud->push_back(pcl::PointXYZ(mesh.vertices[i].x(), mesh.vertices[i].y(), mesh.vertices[i].z()));
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-  tree.setInputCloud(cloud);
+  return normal;
+}
 
-  // Cells of a quarter of the fit radius; each vertex is measured against its cell's quadric.
-  const double cell = fit_radius_mm_ / 4.0;
+// The fits search a subsample: one vertex per cube sized so that a fit disc holds about
+// max_fit_points of them. Searching all vertices and thinning each answer cost a radius
+// search of ~8 000 points per fit at 1 mm spacing (three quarters of the stage's time).
+std::vector<std::uint32_t> fitSample(const geometry::TriangleMesh& mesh, double thin) {
+  std::vector<std::uint32_t> sample;
+  std::unordered_map<std::uint64_t, std::uint32_t> taken;
+  taken.reserve(mesh.vertices.size() / 4 + 16);
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const auto& p = mesh.vertices[i];
+    const auto q = [&](float x) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x / thin)) & 0x1fffff); };
+    if (taken.emplace((q(p.x()) << 42) | (q(p.y()) << 21) | q(p.z()), static_cast<std::uint32_t>(i)).second)
+      sample.push_back(static_cast<std::uint32_t>(i));
+  }
+  return sample;
+}
+
+// Cells of a quarter of the fit radius, each a list of its vertices.
+std::vector<std::vector<std::uint32_t>> fitCells(const geometry::TriangleMesh& mesh, double cell) {
   std::map<std::tuple<long, long, long>, std::vector<std::uint32_t>> cells;
-  for (std::size_t i = 0; i < nv; ++i) {
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     const auto& p = mesh.vertices[i];
     cells[{static_cast<long>(std::floor(p.x() / cell)), static_cast<long>(std::floor(p.y() / cell)),
            static_cast<long>(std::floor(p.z() / cell))}]
         .push_back(static_cast<std::uint32_t>(i));
   }
-  std::vector<const std::vector<std::uint32_t>*> members;
-  for (const auto& [key, list] : cells) members.push_back(&list);
+  std::vector<std::vector<std::uint32_t>> out;
+  out.reserve(cells.size());
+  for (auto& [key, list] : cells) out.push_back(std::move(list));
+  return out;
+}
 
-  residuals_.assign(nv, std::numeric_limits<double>::quiet_NaN());
-  local_sigma_.assign(nv, std::numeric_limits<double>::quiet_NaN());
+}  // namespace
+
+// Every vertex measured against the quadric of its cell (a quarter of the radius), fitted over
+// the radius around the cell's centre.
+ResidualDetector::ScaleFit ResidualDetector::fitAtRadius(const std::vector<Eigen::Vector3d>& normal, double radius) const {
+  const geometry::TriangleMesh& mesh = *mesh_;
+  const std::size_t nv = mesh.vertices.size();
+  const double mean_edge = geometry::meanEdgeLength(mesh);
+  const double thin = std::max(mean_edge, std::sqrt(M_PI * radius * radius / static_cast<double>(std::max<std::size_t>(1, max_fit_points_))));
+  const std::vector<std::uint32_t> sample = fitSample(mesh, thin);
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  cloud->reserve(sample.size());
+  for (std::uint32_t i : sample) cloud->push_back(pcl::PointXYZ(mesh.vertices[i].x(), mesh.vertices[i].y(), mesh.vertices[i].z()));
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setInputCloud(cloud);
+  const std::vector<std::vector<std::uint32_t>> members = fitCells(mesh, radius / 4.0);
+
+  ScaleFit out;
+  out.residual.assign(nv, std::numeric_limits<double>::quiet_NaN());
+  out.sigma.assign(nv, std::numeric_limits<double>::quiet_NaN());
   std::size_t fits = 0;
 #pragma omp parallel for schedule(dynamic) reduction(+ : fits)
   for (long c = 0; c < static_cast<long>(members.size()); ++c) {
-    const std::vector<std::uint32_t>& in_cell = *members[static_cast<std::size_t>(c)];
+    const std::vector<std::uint32_t>& in_cell = members[static_cast<std::size_t>(c)];
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     for (std::uint32_t v : in_cell) centre += mesh.vertices[v].cast<double>();
     centre /= static_cast<double>(in_cell.size());
     std::vector<int> found;
     std::vector<float> d2;
     tree.radiusSearch(pcl::PointXYZ(static_cast<float>(centre.x()), static_cast<float>(centre.y()), static_cast<float>(centre.z())),
-                      fit_radius_mm_, found, d2);
+                      radius, found, d2);
     std::sort(found.begin(), found.end());
     const std::size_t stride = std::max<std::size_t>(1, (found.size() + max_fit_points_ - 1) / std::max<std::size_t>(1, max_fit_points_));
     std::vector<Eigen::Vector3d> points;
@@ -153,15 +165,48 @@ void ResidualDetector::compute(std::vector<std::uint32_t>& above, std::vector<st
     if (!fitQuadric(points, outward, fit)) continue;
     ++fits;
     for (std::uint32_t v : in_cell) {
-      residuals_[v] = fit.residual(mesh.vertices[v].cast<double>());
-      local_sigma_[v] = fit.sigma;
+      out.residual[v] = fit.residual(mesh.vertices[v].cast<double>());
+      out.sigma[v] = fit.sigma;
     }
   }
+  out.fits = fits;
+  return out;
+}
 
+void ResidualDetector::compute(std::vector<std::uint32_t>& above, std::vector<std::uint32_t>& below) {
+  if (!mesh_ || mesh_->vertices.empty()) throw InputError("analysis.residual", "needs a non-empty mesh");
+  if (!(fit_radius_mm_ > 0.0)) throw InputError("analysis.residual", "fit radius must be positive");
+  const std::vector<Eigen::Vector3d> normal = outwardVertexNormals(*mesh_);
+  ScaleFit coarse = fitAtRadius(normal, fit_radius_mm_);
+  std::size_t fits = coarse.fits, fine_vertices = 0;
+  if (fine_scale_ > 0.0 && fine_scale_ < 1.0) {
+    const ScaleFit fine = fitAtRadius(normal, fine_scale_ * fit_radius_mm_);
+    fits += fine.fits;
+    fine_vertices = preferFineWhereCoarseMisfits(coarse, fine);
+  }
+  residuals_ = std::move(coarse.residual);
+  local_sigma_ = std::move(coarse.sigma);
   flagVertices(above, below);
   stats_.fit_radius_mm = fit_radius_mm_;
   stats_.fits = fits;
+  stats_.fine_vertices = fine_vertices;
   stats_.flagged = above.size() + below.size();
+}
+
+// Where the large reference scatters more than twice as much as the small one, it does not
+// follow the panel (a design line, a handle's recess, a ripple crest inside its disc): there the
+// small one is the reference. Elsewhere the large one stays, as a deformation up to --max-size
+// wide is left out of its fit and pulls a small one towards itself.
+std::size_t ResidualDetector::preferFineWhereCoarseMisfits(ScaleFit& coarse, const ScaleFit& fine) const {
+  std::size_t taken = 0;
+  for (std::size_t v = 0; v < coarse.residual.size(); ++v) {
+    if (!std::isfinite(fine.sigma[v]) || !std::isfinite(fine.residual[v])) continue;
+    if (std::isfinite(coarse.sigma[v]) && !(fine.sigma[v] * kFineMisfitRatio < coarse.sigma[v])) continue;
+    coarse.residual[v] = fine.residual[v];
+    coarse.sigma[v] = fine.sigma[v];
+    ++taken;
+  }
+  return taken;
 }
 
 // A vertex is flagged when its residual exceeds k sigmas of the noise: its own neighbourhood's

@@ -10,6 +10,15 @@
 // analysis.residual stage does). The approach of Doring et al. 2004 and of commercial
 // surface-defect maps. Quadrics are fitted at the centres of a grid of cells (fit radius / 4)
 // and each vertex measured against its cell's quadric.
+//
+// Two scales (setFineScale): a quadric over the whole fit radius cannot follow a design line, a
+// handle's recess or a ripple crest inside its disc, and the band of misfit it leaves joins the
+// dents beside it into one region too wide to be a deformation. A second reference over a
+// fraction of the radius is fitted too, and a vertex is measured against it where the large
+// one's robust scatter is more than twice the small one's (there the large one does not follow
+// the panel); elsewhere the large one stays, since a deformation as wide as --max-size is left
+// out of its fit but pulls a small one toward itself. On the corpus's train split this took
+// recall from 0.580 to 0.608 at precision 0.84 -> 0.83 (docs/results.md).
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -24,6 +33,7 @@ struct ResidualStats {
   double noise_sigma_mm = 0.0, threshold_mm = 0.0;  // of the whole mesh
   double local_sigma_median_mm = 0.0;               // the median of the neighbourhoods' sigmas
   std::size_t flagged = 0;
+  std::size_t fine_vertices = 0;  // measured against the finer reference (setFineScale)
 };
 
 class ResidualDetector {
@@ -36,6 +46,10 @@ public:
   // Each vertex judged by the noise of its own fit's neighbourhood (true, the default) or by
   // the whole mesh's.
   void setLocalNoise(bool local) { local_noise_ = local; }
+  // A second reference fitted over fine_scale x the fit radius (0: none): a vertex is measured
+  // against it where the large one scatters more than kFineMisfitRatio times as much.
+  void setFineScale(double fine_scale) { fine_scale_ = fine_scale; }
+  static constexpr double kFineMisfitRatio = 2.0;
 
   // The flagged vertices, ascending: above (outward of the reference) and below it.
   void compute(std::vector<std::uint32_t>& above, std::vector<std::uint32_t>& below);
@@ -44,6 +58,12 @@ public:
   const std::vector<double>& residuals() const { return residuals_; }
 
 private:
+  struct ScaleFit {
+    std::vector<double> residual, sigma;  // per vertex; NaN where no fit reached
+    std::size_t fits = 0;
+  };
+  ScaleFit fitAtRadius(const std::vector<Eigen::Vector3d>& normal, double radius) const;
+  std::size_t preferFineWhereCoarseMisfits(ScaleFit& coarse, const ScaleFit& fine) const;
   void flagVertices(std::vector<std::uint32_t>& above, std::vector<std::uint32_t>& below);
   geometry::TriangleMesh::ConstPtr mesh_;
   double fit_radius_mm_ = 50.0;
@@ -52,6 +72,7 @@ private:
   std::size_t max_fit_points_ = 600;
   ResidualStats stats_;
   bool local_noise_ = true;
+  double fine_scale_ = 0.0;
   std::vector<double> residuals_;
   std::vector<double> local_sigma_;  // per vertex, its fit's sigma
 };
