@@ -1,8 +1,8 @@
 // dingdent batch INPUT_DIR --output OUT_DIR [--jobs N] [run's options]: every scan of a folder,
 // N at a time, each in its own process (`/proc/self/exe run ...`), so a crash or an
 // out-of-memory kill is one failed scan and the rest continue. Resumable: a scan whose
-// OUT_DIR/<stem>/report.json exists is skipped. OUT_DIR/summary.csv lists every scan; each
-// scan's log is OUT_DIR/<stem>.log. Exit 0: all ok, 1: some failed, 2: bad arguments.
+// OUT_DIR/<stem>/report.json exists is skipped. OUT_DIR/summary.csv lists every scan, OUT_DIR/index.html
+// links each scan's report.html with a thumbnail; each scan's log is OUT_DIR/<stem>.log. Exit 0: all ok, 1: some failed, 2: bad arguments.
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -32,6 +32,7 @@
 #include "dingdent/pipeline/chain.h"
 #include "dingdent/pipeline/memory_estimate.h"
 #include "dingdent/pipeline/scan_run.h"
+#include "dingdent/viz/run_index.h"
 
 namespace dingdent::app {
 namespace {
@@ -180,6 +181,18 @@ std::string describeStatus(int status) {
   return "exit code " + std::to_string(WEXITSTATUS(status));
 }
 
+// OUT_DIR/index.html: a row per scan linking its report.html. A problem is a warning: the
+// scans' results stand without it.
+void writeIndex(const fs::path& out_dir, const std::vector<ScanJob>& jobs) {
+  std::vector<viz::IndexEntry> entries;
+  for (const auto& j : jobs) entries.push_back({j.input.filename().string(), out_dir / j.name, j.status, j.error});
+  try {
+    viz::writeRunIndex(out_dir, "batch " + fs::absolute(out_dir).lexically_normal().filename().string(), entries);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dingdent: warning: index.html not written: %s\n", e.what());
+  }
+}
+
 int runBatch(const BatchArgs& a) {
   // Everything that would make every scan fail is checked once, up front (exit 2).
   std::error_code ec;
@@ -265,6 +278,7 @@ int runBatch(const BatchArgs& a) {
     writeSummary(out_dir, jobs);  // after every scan, so an interrupted batch still has one
   }
   writeSummary(out_dir, jobs);
+  writeIndex(out_dir, jobs);
   std::size_t ok = 0, skipped = 0, failed = 0;
   for (const auto& j : jobs) (j.status == "ok" ? ok : j.status == "skipped" ? skipped : failed) += 1;
   std::printf("%zu scan%s: %zu ok, %zu skipped, %zu failed; summary: %s\n", jobs.size(), jobs.size() == 1 ? "" : "s", ok,

@@ -17,6 +17,7 @@
 #include "dingdent/experiment/result_table.h"
 #include "dingdent/experiment/sweep_plot.h"
 #include "dingdent/pipeline/scan_run.h"
+#include "dingdent/viz/run_index.h"
 
 namespace dingdent::app {
 namespace {
@@ -32,6 +33,23 @@ void writeFile(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
   if (!out) throw InputError(path.string(), "cannot write");
+}
+
+// OUT_DIR/index.html: a row per run (chain/point/set/scan) linking its report.html.
+void writeIndex(const experiment::ExperimentResult& result) {
+  std::vector<viz::IndexEntry> entries;
+  for (std::size_t i = 0; i < result.plan.runs.size(); ++i) {
+    const auto& run = result.plan.runs[i];
+    const auto& outcome = result.outcomes[i];
+    const std::string status = outcome.status == experiment::RunStatus::Failed ? "failed"
+                               : outcome.status == experiment::RunStatus::Resumed ? "resumed" : "ok";
+    entries.push_back({fs::relative(run.dir, result.output_dir / "runs").generic_string(), run.dir, status, outcome.error});
+  }
+  try {
+    viz::writeRunIndex(result.output_dir, "experiment " + result.spec.name, entries);
+  } catch (const std::exception& e) {
+    log::warn(std::string("experiment: index.html not written: ") + e.what());
+  }
 }
 
 int runExperiment(const ExperimentArgs& args) {
@@ -70,6 +88,7 @@ int runExperiment(const ExperimentArgs& args) {
   writeFile(out / "results.md", md);
   writeFile(out / "results.csv", experiment::summaryCsv(result));
   writeFile(out / "results_scans.csv", experiment::scanCsv(result));
+  writeIndex(result);
   std::printf("%s\n%zu runs: %zu run now, %zu resumed, %zu failed\nresults: %s\n", md.c_str(), result.plan.runs.size(),
               result.executed, result.resumed, result.failed, (out / "results.md").string().c_str());
   return result.failed > 0 ? 1 : 0;

@@ -32,6 +32,12 @@ std::string checkWellFormed(const std::string& html) {
     if (name.empty()) return "empty tag";
     // Attribute quotes balanced.
     if (std::count(tag.begin(), tag.end(), '"') % 2) return "unbalanced quotes in <" + name + ">";
+    if (name == "script" && !closing) {  // skip a script's text (JSON, an import map, a module)
+      i = html.find("</script>", i);
+      if (i == std::string::npos) return "unclosed script";
+      i += 9;
+      continue;
+    }
     if (name == "style") {  // skip the style sheet's text
       i = html.find("</style>", i);
       if (i == std::string::npos) return "unclosed style";
@@ -51,7 +57,8 @@ std::string checkWellFormed(const std::string& html) {
   return "";
 }
 
-// Every src/href value: an embedded image or an anchor on the page.
+// Every src/href value: an embedded image or an anchor on the page; scripts only inline ones
+// of the 3D view (its data, its import map of data: URLs, its module).
 std::vector<std::string> outsideReferences(const std::string& html) {
   std::vector<std::string> bad;
   // (A scan by hand: std::regex recurses per character and overflows on base64 images.)
@@ -62,8 +69,22 @@ std::vector<std::string> outsideReferences(const std::string& html) {
         bad.push_back(html.substr(v, 60));
     }
   }
-  for (const char* s : {"url(", "@import", "http://", "https://", "file://", "<script", "<link", "<iframe", "<object", "<embed"})
+  for (const char* s : {"url(", "@import", "http://", "https://", "file://", "<link", "<iframe", "<object", "<embed"})
     if (html.find(s) != std::string::npos) bad.push_back(s);
+  for (std::size_t p = html.find("<script"); p != std::string::npos; p = html.find("<script", p + 1)) {
+    const std::string tag = html.substr(p, html.find('>', p) - p + 1);
+    if (tag != "<script type=\"application/json\" id=\"view3d-data\">" && tag != "<script type=\"importmap\">" &&
+        tag != "<script type=\"module\">")
+      bad.push_back(tag);
+  }
+  const std::size_t map = html.find("<script type=\"importmap\">");
+  if (map != std::string::npos) {  // every import is a data: URL
+    const std::string text = html.substr(map, html.find("</script>", map) - map);
+    std::size_t imports = 0;
+    for (std::size_t p = text.find("\":\""); p != std::string::npos; p = text.find("\":\"", p + 1), ++imports)
+      if (text.compare(p + 3, 28, "data:text/javascript;base64,") != 0) bad.push_back(text.substr(p, 60));
+    if (imports != 2) bad.push_back("import map with " + std::to_string(imports) + " imports");
+  }
   return bad;
 }
 
@@ -129,6 +150,9 @@ TEST(RunReport, WellFormedCheckerCatchesBrokenPages) {
   EXPECT_NE(checkWellFormed("<!DOCTYPE html>\n<html><body>"), "");
   EXPECT_EQ(checkWellFormed("<!DOCTYPE html>\n<html><head><style>a{}</style></head><body><img src=\"#x\"></body></html>"), "");
   EXPECT_FALSE(outsideReferences("<img src=\"pic.png\">").empty());
+  EXPECT_FALSE(outsideReferences("<script src=\"three.js\"></script>").empty());
+  EXPECT_FALSE(outsideReferences("<script type=\"importmap\">{\"imports\":{\"three\":\"./three.js\"}}</script>").empty());
+  EXPECT_EQ(checkWellFormed("<!DOCTYPE html>\n<html><body><script type=\"module\">if (a < b) x();</script></body></html>"), "");
 }
 
 }  // namespace

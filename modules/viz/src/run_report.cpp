@@ -7,6 +7,9 @@
 #include <sstream>
 
 #include "base64.h"
+#include "html_escape.h"
+#include "view3d_section.h"
+#include "vtk_png.h"
 #include "dingdent/common/error.h"
 #include "dingdent/common/format.h"
 #include "dingdent/common/log.h"
@@ -16,6 +19,7 @@
 #include "dingdent/viz/histogram_plot.h"
 #include "dingdent/viz/profile_plot.h"
 #include "dingdent/viz/run_folder.h"
+#include "dingdent/viz/run_thumbnail.h"
 #include "dingdent/viz/snapshot.h"
 #include "dingdent/viz/virtual_display.h"
 
@@ -23,20 +27,7 @@ namespace dingdent::viz {
 namespace fs = std::filesystem;
 namespace {
 
-std::string esc(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string esc(const std::string& s) { return detail::htmlEscape(s); }
 
 std::string vec(const Eigen::Vector3d& v, int digits = 1) {
   return fixed(v.x(), digits) + ", " + fixed(v.y(), digits) + ", " + fixed(v.z(), digits);
@@ -150,7 +141,7 @@ void renderImages(const std::shared_ptr<RunFolder>& run, Images& images) {
 void writeHeading(std::ostringstream& h, const RunFolder& run) {
   const auto& rep = run.report;
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>dingdent: " << esc(run.inputName())
-    << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n";
+    << "</title>\n<style>" << kStyle << detail::view3dStyle() << "</style>\n</head>\n<body>\n";
   h << "<h1>" << esc(run.inputName()) << ": " << run.keptCount() << " deformation" << (run.keptCount() == 1 ? "" : "s")
     << " found</h1>\n<p class=\"meta\">input <code>" << esc(rep.value("input", std::string())) << "</code>";
   if (rep.contains("operator"))
@@ -214,7 +205,7 @@ void writeDeformations(std::ostringstream& h, const RunFolder& run, const Images
     for (const auto& item : run.deformations) {
       if (!item.kept) continue;
       const auto& d = item.d;
-      h << "<tr id=\"deformation-" << d.id << "\"><td><a href=\"#card-" << d.id << "\">" << d.id << "</a></td><td class=\"l\">"
+      h << "<tr id=\"deformation-" << d.id << "\" data-marker=\"" << detail::markerKey(item) << "\"><td><a href=\"#card-" << d.id << "\">" << d.id << "</a></td><td class=\"l\">"
         << "<span class=\"swatch\" style=\"background:" << toHex(deformationColor(d.type)) << "\"></span>" << report::toString(d.type)
         << "</td><td>" << fixed(d.certainty, 3) << "</td><td>" << fixed(d.width_mm, 2) << "</td><td>" << fixed(d.height_mm, 2)
         << "</td><td>" << fixed(d.depth_mm, 2) << "</td><td>" << fixed(d.area_mm2, 1) << "</td><td class=\"l\">" << vec(d.centroid)
@@ -247,7 +238,8 @@ void writeRejected(std::ostringstream& h, const RunFolder& run) {
     for (const auto& item : run.deformations) {
       if (item.kept) continue;
       const auto& d = item.d;
-      h << "<tr><td>" << d.id << "</td><td class=\"l\">" << esc(d.reason) << "</td><td class=\"l\">" << report::toString(d.type)
+      h << "<tr id=\"rejected-" << d.id << "\" data-marker=\"" << detail::markerKey(item) << "\"><td>" << d.id
+        << "</td><td class=\"l\">" << esc(d.reason) << "</td><td class=\"l\">" << report::toString(d.type)
         << "</td><td>" << fixed(d.certainty, 3) << "</td><td>" << fixed(d.width_mm, 2) << "</td><td>" << fixed(d.depth_mm, 2)
         << "</td><td>" << fixed(d.area_mm2, 1) << "</td><td class=\"l\">" << vec(d.centroid) << "</td></tr>\n";
     }
@@ -297,6 +289,19 @@ void writePage(const fs::path& path, const std::string& page) {
   if (ec) throw InputError(path.string(), "cannot write the page: " + ec.message());
 }
 
+// RUN_DIR/thumbnail.png for index.html (batch and experiment): drawn without a display.
+void writeThumbnail(const RunFolder& run) {
+  try {
+    const std::string png = runThumbnailPng(run);
+    if (png.empty()) return;
+    const fs::path tmp = run.dir / ".thumbnail.png.tmp";
+    detail::writeBinaryFile(tmp, png);
+    fs::rename(tmp, run.dir / "thumbnail.png");
+  } catch (const std::exception& e) {
+    log::warn(std::string("thumbnail.png not written: ") + e.what());
+  }
+}
+
 }  // namespace
 
 RunReportResult writeRunReport(const fs::path& run_dir, const RunReportOptions& options) {
@@ -312,6 +317,10 @@ RunReportResult writeRunReport(const fs::path& run_dir, const RunReportOptions& 
   std::ostringstream h;
   writeHeading(h, *run);
   writeImagesNote(h, run_dir, options, images);
+  const detail::View3dSummary view3d = detail::writeView3d(h, *run);
+  result.view3d = view3d.shown;
+  result.view3d_note = view3d.note;
+  result.view3d_triangles = view3d.triangles;
   writeOverviewAndThreshold(h, *run, images);
   writeDeformations(h, *run, images);
   writeRejected(h, *run);
@@ -319,6 +328,8 @@ RunReportResult writeRunReport(const fs::path& run_dir, const RunReportOptions& 
   h << "<p class=\"meta\">Written by dingdent from " << esc((run_dir / "report.json").string())
     << ". Everything on this page is in this one file.</p>\n</body>\n</html>\n";
   writePage(result.path, h.str());
+  result.bytes = static_cast<std::size_t>(h.tellp());
+  writeThumbnail(*run);
   if (!images.render) result.note = images.note;
   else if (!images.problems.empty()) result.note = images.problems.front();
   return result;

@@ -43,6 +43,7 @@ struct RunFolder {
   geometry::TriangleMesh::Ptr mesh;         // null when there is none
   std::vector<float> vertex_s;              // per vertex, empty when the file has no "s"
   std::vector<float> vertex_segment;        // per vertex, empty when the file has no "segment"
+  std::vector<float> vertex_deviation;      // per vertex, mm, signed; empty when the file has no "deviation"
   std::optional<AnalysisSummary> analysis;  // absent when the chain had no analysis.octree
   std::vector<InspectedDeformation> deformations;  // kept ones first (report order), then rejected
 

@@ -2,7 +2,9 @@
 // RUN_DIR/report.html: one self-contained page per run (images embedded as base64 PNG, no
 // outside references): overview snapshot, histogram of the metric with its threshold, a
 // table of the deformations each with its close-up and height profile, the rejected
-// segments with their reasons, the stage timings.
+// segments with their reasons, the stage timings; and an interactive 3D view (three.js,
+// inlined) of the mesh reduced for display, markers linked both ways with the tables' rows.
+// Beside it, RUN_DIR/thumbnail.png (drawn without a display) for index.html.
 //
 // Images need a display. Without one the page is still written, at once, and says the images
 // were skipped and how to get them; with start_virtual_display a private Xvfb is started for
@@ -28,6 +30,10 @@ struct RunReportResult {
   std::filesystem::path path;   // RUN_DIR/report.html
   bool images = false;          // the page has its images
   std::string note;             // why not, when it has not
+  bool view3d = false;          // the page has its interactive 3D view
+  std::string view3d_note;      // why not, when it has not
+  std::size_t view3d_triangles = 0;
+  std::size_t bytes = 0;        // of the page
 };
 
 // Throws InputError when RUN_DIR is not a run folder (or, with Images::Require, when there

@@ -1,0 +1,16 @@
+# ctest's entry to test_report_page.cjs: fails (never skips) naming what is missing.
+foreach(need NODE CHROMIUM)
+  if(NOT ${need} OR NOT EXISTS "${${need}}")
+    message(FATAL_ERROR "browser test: ${need} not found (scripts/test installs nodejs and chromium)")
+  endif()
+endforeach()
+foreach(package playwright-core pngjs)
+  if(NOT EXISTS "${NODE_MODULES}/${package}/package.json")
+    message(FATAL_ERROR "browser test: ${NODE_MODULES}/${package} missing: the build's `npm ci` of web/ did not run (no npm?)")
+  endif()
+endforeach()
+execute_process(COMMAND "${NODE}" "${SCRIPT}" --dingdent "${DINGDENT}" --node-modules "${NODE_MODULES}"
+                        --chromium "${CHROMIUM}" --work "${WORK}" RESULT_VARIABLE status)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "browser test failed (${status})")
+endif()
