@@ -7,13 +7,19 @@ DINGDENT_BUILD="${DINGDENT_BUILD:-$DINGDENT_ROOT/build}"
 # one cache (a clean clone for CI, a worktree per branch).
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$DINGDENT_ROOT}"
 DINGDENT_PACKAGES=(build-essential cmake ccache pkg-config libpcl-dev libeigen3-dev libyaml-cpp-dev libgtest-dev
-                   libcli11-dev nlohmann-json3-dev libtbb-dev zlib1g-dev xvfb xauth)
+                   libcli11-dev nlohmann-json3-dev libtbb-dev zlib1g-dev xvfb xauth chromium)
+# report.html's 3D view: the build runs `npm ci` of web/ (three.js, and for its browser test
+# playwright-core and pngjs); the test drives Debian's chromium. node and npm by command, not
+# by package: a NodeSource nodejs already ships npm and conflicts with Debian's npm package.
+DINGDENT_NODE_PACKAGES=(nodejs npm)
 
 dingdent_install_deps() {
   local missing=()
   for p in "${DINGDENT_PACKAGES[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
+  command -v node >/dev/null 2>&1 || missing+=("${DINGDENT_NODE_PACKAGES[0]}")
+  command -v npm >/dev/null 2>&1 || missing+=("${DINGDENT_NODE_PACKAGES[1]}")
   if [ ${#missing[@]} -gt 0 ]; then
     echo "dingdent: installing ${missing[*]}" >&2
     local sudo=""

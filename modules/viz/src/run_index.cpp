@@ -73,7 +73,8 @@ void writeRow(std::ostringstream& h, const fs::path& out_dir, const IndexEntry& 
   const bool has_page = fs::is_regular_file(e.run_dir / "report.html", ec);
   const std::string href = link(out_dir, e.run_dir / (has_page ? "report.html" : "report.json"));
   h << "<tr class=\"run\"><td class=\"l\">";
-  if (!png.empty()) h << "<a href=\"" << esc(href) << "\"><img alt=\"" << esc(e.label) << "\" src=\"data:image/png;base64," << detail::base64(png) << "\"></a>";
+  if (png.empty()) h << "<span class=\"meta\">" << (has_report ? "(no mesh)" : "") << "</span>";
+  else h << "<a href=\"" << esc(href) << "\"><img alt=\"" << esc(e.label) << "\" src=\"data:image/png;base64," << detail::base64(png) << "\"></a>";
   h << "</td><td class=\"l\">";
   if (has_report) h << "<a href=\"" << esc(href) << "\">" << esc(e.label) << "</a>";
   else h << esc(e.label);

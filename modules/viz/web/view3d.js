@@ -92,7 +92,7 @@ function lookFrom(target, direction, distance) {
   controls.update();
 }
 const home = data.viewpoint ? new THREE.Vector3(...data.viewpoint).sub(sphere.center) : new THREE.Vector3(0, 0, 1);
-lookFrom(sphere.center, home.lengthSq() > 0 ? home : new THREE.Vector3(0, 0, 1), sphere.radius * 3.2);
+lookFrom(sphere.center, home.lengthSq() > 0 ? home : new THREE.Vector3(0, 0, 1), sphere.radius * 2.5);
 
 function resize() {
   const w = Math.max(1, canvasBox.clientWidth), h = Math.max(1, canvasBox.clientHeight);
@@ -164,7 +164,7 @@ view.markerScreenPosition = (key) => {
 view.select = select;
 view.setRejectedVisible = setRejectedVisible;
 Object.defineProperty(view, 'rejectedVisible', { get: () => groups.rejected.visible });
-view.home = () => lookFrom(sphere.center, home.lengthSq() > 0 ? home : new THREE.Vector3(0, 0, 1), sphere.radius * 3.2);
+view.home = () => lookFrom(sphere.center, home.lengthSq() > 0 ? home : new THREE.Vector3(0, 0, 1), sphere.radius * 2.5);
 root.querySelector('#view3d-home').addEventListener('click', () => { view.home(); render(); });
 window.dingdentView = view;
 resize();
