@@ -4,7 +4,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <sstream>
 #include <set>
 
 #include "dingdent/viz/run_index.h"
@@ -89,6 +92,53 @@ TEST(View3d, ThePageCarriesTheMeshColouredBySAndAMarkerPerTableRow) {
   EXPECT_EQ(result.bytes, html.size());
 }
 
+// A copy of the known run whose mesh.ply also has the vertex property "deviation" (mm).
+fs::path runWithDeviation(const TempDir& dir, std::vector<float>& deviation) {
+  const auto run = knownRun();
+  const fs::path copy = dir / "run";
+  fs::create_directories(copy);
+  fs::copy_file(knownRunDir() / "report.json", copy / "report.json");
+  const auto& mesh = *run->mesh;
+  std::ostringstream ply;
+  ply << "ply\nformat ascii 1.0\nelement vertex " << mesh.vertexCount()
+      << "\nproperty float x\nproperty float y\nproperty float z\nproperty float s\nproperty float deviation\n"
+      << "element face " << mesh.triangleCount() << "\nproperty list uchar int vertex_indices\nend_header\n";
+  deviation.clear();
+  for (std::size_t i = 0; i < mesh.vertexCount(); ++i) {
+    const auto& v = mesh.vertices[i];
+    deviation.push_back(0.01f * v.x() - 0.4f);
+    ply << v.x() << " " << v.y() << " " << v.z() << " " << run->vertex_s[i] << " " << deviation.back() << "\n";
+  }
+  for (const auto& t : mesh.triangles) ply << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+  writeTextFile(copy / "mesh.ply", ply.str());
+  return copy;
+}
+
+TEST(View3d, ColoursByTheVertexDeviationWhenTheMeshHasOne) {
+  TempDir dir;
+  std::vector<float> deviation;
+  const fs::path run_dir = runWithDeviation(dir, deviation);
+  const auto run = viz::loadRunFolder(run_dir);
+  ASSERT_EQ(run.vertex_deviation.size(), deviation.size());
+  for (std::size_t i = 0; i < deviation.size(); i += 101) EXPECT_NEAR(run.vertex_deviation[i], deviation[i], 1e-4f);
+  viz::RunReportOptions options;
+  options.images = viz::RunReportOptions::Images::Skip;
+  const auto result = viz::writeRunReport(run_dir, options);
+  ASSERT_TRUE(result.view3d) << result.view3d_note;
+  const std::string html = readTextFile(result.path);
+  const auto data = nlohmann::json::parse(between(html, "<script type=\"application/json\" id=\"view3d-data\">", "</script>"));
+  EXPECT_EQ(data["colors"]["by"], "deviation");
+  const double extent = *std::max_element(deviation.begin(), deviation.end(), [](float a, float b) { return std::fabs(a) < std::fabs(b); });
+  EXPECT_NEAR(data["colors"]["range"][1].get<double>(), std::fabs(extent), 1e-4);
+  EXPECT_NEAR(data["colors"]["range"][0].get<double>(), -std::fabs(extent), 1e-4);  // symmetric: white is 0
+  const auto scalar = typed<std::uint16_t>(data["scalar"]);
+  const float lo = data["scalar_range"][0], hi = data["scalar_range"][1];
+  ASSERT_EQ(scalar.size(), deviation.size());
+  for (std::size_t i = 0; i < scalar.size(); i += 97)
+    ASSERT_NEAR(lo + (hi - lo) * scalar[i] / 65535.0f, deviation[i], (hi - lo) / 65535.0f + 1e-4f) << i;
+  EXPECT_NE(html.find("data-colour-by=\"deviation\""), std::string::npos);
+}
+
 TEST(View3d, TheThumbnailShowsThePanelAndItsDeformationsWithoutADisplay) {
   const auto run = knownRun();
   const Png png = decodePng(viz::runThumbnailPng(*run, 240, 160));
@@ -100,7 +150,11 @@ TEST(View3d, TheThumbnailShowsThePanelAndItsDeformationsWithoutADisplay) {
   // A dot in the dent's colour (cyan 0, 219, 255) and one in the ding's (magenta 237, 41, 209).
   EXPECT_GT(png.countNear({0, 219, 255}, 12), 5);
   EXPECT_GT(png.countNear({237, 41, 209}, 12), 5);
-  EXPECT_TRUE(fs::is_regular_file(knownRunDir() / "thumbnail.png") || (pageWithoutImages(), true));
+  // writeRunReport leaves it in the run folder, for index.html.
+  fs::remove(knownRunDir() / "thumbnail.png");
+  pageWithoutImages();
+  ASSERT_TRUE(fs::is_regular_file(knownRunDir() / "thumbnail.png"));
+  EXPECT_EQ(readPng(knownRunDir() / "thumbnail.png").width, 240);
 }
 
 TEST(RunIndex, OneRowPerScanWithItsThumbnailCountsAndARelativeLink) {

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "base64.h"
+#include "html_escape.h"
 #include "surface_colouring.h"
 #include "dingdent/common/format.h"
 #include "dingdent/viz/colors.h"
@@ -65,7 +66,7 @@ View3dSummary writeView3d(std::ostringstream& h, const RunFolder& run) {
   if (threeModuleSource().empty()) summary.note = "this dingdent was built without three.js (" + std::string(threeMissingReason()) + ")";
   else if (!run.mesh) summary.note = "the run wrote no mesh with faces";
   if (!summary.note.empty()) {
-    h << "<p class=\"note\" id=\"view3d-unavailable\">The 3D view is not available: " << summary.note << ".</p>\n";
+    h << "<p class=\"note\" id=\"view3d-unavailable\">The 3D view is not available: " << htmlEscape(summary.note) << ".</p>\n";
     summary.bytes = static_cast<std::size_t>(h.tellp() - start);
     return summary;
   }
