@@ -44,7 +44,22 @@ function surfaceGeometry() {
   return g;
 }
 
-const renderer = new THREE.WebGLRenderer({ antialias: true });
+// A browser without WebGL gets one line instead of the view (and the error in its console).
+function unavailable(error) {
+  document.documentElement.dataset.view3d = 'error';
+  const note = document.createElement('p');
+  note.className = 'note';
+  note.id = 'view3d-unavailable';
+  note.textContent = `The 3D view could not start in this browser (${error.message || error}).`;
+  root.prepend(note);
+}
+let renderer;
+try {
+  renderer = new THREE.WebGLRenderer({ antialias: true });
+} catch (error) {
+  unavailable(error);
+  throw error;
+}
 renderer.setPixelRatio(window.devicePixelRatio || 1);
 const canvasBox = root.querySelector('.view3d-canvas');
 canvasBox.appendChild(renderer.domElement);
