@@ -42,13 +42,13 @@ endforeach()
 set(DINGDENT_APP_SOURCES
   app/main.cpp app/option_values.cpp app/text_file.cpp app/command_fit_certainty.cpp app/command_run.cpp app/command_validate.cpp app/command_stages.cpp
   app/command_synth.cpp app/command_evaluate.cpp app/command_evaluate_suite.cpp
-  app/command_reconstruct.cpp app/command_batch.cpp
+  app/command_reconstruct.cpp app/command_batch.cpp app/batch_support.cpp app/batch_watch.cpp app/command_merge.cpp
   app/command_view.cpp app/command_snapshot.cpp
   app/command_experiment.cpp
 )
 add_executable(dingdent_app ${DINGDENT_APP_SOURCES})
 set_target_properties(dingdent_app PROPERTIES OUTPUT_NAME dingdent)
-target_link_libraries(dingdent_app PRIVATE dingdent::pipeline dingdent::viz dingdent::experiment dingdent::io dingdent::filters dingdent_pcl dingdent_warnings)
+target_link_libraries(dingdent_app PRIVATE dingdent::pipeline dingdent::viz dingdent::experiment dingdent::cluster dingdent::io dingdent::filters dingdent_pcl dingdent_warnings)
 if(TARGET CLI11::CLI11)
   target_link_libraries(dingdent_app PRIVATE CLI11::CLI11)
 endif()

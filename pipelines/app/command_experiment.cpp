@@ -2,19 +2,24 @@
 // point of the experiment, each scan in its own `dingdent run` worker process (N at a time; a
 // crash is one failed run), resumable, scored against the truths, tabulated into
 // results.csv / results_scans.csv / results.md, and for one-parameter sweeps plotted to
-// recall_precision.png. See modules/experiment.
+// recall_precision.png. See modules/experiment. With --shard K/N only that shard's runs, and
+// OUTPUT/shard.json instead of the tables; `dingdent merge` makes the tables (docs/deployment.md).
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "commands.h"
+#include "experiment_command.h"
+#include "dingdent/cluster/shard.h"
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
 #include "dingdent/experiment/experiment_runner.h"
 #include "dingdent/experiment/experiment_spec.h"
 #include "dingdent/experiment/result_table.h"
+#include "dingdent/experiment/run_shards.h"
 #include "dingdent/experiment/sweep_plot.h"
 #include "dingdent/pipeline/scan_run.h"
 
@@ -22,17 +27,44 @@ namespace dingdent::app {
 namespace {
 namespace fs = std::filesystem;
 
-struct ExperimentArgs {
-  std::string file, output;
-  int jobs = 1;
-  bool no_plot = false;
-};
-
 void writeFile(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
   if (!out) throw InputError(path.string(), "cannot write");
 }
+
+std::string readWhole(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), "cannot open");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A shard's end: OUTPUT/shard.json lists its runs and how each ended. Exit 0 when the shard
+// ran all of them, failed or not (the failures are the merge's to report, with exit 1), so a
+// job scheduler's "after ok" dependency means "every shard finished".
+int finishShard(const ExperimentArgs& args, const experiment::ExperimentResult& result, const fs::path& out) {
+  cluster::ShardManifest manifest;
+  manifest.kind = "experiment";
+  manifest.source = fs::absolute(args.file).lexically_normal().string();
+  manifest.fingerprint = experimentFingerprint(args.file);
+  manifest.shard = cluster::parseShard(args.shard);
+  manifest.total = result.plan.runs.size();
+  for (std::size_t i = 0; i < result.plan.runs.size(); ++i) {
+    if (!result.selected[i]) continue;
+    const experiment::RunOutcome& o = result.outcomes[i];
+    const bool failed = o.status == experiment::RunStatus::Failed;
+    manifest.items.push_back({i, experiment::runId(result.plan.runs[i], out), failed ? "failed" : "ok", failed ? o.error : "", o.ran});
+  }
+  cluster::writeShardManifest(out, manifest);
+  std::printf("shard %s: %zu of %zu runs: %zu run now, %zu resumed, %zu failed\nmanifest: %s\n", manifest.shard.text().c_str(),
+              manifest.items.size(), manifest.total, result.executed, result.resumed, result.failed,
+              (out / cluster::kShardManifestName).string().c_str());
+  return 0;
+}
+
+}  // namespace
 
 int runExperiment(const ExperimentArgs& args) {
   if (args.jobs < 1 || args.jobs > 256) throw InputError("--jobs", "must be 1..256");
@@ -46,7 +78,10 @@ int runExperiment(const ExperimentArgs& args) {
   runner.setExecutable(self);
   runner.setJobs(args.jobs);
   runner.setDefaultChain(pipeline::defaultChainYaml());
+  if (!args.shard.empty()) runner.setShard(cluster::parseShard(args.shard));
+  if (args.merging) runner.setMergedRuns(args.merged);
   const experiment::ExperimentResult result = runner.run(spec, out);
+  if (!args.shard.empty()) return finishShard(args, result, out);
 
   std::string plot_md;
   const std::vector<experiment::PlotSeries> series = experiment::plotSeries(result);
@@ -75,7 +110,9 @@ int runExperiment(const ExperimentArgs& args) {
   return result.failed > 0 ? 1 : 0;
 }
 
-}  // namespace
+std::string experimentFingerprint(const std::string& experiment_file) {
+  return readWhole(experiment_file) + "\n--- built-in default chain ---\n" + pipeline::defaultChainYaml();
+}
 
 void addExperimentCommand(CLI::App& app, Action& action) {
   auto args = std::make_shared<ExperimentArgs>();
@@ -84,6 +121,9 @@ void addExperimentCommand(CLI::App& app, Action& action) {
   cmd->add_option("-j,--jobs", args->jobs, "worker processes at a time")->capture_default_str();
   cmd->add_option("-o,--output", args->output, "output folder (default: out/experiment-<name>); finished runs in it are reused");
   cmd->add_flag("--no-plot", args->no_plot, "do not render the recall/precision plot");
+  cmd->add_option("--shard", args->shard,
+                  "K/N: only the K-th of N parts of the runs (K 0-based, as SLURM_ARRAY_TASK_ID); "
+                  "writes OUTPUT/shard.json, `dingdent merge` makes the tables");
   cmd->callback([args, &action] { action = [args] { return runExperiment(*args); }; });
 }
 

@@ -27,5 +27,6 @@ int viewRunFolder(const std::string& run_dir);
 void addSnapshotCommand(CLI::App& app, Action& action);
 void addExperimentCommand(CLI::App& app, Action& action);
 void addFitCertaintyCommand(CLI::App& app, Action& action);
+void addMergeCommand(CLI::App& app, Action& action);
 
 }  // namespace dingdent::app

@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
   app::addSnapshotCommand(app, action);
   app::addExperimentCommand(app, action);
   app::addFitCertaintyCommand(app, action);
+  app::addMergeCommand(app, action);
 
   try {
     app.parse(argc, argv);

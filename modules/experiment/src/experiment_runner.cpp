@@ -16,6 +16,7 @@
 #include "dingdent/evaluation/ground_truth.h"
 #include "dingdent/experiment/chain_variant.h"
 #include "dingdent/experiment/process_pool.h"
+#include "dingdent/experiment/run_shards.h"
 
 namespace dingdent::experiment {
 namespace {
@@ -232,6 +233,39 @@ void recordWorker(const ProcessResult& r, const std::string& log_file, const Pla
   if (outcome.status == RunStatus::Failed) log::warn("experiment: " + run.scan.name + ": " + outcome.error);
 }
 
+// Merge mode: a run a shard finished is scored from its copied folder (and its records are
+// rewritten for this folder, so that a later unsharded call resumes it); a run a shard failed
+// keeps the shard's error. The chain it ran must be this merge's.
+void recordMerged(const cluster::ShardItem& item, const PlannedRun& run, const Prepared& p,
+                  const evaluation::DetectionMatcher& matcher, RunOutcome& outcome) {
+  outcome.ran = item.ran;
+  if (item.status == "failed") {
+    outcome.status = RunStatus::Failed;
+    outcome.error = item.error;
+    return;
+  }
+  try {
+    const json record = json::parse(readText(run.dir / "experiment_run.json"));
+    if (record.at("chain") != p.chain_text) throw InputError((run.dir / "experiment_run.json").string(), "was run with another chain");
+    scoreRun(run, p, matcher, outcome, true);
+    outcome.status = item.ran ? RunStatus::Done : RunStatus::Resumed;
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(run.dir.string(), std::string("a shard's finished run cannot be read: ") + e.what());
+  }
+}
+
+void checkMergedIds(const RunPlan& plan, const fs::path& output_dir, const std::vector<cluster::ShardItem>& items) {
+  if (items.size() != plan.runs.size())
+    throw InputError("merge", "the shards hold " + std::to_string(items.size()) + " runs, the experiment plans " +
+                                  std::to_string(plan.runs.size()));
+  for (std::size_t i = 0; i < items.size(); ++i)
+    if (items[i].id != runId(plan.runs[i], output_dir))
+      throw InputError("merge", "the shards' run " + std::to_string(i) + " is " + items[i].id + ", the experiment's is " +
+                                    runId(plan.runs[i], output_dir));
+}
+
 }  // namespace
 
 ExperimentResult ExperimentRunner::run(const ExperimentSpec& spec, const fs::path& output_dir) const {
@@ -241,6 +275,8 @@ ExperimentResult ExperimentRunner::run(const ExperimentSpec& spec, const fs::pat
   result.plan = planExperiment(spec, output_dir);
   const RunPlan& plan = result.plan;
   result.outcomes.resize(plan.runs.size());
+  result.selected = merging_ ? std::vector<bool>(plan.runs.size(), true) : shardRuns(plan, shard_);
+  if (merging_) checkMergedIds(plan, output_dir, merged_);
 
   std::error_code ec;
   fs::create_directories(output_dir / "chains", ec);
@@ -259,8 +295,12 @@ ExperimentResult ExperimentRunner::run(const ExperimentSpec& spec, const fs::pat
     std::vector<std::size_t> todo;
     std::vector<ProcessJob> jobs;
     for (std::size_t i = 0; i < plan.runs.size(); ++i) {
-      if (plan.runs[i].base_run.has_value() != (wave == 1)) continue;
+      if (plan.runs[i].base_run.has_value() != (wave == 1) || !result.selected[i]) continue;
       if (!prepareRun(spec, plan, i, chains, result.outcomes, prepared[i])) continue;
+      if (merging_) {
+        recordMerged(merged_[i], plan.runs[i], prepared[i], matcher, result.outcomes[i]);
+        continue;
+      }
       if (finishedBefore(plan.runs[i], prepared[i], matcher, result.outcomes[i])) {
         result.outcomes[i].status = RunStatus::Resumed;
         continue;
@@ -278,14 +318,17 @@ ExperimentResult ExperimentRunner::run(const ExperimentSpec& spec, const fs::pat
     pool.run(jobs, [&](std::size_t j, const ProcessResult& r) {
       const std::size_t i = todo[j];
       ++result.executed;
+      result.outcomes[i].ran = true;
       recordWorker(r, jobs[j].log, plan.runs[i], prepared[i], matcher, result.outcomes[i]);
       progress.update(++done);
     });
     progress.finish();
   }
-  for (const RunOutcome& o : result.outcomes) {
-    if (o.status == RunStatus::Resumed) ++result.resumed;
-    if (o.status == RunStatus::Failed) ++result.failed;
+  for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+    if (!result.selected[i]) continue;
+    if (merging_ && result.outcomes[i].ran) ++result.executed;  // by the shards, counted as the unsharded call would
+    if (result.outcomes[i].status == RunStatus::Resumed) ++result.resumed;
+    if (result.outcomes[i].status == RunStatus::Failed) ++result.failed;
   }
   return result;
 }

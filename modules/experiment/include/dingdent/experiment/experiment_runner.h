@@ -4,6 +4,9 @@
 // without DISPLAY in its environment (a worker renders nothing).
 // Resumable: a run whose folder holds report.json, evaluation.json and experiment_run.json
 // with the same command and chain is not run again. Failed runs are retried on the next call.
+// Sharded (`setShard`): only the shard's runs (run_shards.h). Merging (`setMergedRuns`): no
+// run at all; the shards' run folders, copied into the output folder beforehand, are scored
+// as an unsharded call would have scored them, and their failures keep the shards' errors.
 //
 // Output folder:
 //   chains/CHAIN.yaml                               the chain each run used
@@ -16,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "dingdent/cluster/shard.h"
+#include "dingdent/cluster/shard_manifest.h"
 #include "dingdent/evaluation/detection_matcher.h"
 #include "dingdent/experiment/experiment_spec.h"
 #include "dingdent/experiment/run_plan.h"
@@ -33,12 +38,14 @@ struct RunOutcome {
   double seconds = 0.0;                  // the sum of the report's stage times
   std::vector<double> certainties;       // per truth: the matched detection's certainty, NaN if missed
   std::string resolved;                  // offset sweeps: the values used, e.g. "threshold_bin=143"
+  bool ran = false;                      // a worker ran it in this call (a merge: in its shard's call)
 };
 
 struct ExperimentResult {
   ExperimentSpec spec;
   RunPlan plan;
   std::vector<RunOutcome> outcomes;  // parallel to plan.runs
+  std::vector<bool> selected;        // parallel to plan.runs: the runs this call did (a shard's; all otherwise)
   std::filesystem::path output_dir;
   std::size_t executed = 0, resumed = 0, failed = 0;
 };
@@ -50,6 +57,14 @@ public:
   void setJobs(int jobs) { jobs_ = jobs < 1 ? 1 : jobs; }
   // The chain used when a chain names no config (the built-in default chain's text).
   void setDefaultChain(const std::string& yaml) { default_chain_ = yaml; }
+  // Only the runs of this shard.
+  void setShard(const cluster::Shard& shard) { shard_ = shard; }
+  // Merge mode: one item per run of the plan, in plan order (cluster::mergedItems); nothing
+  // is run. Throws InputError when an item's id is not its run's (another plan).
+  void setMergedRuns(const std::vector<cluster::ShardItem>& items) {
+    merged_ = items;
+    merging_ = true;
+  }
 
   ExperimentResult run(const ExperimentSpec& spec, const std::filesystem::path& output_dir) const;
 
@@ -57,6 +72,9 @@ private:
   std::filesystem::path exe_;
   int jobs_ = 1;
   std::string default_chain_;
+  cluster::Shard shard_;
+  std::vector<cluster::ShardItem> merged_;
+  bool merging_ = false;
 };
 
 }  // namespace dingdent::experiment
