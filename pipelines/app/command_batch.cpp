@@ -61,6 +61,7 @@ int runBatch(const BatchArgs& a) {
     return watchFolder(a, setupBatch(a, a.watch_dir));
   }
   if (a.input_dir.empty()) throw InputError("batch", "INPUT_DIR or --watch DIR is required");
+  if (!a.shard.empty()) cluster::parseShard(a.shard);  // before the output folder is made
   const BatchSetup setup = setupBatch(a, a.input_dir);
   const fs::path& out_dir = setup.output_dir;
   std::error_code ec;

@@ -62,4 +62,5 @@ TEST(BatchShards, MergedSummaryIsTheUnshardedOneAndAMissingShardIsExitTwo) {
   const auto over = runDingdent("batch " + scans + " --shard 2/2 --output " + quote(dir / "s2"));
   EXPECT_EQ(over.exit_code, 2);
   EXPECT_EQ(over.err.rfind("dingdent: error: --shard: K in '2/2' must be below N", 0), 0u) << over.err;
+  EXPECT_FALSE(fs::exists(dir / "s2")) << "refused before anything was written";
 }
