@@ -8,11 +8,11 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <sstream>
 #include <string>
 
 #include "commands.h"
 #include "experiment_command.h"
+#include "text_file.h"
 #include "dingdent/cluster/shard.h"
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
@@ -31,14 +31,6 @@ void writeFile(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
   if (!out) throw InputError(path.string(), "cannot write");
-}
-
-std::string readWhole(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "cannot open");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // A shard's end: OUTPUT/shard.json lists its runs and how each ended. Exit 0 when the shard
@@ -111,7 +103,7 @@ int runExperiment(const ExperimentArgs& args) {
 }
 
 std::string experimentFingerprint(const std::string& experiment_file) {
-  return readWhole(experiment_file) + "\n--- built-in default chain ---\n" + pipeline::defaultChainYaml();
+  return readWholeFile(experiment_file) + "\n--- built-in default chain ---\n" + pipeline::defaultChainYaml();
 }
 
 void addExperimentCommand(CLI::App& app, Action& action) {

@@ -1,6 +1,7 @@
 #include "text_file.h"
 
 #include <fstream>
+#include <sstream>
 #include <system_error>
 
 #include "dingdent/common/error.h"
@@ -17,6 +18,14 @@ void writeTextAtomically(const std::filesystem::path& path, const std::string& t
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) throw InputError(path.string(), "cannot write (" + ec.message() + ")");
+}
+
+std::string readWholeFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), "cannot open");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 }  // namespace dingdent::app

@@ -9,4 +9,7 @@ namespace dingdent::app {
 // Throws InputError(path, ...) when the file cannot be written.
 void writeTextAtomically(const std::filesystem::path& path, const std::string& text);
 
+// The whole file, bytes as they are. Throws InputError(path, "cannot open").
+std::string readWholeFile(const std::filesystem::path& path);
+
 }  // namespace dingdent::app

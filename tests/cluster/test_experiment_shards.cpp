@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "../experiment/tiny_experiment.h"
 #include "test_support.h"
 
 namespace fs = std::filesystem;
@@ -19,28 +20,6 @@ using dingdent::test::writeTextFile;
 
 namespace {
 std::string bin() { return "env -u DISPLAY " + dingdent::test::dingdentBinary().string() + " -q "; }
-
-void makeExperiment(const TempDir& dir) {
-  fs::create_directories(dir / "scans");
-  const fs::path chapter = dingdent::test::sourceDir() / "scans" / "chapter";
-  for (const char* name : {"artificial_flat_small_dent", "artificial_curved_small_dent"})
-    for (const char* ext : {".ply", ".truth.json"})
-      fs::copy_file(chapter / (std::string(name) + ext), dir / "scans" / (std::string(name) + ext));
-  writeTextFile(dir / "scans" / "broken.ply", "this is not a ply file\n");
-  writeTextFile(dir / "scans" / "broken.truth.json",
-                R"({"deformations": [{"type": "dent", "center": [0, 0, 0], "radius_mm": 6, "depth_mm": 1}],
-                    "operator": {"min_size_mm": 5, "max_size_mm": 25}})");
-  writeTextFile(dir / "exp.yaml", R"(
-name: tiny
-description: two tiny scans and a broken one, two values of the analysis cell fraction
-chains:
-  - {name: default}
-scan_sets:
-  - {name: small, path: scans}
-sweeps:
-  - {parameter: analysis.octree.cell_fraction, values: [1.0, 0.8]}
-)");
-}
 
 // A CSV's text with the column named `column` emptied on every line (no quoted commas before it).
 std::string withoutColumn(const std::string& csv, const std::string& column) {
@@ -74,7 +53,7 @@ class ExperimentShards : public ::testing::Test {
 protected:
   void SetUp() override {
     if (!fs::exists(dingdent::test::dingdentBinary())) GTEST_SKIP() << "skipped: the dingdent binary is not built";
-    makeExperiment(dir);
+    dingdent::test::makeTinyExperiment(dir.path(), true);
   }
   dingdent::test::CommandResult shard(const std::string& k_of_n, const std::string& out) {
     return runCommand(bin() + "experiment " + (dir / "exp.yaml").string() + " --shard " + k_of_n + " --output " + (dir / out).string());

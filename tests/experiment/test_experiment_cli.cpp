@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "test_support.h"
+#include "tiny_experiment.h"
 
 namespace fs = std::filesystem;
 using dingdent::test::readTextFile;
@@ -28,31 +29,7 @@ std::vector<std::string> lines(const std::string& text) {
   return out;
 }
 
-// scans/: two small committed artificial meshes with their truths; exp.yaml sweeps one
-// parameter over two values with the default chain.
-void makeExperiment(const TempDir& dir, bool with_broken_scan) {
-  fs::create_directories(dir / "scans");
-  const fs::path chapter = dingdent::test::sourceDir() / "scans" / "chapter";
-  for (const char* name : {"artificial_flat_small_dent", "artificial_curved_small_dent"})
-    for (const char* ext : {".ply", ".truth.json"})
-      fs::copy_file(chapter / (std::string(name) + ext), dir / "scans" / (std::string(name) + ext));
-  if (with_broken_scan) {
-    writeTextFile(dir / "scans" / "broken.ply", "this is not a ply file\n");
-    writeTextFile(dir / "scans" / "broken.truth.json",
-                  R"({"deformations": [{"type": "dent", "center": [0, 0, 0], "radius_mm": 6, "depth_mm": 1}],
-                      "operator": {"min_size_mm": 5, "max_size_mm": 25}})");
-  }
-  writeTextFile(dir / "exp.yaml", R"(
-name: tiny
-description: two tiny scans, two values of the analysis cell fraction
-chains:
-  - {name: default}
-scan_sets:
-  - {name: small, path: scans}
-sweeps:
-  - {parameter: analysis.octree.cell_fraction, values: [1.0, 0.8]}
-)");
-}
+void makeExperiment(const TempDir& dir, bool with_broken_scan) { dingdent::test::makeTinyExperiment(dir.path(), with_broken_scan); }
 
 const char* kSummaryHeader =
     "chain,scan_set,point,x,analysis.octree.cell_fraction,scans,failed,truths,detections,rejected,true_positives,"
