@@ -18,6 +18,10 @@ spec:
   parallelism: 4
   backoffLimitPerIndex: 1 # a retried pod resumes its shard's finished runs
   maxFailedIndexes: 0
+  podFailurePolicy:       # exit 2 is bad input or configuration: retrying will not help
+    rules:
+      - action: FailIndex
+        onExitCodes: {containerName: shard, operator: In, values: [2]}
   template:
     spec:
       restartPolicy: Never
