@@ -88,9 +88,15 @@ TEST_F(ExperimentShards, ShardedAndMergedTablesAreTheUnshardedBytes) {
   }
   EXPECT_NE(readTextFile(dir / "merged" / "results_scans.csv").find("dingdent run exited 2"), std::string::npos);
 
-  // The merged folder is an unsharded run's: a plain rerun there resumes the 4 finished runs.
+  // The merged folder is an unsharded run's: a plain rerun there resumes the 4 finished runs,
+  // and over those same runs the unsharded command writes the merge's CSVs exactly, seconds
+  // included (the 2 failing runs fail again with the same error).
+  const std::string merged_csv = readTextFile(dir / "merged" / "results.csv");
+  const std::string merged_scans = readTextFile(dir / "merged" / "results_scans.csv");
   const auto rerun = runCommand(bin() + "experiment " + (dir / "exp.yaml").string() + " --output " + (dir / "merged").string());
   EXPECT_NE(rerun.out.find("6 runs: 2 run now, 4 resumed, 2 failed"), std::string::npos) << rerun.out << rerun.err;
+  EXPECT_EQ(readTextFile(dir / "merged" / "results.csv"), merged_csv);
+  EXPECT_EQ(readTextFile(dir / "merged" / "results_scans.csv"), merged_scans);
 }
 
 TEST_F(ExperimentShards, AMissingOrRepeatedShardOrKAtNIsExitTwoNamingIt) {
