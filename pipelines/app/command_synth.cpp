@@ -16,6 +16,7 @@
 #include "commands.h"
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
+#include "dingdent/common/printable.h"
 #include "dingdent/synth/scene_generator.h"
 #include "dingdent/synth/scene_spec_loader.h"
 
@@ -87,7 +88,7 @@ int makeScenesInProcesses(const std::vector<synth::SceneEntry>& chosen, const Sy
       try {
         for (std::size_t i = next->fetch_add(1); i < chosen.size(); i = next->fetch_add(1)) makeScene(chosen[i], args.output);
       } catch (const std::exception& e) {
-        std::fprintf(stderr, "dingdent: error: %s\n", e.what());
+        std::fprintf(stderr, "%s\n", errorLine(e.what()).c_str());
         status = 2;
       }
       std::fflush(nullptr);

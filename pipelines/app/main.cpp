@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
+#include "dingdent/common/printable.h"
 #include "dingdent/pipeline/version.h"
 
 #ifdef __GLIBC__
@@ -62,20 +63,20 @@ int main(int argc, char** argv) {
   } catch (const CLI::Success& e) {
     return app.exit(e);  // --help, --help-all, --version (CLI11's CallForHelp is a Success)
   } catch (const CLI::ParseError& e) {
-    std::cerr << "dingdent: error: " << e.what() << " (see dingdent --help)\n";
+    std::cerr << errorLine(std::string(e.what()) + " (see dingdent --help)") << "\n";
     return 2;
   }
   log::setLevel(quiet ? log::Level::Quiet : verbose ? log::Level::Verbose : log::Level::Normal);
   try {
     return action ? action() : 0;
   } catch (const InputError& e) {
-    std::cerr << "dingdent: error: " << e.what() << "\n";
+    std::cerr << errorLine(e.what()) << "\n";
     return 2;
   } catch (const std::bad_alloc&) {
     std::cerr << "dingdent: error: out of memory\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "dingdent: error: internal error: " << e.what() << "\n";
+    std::cerr << errorLine(std::string("internal error: ") + e.what()) << "\n";
     return 2;
   }
 }

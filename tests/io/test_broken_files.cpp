@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <random>
 
+#include "dingdent/common/printable.h"
 #include "dingdent/io/scan_reader.h"
 #include "dingdent/io/scan_writer.h"
 #include "test_io_helpers.h"
@@ -273,7 +274,9 @@ TEST(BrokenFiles, WrongFormatForTheExtension) {
 }
 
 // Every prefix and many single-byte corruptions of valid binary files: each read either
-// succeeds or throws InputError. A crash or another exception fails the test.
+// succeeds or throws InputError, whose error line (as the command line prints it) is valid,
+// printable UTF-8 of bounded length however damaged the bytes it quotes. A crash or another
+// exception fails the test.
 void fuzz(const TempDir& dir, const std::string& name, const std::string& good, std::size_t step) {
   auto tryRead = [&](const std::string& bytes, const std::string& label) {
     const auto path = writeFile(dir, name, bytes);
@@ -281,6 +284,7 @@ void fuzz(const TempDir& dir, const std::string& name, const std::string& good, 
       io::readScan(path);
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << label;
+      EXPECT_TRUE(isPrintableLine(errorLine(e.what()), kErrorLineChars)) << label;
     } catch (const std::exception& e) {
       ADD_FAILURE() << label << ": not an InputError: " << e.what();
     }

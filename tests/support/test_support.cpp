@@ -1,9 +1,11 @@
 #include "test_support.h"
 
+#include <iconv.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <random>
@@ -53,6 +55,29 @@ CommandResult runCommand(const std::string& command_line) {
   result.out = readTextFile(out);
   result.err = readTextFile(err);
   return result;
+}
+
+::testing::AssertionResult isPrintableLine(const std::string& line, std::size_t max_chars) {
+  iconv_t to_utf32 = iconv_open("UTF-32LE", "UTF-8");
+  if (to_utf32 == reinterpret_cast<iconv_t>(-1)) return ::testing::AssertionFailure() << "iconv cannot convert UTF-8";
+  std::vector<char> in(line.begin(), line.end()), out(4 * line.size() + 4);
+  char* in_at = in.data();
+  char* out_at = out.data();
+  std::size_t in_left = in.size(), out_left = out.size();
+  const std::size_t rc = iconv(to_utf32, &in_at, &in_left, &out_at, &out_left);
+  iconv_close(to_utf32);
+  if (rc == static_cast<std::size_t>(-1))
+    return ::testing::AssertionFailure() << "not valid UTF-8 at byte " << (in_at - in.data()) << ": " << line;
+  const std::size_t chars = (out.size() - out_left) / 4;
+  if (chars > max_chars) return ::testing::AssertionFailure() << chars << " characters, more than " << max_chars << ": " << line;
+  for (std::size_t k = 0; k < chars; ++k) {
+    std::uint32_t code = 0;
+    for (int b = 3; b >= 0; --b) code = (code << 8) | static_cast<unsigned char>(out[4 * k + b]);
+    if (code < 0x20 || code == 0x7F || (code >= 0x80 && code < 0xA0) || code == 0x2028 || code == 0x2029)
+      return ::testing::AssertionFailure() << "control character U+" << std::hex << code << " at character " << std::dec << k
+                                           << ": " << line;
+  }
+  return ::testing::AssertionSuccess();
 }
 
 void writeTextFile(const fs::path& path, const std::string& text) {

@@ -47,6 +47,11 @@ struct CommandResult {
 // Runs the command line through /bin/sh, capturing stdout and stderr.
 CommandResult runCommand(const std::string& command_line);
 
+// Success when `line` is valid UTF-8 of printable characters only (no C0/C1 control, no DEL,
+// no newline) and at most max_chars characters long. Checked with iconv, independently of
+// the project's own escaping (dingdent/common/printable.h).
+::testing::AssertionResult isPrintableLine(const std::string& line, std::size_t max_chars);
+
 void writeTextFile(const std::filesystem::path& path, const std::string& text);
 std::string readTextFile(const std::filesystem::path& path);
 

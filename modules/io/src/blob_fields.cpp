@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "dingdent/common/error.h"
+#include "dingdent/common/printable.h"
 
 namespace dingdent::io::detail {
 namespace {
@@ -77,7 +78,7 @@ Triple findTriple(const pcl::PCLPointCloud2& blob, const char* a, const char* b,
 void checkFits(const Triple& t, const pcl::PCLPointCloud2& blob, const std::string& path) {
   for (const auto* f : t.f)
     if (static_cast<std::size_t>(f->offset) + typeSize(f->datatype) > blob.point_step)
-      throw InputError(path, "field '" + f->name + "' lies outside the point record");
+      throw InputError(path, "field " + quotedToken(f->name) + " lies outside the point record");
 }
 
 void extract(const Triple& t, const pcl::PCLPointCloud2& blob, std::size_t n, std::vector<Eigen::Vector3f>& out) {

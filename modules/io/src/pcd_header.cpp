@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "dingdent/common/error.h"
+#include "dingdent/common/printable.h"
 #include "file_checks.h"
 #include "text_tokens.h"
 
@@ -17,7 +18,7 @@ constexpr std::uint64_t kMaxPoints = std::uint64_t(1) << 36;  // far beyond any 
 std::uint64_t headerNumber(const std::string& path, const std::vector<std::string_view>& words) {
   std::uint64_t v = 0;
   if (words.size() != 2 || !parseUnsigned(words[1], v))
-    throw InputError(path, "malformed PCD header line '" + std::string(words[0]) + "' (expected one non-negative integer)");
+    throw InputError(path, "malformed PCD header line " + quotedToken(words[0]) + " (expected one non-negative integer)");
   return v;
 }
 
@@ -49,14 +50,14 @@ bool readHeaderLine(const std::string& path, const std::vector<std::string_view>
     for (std::size_t i = 1; i < words.size(); ++i) {
       std::uint64_t s = 0;
       if (!parseUnsigned(words[i], s) || !(s == 1 || s == 2 || s == 4 || s == 8))
-        throw InputError(path, "malformed PCD header: SIZE '" + std::string(words[i]) + "' is not 1, 2, 4 or 8");
+        throw InputError(path, "malformed PCD header: SIZE " + quotedToken(words[i]) + " is not 1, 2, 4 or 8");
       seen.sizes.push_back(s);
     }
     seen.have_size = true;
   } else if (key == "TYPE") {
     for (std::size_t i = 1; i < words.size(); ++i) {
       if (words[i].size() != 1 || std::strchr("IUF", words[i][0]) == nullptr)
-        throw InputError(path, "malformed PCD header: TYPE '" + std::string(words[i]) + "' is not I, U or F");
+        throw InputError(path, "malformed PCD header: TYPE " + quotedToken(words[i]) + " is not I, U or F");
       seen.types.push_back(words[i][0]);
     }
     seen.have_type = true;
@@ -64,7 +65,7 @@ bool readHeaderLine(const std::string& path, const std::vector<std::string_view>
     for (std::size_t i = 1; i < words.size(); ++i) {
       std::uint64_t c = 0;
       if (!parseUnsigned(words[i], c) || c == 0 || c > 1u << 20)
-        throw InputError(path, "malformed PCD header: COUNT '" + std::string(words[i]) + "'");
+        throw InputError(path, "malformed PCD header: COUNT " + quotedToken(words[i]));
       seen.counts.push_back(c);
     }
   } else if (key == "WIDTH") {
@@ -80,7 +81,7 @@ bool readHeaderLine(const std::string& path, const std::vector<std::string_view>
     if (words.size() != 8) throw InputError(path, "malformed PCD header: VIEWPOINT needs 7 numbers");
     for (std::size_t i = 1; i < 8; ++i) {
       double v = 0;
-      if (!parseDouble(words[i], v)) throw InputError(path, "malformed PCD header: VIEWPOINT value '" + std::string(words[i]) + "'");
+      if (!parseDouble(words[i], v)) throw InputError(path, "malformed PCD header: VIEWPOINT value " + quotedToken(words[i]));
     }
     h.has_viewpoint = true;
   } else if (key == "DATA") {
@@ -155,7 +156,7 @@ void checkHeaderAgrees(const std::string& path, HeaderLines& seen, PcdHeader& h)
     throw InputError(path, "malformed PCD header: FIELDS, SIZE, TYPE and COUNT list different numbers of entries");
   for (std::size_t i = 0; i < seen.types.size(); ++i)
     if (seen.types[i] == 'F' && !(seen.sizes[i] == 4 || seen.sizes[i] == 8))
-      throw InputError(path, "malformed PCD header: float field '" + h.fields[i] + "' has size " +
+      throw InputError(path, "malformed PCD header: float field " + quotedToken(h.fields[i]) + " has size " +
                                  std::to_string(seen.sizes[i]));
   if (!seen.have_height) h.height = 1;
   if (h.width > kMaxPoints || h.height > kMaxPoints || h.width * h.height > kMaxPoints)

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "dingdent/common/error.h"
+#include "dingdent/common/printable.h"
 #include "file_checks.h"
 #include "text_tokens.h"
 
@@ -163,7 +164,7 @@ void walkAscii(const std::string& path, const PlyHeader& h) {
         double v = 0;
         if (w >= words.size()) throw InputError(where, "too few values for " + elementWhere(e, i));
         if (!parseDouble(words[w], v) || (integer && std::isfinite(v) && v != std::floor(v)))
-          throw InputError(where, "'" + std::string(words[w]) + "' is not a valid " + (integer ? "integer" : "number") +
+          throw InputError(where, quotedToken(words[w]) + " is not a valid " + (integer ? "integer" : "number") +
                                       " in " + elementWhere(e, i));
         ++w;
         return v;
@@ -221,7 +222,7 @@ PlyHeader checkPlyFile(const std::string& path, std::uintmax_t file_size) {
     const auto words = splitWords(line);
     if (words.empty()) continue;
     const std::string_view key = words[0];
-    const std::string bad = "malformed PLY header line " + std::to_string(line_no) + ": '" + std::string(line) + "'";
+    const std::string bad = "malformed PLY header line " + std::to_string(line_no) + ": " + quotedToken(line);
     if (line_no == 1) continue;  // "ply"
     if (key == "comment" || key == "obj_info") continue;
     if (key == "format") {

@@ -11,6 +11,7 @@
 
 #include "blob_fields.h"
 #include "dingdent/common/error.h"
+#include "dingdent/common/printable.h"
 #include "file_checks.h"
 #include "format_readers.h"
 #include "polygon_faces.h"
@@ -50,13 +51,13 @@ void checkObjText(const std::string& path) {
       // VTK's parser garbles what it cannot read as a number ("nan", "inf", "0x10"): it
       // shifts the following values or leaves zeros, silently. So vertices and normals must
       // be finite numbers; a non-finite one cannot be dropped here, it is an error.
-      if (words.size() < 4) throw InputError(where, "'" + std::string(words[0]) + "' needs 3 numbers");
+      if (words.size() < 4) throw InputError(where, quotedToken(words[0]) + " needs 3 numbers");
       for (std::size_t k = 1; k < words.size(); ++k) {
         double value = 0;
         if (!parseDouble(words[k], value))
-          throw InputError(where, "'" + std::string(words[k]) + "' is not a number");
+          throw InputError(where, quotedToken(words[k]) + " is not a number");
         if (!std::isfinite(value))
-          throw InputError(where, "'" + std::string(words[k]) + "' is not a finite number (VTK's OBJ reader cannot read it)");
+          throw InputError(where, quotedToken(words[k]) + " is not a finite number (VTK's OBJ reader cannot read it)");
         if (k <= 3 && words[0] == "v" && std::fabs(value) > kMaxCoordinate)
           throw InputError(where, "coordinates out of range (" + std::string(words[k]) + ")");
       }
@@ -75,7 +76,7 @@ void checkObjText(const std::string& path) {
           part[parts++] = w.substr(at, slash == std::string_view::npos ? std::string_view::npos : slash - at);
           if (slash == std::string_view::npos) break;
           at = slash + 1;
-          if (parts == 3) throw InputError(where, "'" + std::string(w) + "' is not a vertex reference");
+          if (parts == 3) throw InputError(where, quotedToken(w) + " is not a vertex reference");
         }
         int this_form = 0;
         std::int64_t resolved[3] = {0, 0, 0};
@@ -83,7 +84,7 @@ void checkObjText(const std::string& path) {
           if (p > 0 && part[p].empty()) continue;  // "v//vn" or a trailing "/"
           std::int64_t idx = 0;
           if (!parseSigned(part[p], idx) || idx == 0)
-            throw InputError(where, "'" + std::string(w) + "' is not a vertex reference");
+            throw InputError(where, quotedToken(w) + " is not a vertex reference");
           this_form |= (p == 0 ? 0 : (1 << (p - 1)));
           resolved[p] = idx < 0 ? counts[p] + 1 + idx : idx;
           refs.push_back({resolved[p], p, line_no});
@@ -127,7 +128,7 @@ void checkAsciiStlVertices(const std::string& path, const std::string& all) {
     if (words.size() != 4) throw InputError(where, "a vertex line needs 3 numbers");
     for (std::size_t k = 1; k < 4; ++k) {
       double v = 0;
-      if (!parseDouble(words[k], v)) throw InputError(where, "'" + std::string(words[k]) + "' is not a number");
+      if (!parseDouble(words[k], v)) throw InputError(where, quotedToken(words[k]) + " is not a number");
     }
     ++vertices;
   }

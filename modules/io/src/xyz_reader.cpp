@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "dingdent/common/error.h"
+#include "dingdent/common/printable.h"
 #include "file_checks.h"
 #include "format_readers.h"
 #include "scan_limits.h"
@@ -60,7 +61,7 @@ RawScan readXyz(const std::string& path, std::uintmax_t) {
     double v[6];
     for (int k = 0; k < count; ++k) {
       if (!parseDouble(tokens[k], v[k]))
-        throw InputError(where, "'" + std::string(tokens[k]) + "' is not a number");
+        throw InputError(where, quotedToken(tokens[k]) + " is not a number");
       if (k < 3 && std::isfinite(v[k]) && std::fabs(v[k]) > kMaxCoordinate)
         throw InputError(where, "coordinates out of range (" + std::string(tokens[k]) + ")");
     }
