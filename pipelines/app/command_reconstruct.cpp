@@ -15,6 +15,7 @@
 #include "option_values.h"
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
+#include "dingdent/common/temporary_output.h"
 #include "dingdent/filters/normal_estimation.h"
 #include "dingdent/geometry/mesh_topology.h"
 #include "dingdent/io/scan_reader.h"
@@ -30,6 +31,24 @@ struct ReconstructArgs {
   double normal_radius_factor = 3.0;
 };
 
+
+// Written beside under a temporary name, renamed once complete: a stopped or failed
+// reconstruct leaves no half-written mesh (temporary_output.h).
+void writeMeshAtomically(const std::string& path, const geometry::TriangleMesh& mesh) {
+  namespace fs = std::filesystem;
+  sweepStaleTemporaries(fs::path(path).has_parent_path() ? fs::path(path).parent_path() : fs::path("."));
+  TemporaryOutput output(temporaryPathFor(path, true));
+  try {
+    io::writeMesh(output.path().string(), mesh);
+  } catch (const InputError& e) {
+    throw InputError(path, e.problem());  // the file the user named, not the temporary
+  }
+  output.commit([&] {
+    std::error_code ec;
+    fs::rename(output.path(), path, ec);
+    if (ec) throw InputError(path, "cannot write (" + ec.message() + ")");
+  });
+}
 
 int runReconstruct(const ReconstructArgs& args) {
   for (double r : args.radii)
@@ -77,7 +96,7 @@ int runReconstruct(const ReconstructArgs& args) {
   if (mesh.triangles.empty())
     throw InputError(args.input, "no triangle could be made with radii " + radii.str() +
                                      " mm: are they smaller than the point spacing? (try --radius-factors 2,4)");
-  io::writeMesh(args.output, mesh);
+  writeMeshAtomically(args.output, mesh);
   const auto topo = geometry::analyzeTopology(mesh);
   std::printf("%zu points -> %zu triangles (radii %s mm, %zu boundary edges, %zu points unused) -> %s\n", cloud->size(),
               topo.triangles, radii.str().c_str(), topo.boundary_edges, st.unused_points, args.output.c_str());

@@ -17,6 +17,8 @@
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
 #include "dingdent/common/printable.h"
+#include "dingdent/common/stop_signals.h"
+#include "dingdent/common/temporary_output.h"
 #include "dingdent/synth/scene_generator.h"
 #include "dingdent/synth/scene_spec_loader.h"
 
@@ -84,6 +86,7 @@ int makeScenesInProcesses(const std::vector<synth::SceneEntry>& chosen, const Sy
     const pid_t pid = fork();
     if (pid < 0) throw InputError("--jobs", "cannot start a process");
     if (pid == 0) {
+      stop::restartInForkedWorker();
       int status = 0;
       try {
         for (std::size_t i = next->fetch_add(1); i < chosen.size(); i = next->fetch_add(1)) makeScene(chosen[i], args.output);
@@ -124,6 +127,7 @@ int runSynth(const SynthArgs& args) {
     }
     return 0;
   }
+  sweepStaleTemporaries(args.output);  // scans a stopped synth left half-written
   if (args.jobs > 1 && chosen.size() > 1) return makeScenesInProcesses(chosen, args);
   log::Progress progress("synth", chosen.size());
   for (std::size_t i = 0; i < chosen.size(); ++i) {

@@ -9,6 +9,7 @@
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
 #include "dingdent/common/printable.h"
+#include "dingdent/common/stop_signals.h"
 #include "dingdent/pipeline/version.h"
 
 #ifdef __GLIBC__
@@ -30,11 +31,29 @@ void keepFreedMemoryForReuse() {
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
 #endif
 }
+// Runs the chosen command; what it throws becomes the one error line and exit 2.
+int runAction(const dingdent::app::Action& action) {
+  using namespace dingdent;
+  try {
+    return action ? action() : 0;
+  } catch (const InputError& e) {
+    std::cerr << errorLine(e.what()) << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "dingdent: error: out of memory\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << errorLine(std::string("internal error: ") + e.what()) << "\n";
+    return 2;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace dingdent;
   keepFreedMemoryForReuse();
+  stop::installSignalHandling();  // SIGTERM, SIGINT, SIGHUP: temporaries removed, exit 128 + signal
   CLI::App app{"dingdent " + std::string(pipeline::kVersion) +
                ": finds dings and dents on automotive body panels in 3D scans, without a CAD model."};
   app.require_subcommand(1);
@@ -67,16 +86,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   log::setLevel(quiet ? log::Level::Quiet : verbose ? log::Level::Verbose : log::Level::Normal);
-  try {
-    return action ? action() : 0;
-  } catch (const InputError& e) {
-    std::cerr << errorLine(e.what()) << "\n";
-    return 2;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "dingdent: error: out of memory\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << errorLine(std::string("internal error: ") + e.what()) << "\n";
-    return 2;
-  }
+  const int code = runAction(action);
+  stop::waitIfStopping();  // a stop signal arrived: its thread ends the process
+  return code;
 }

@@ -4,19 +4,23 @@
 #include <system_error>
 
 #include "dingdent/common/error.h"
+#include "dingdent/common/temporary_output.h"
 
 namespace dingdent::app {
 
 void writeTextAtomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
+  TemporaryOutput output(temporaryPathFor(path, true));  // removed on a stop signal or an error
+  const std::filesystem::path& tmp = output.path();
   {
     std::ofstream f(tmp, std::ios::binary);
     f << text;
     if (!f) throw InputError(path.string(), "cannot write");
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw InputError(path.string(), "cannot write (" + ec.message() + ")");
+  output.commit([&] {
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) throw InputError(path.string(), "cannot write (" + ec.message() + ")");
+  });
 }
 
 }  // namespace dingdent::app

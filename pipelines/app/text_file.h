@@ -1,6 +1,7 @@
 #pragma once
 // Writing a command's text output so that a stopped process never leaves half a file: the text
-// goes to NAME.tmp beside it, renamed over NAME when complete.
+// goes to .NAME.tmp-PID beside it (removed on a stop signal or an error; temporary_output.h),
+// renamed over NAME when complete.
 #include <filesystem>
 #include <string>
 

@@ -10,6 +10,7 @@
 #include "dingdent/common/error.h"
 #include "dingdent/common/format.h"
 #include "dingdent/common/log.h"
+#include "dingdent/common/temporary_output.h"
 #include "dingdent/filters/normal_estimation.h"
 #include "dingdent/geometry/pcl_conversion.h"
 #include "dingdent/io/scan_reader.h"
@@ -172,42 +173,40 @@ ScanRunResult runScan(const ScanRunOptions& options) {
     throw InputError(final_dir.string(), "exists and is not a folder");
   const fs::path parent = final_dir.has_parent_path() ? final_dir.parent_path() : fs::path(".");
   fs::create_directories(parent, ec);
-  const fs::path tmp_dir = parent / ("." + final_dir.filename().string() + ".tmp-" + std::to_string(::getpid()));
+  if (const int swept = sweepStaleTemporaries(parent))
+    log::detail("removed " + std::to_string(swept) + " unfinished output folder(s) of stopped runs in " + parent.string());
+  TemporaryOutput tmp(temporaryPathFor(final_dir));
+  const fs::path& tmp_dir = tmp.path();
   fs::remove_all(tmp_dir, ec);
   if (!fs::create_directory(tmp_dir, ec)) throw InputError(parent.string(), "cannot create the output folder: " + ec.message());
   context.output_dir = tmp_dir;
   log::release();
 
-  try {
-    const auto records = runChain(chain, context, input_is_mesh);
-    report::ReportContents contents;
-    contents.input = options.input;
-    if (context.data.deformations) contents.deformations = *context.data.deformations;
-    if (context.data.rejected) contents.rejected = *context.data.rejected;
-    for (const auto& r : records) {
-      nlohmann::json stage = {{"name", r.type}, {"ms", r.ms}, {"in", r.in}, {"out", r.out}};
-      if (r.name != r.type) stage["tag"] = r.name;
-      if (r.skipped) stage["skipped"] = r.skip_reason;
-      for (const auto& [key, value] : r.extra.items())
-        if (!stage.contains(key)) stage[key] = value;
-      contents.stages.push_back(stage);
-    }
-    contents.extra["chain"] = chain.source;
-    contents.extra["operator"] = {{"min_size_mm", options.min_size_mm}, {"max_size_mm", options.max_size_mm}};
-    if (context.viewpoint.position)
-      contents.extra["viewpoint"] = {context.viewpoint.position->x(), context.viewpoint.position->y(), context.viewpoint.position->z()};
-    contents.extra["viewpoint_source"] = context.viewpoint.source;
-    contents.extra["files"] = context.written_files;
-    ScanRunResult result;
-    result.report = report::makeReport(contents);
-    report::writeJsonFile((tmp_dir / "report.json").string(), result.report);
-    commitFolder(tmp_dir, final_dir);
-    result.output_dir = final_dir;
-    return result;
-  } catch (...) {
-    fs::remove_all(tmp_dir, ec);
-    throw;
+  const auto records = runChain(chain, context, input_is_mesh);
+  report::ReportContents contents;
+  contents.input = options.input;
+  if (context.data.deformations) contents.deformations = *context.data.deformations;
+  if (context.data.rejected) contents.rejected = *context.data.rejected;
+  for (const auto& r : records) {
+    nlohmann::json stage = {{"name", r.type}, {"ms", r.ms}, {"in", r.in}, {"out", r.out}};
+    if (r.name != r.type) stage["tag"] = r.name;
+    if (r.skipped) stage["skipped"] = r.skip_reason;
+    for (const auto& [key, value] : r.extra.items())
+      if (!stage.contains(key)) stage[key] = value;
+    contents.stages.push_back(stage);
   }
+  contents.extra["chain"] = chain.source;
+  contents.extra["operator"] = {{"min_size_mm", options.min_size_mm}, {"max_size_mm", options.max_size_mm}};
+  if (context.viewpoint.position)
+    contents.extra["viewpoint"] = {context.viewpoint.position->x(), context.viewpoint.position->y(), context.viewpoint.position->z()};
+  contents.extra["viewpoint_source"] = context.viewpoint.source;
+  contents.extra["files"] = context.written_files;
+  ScanRunResult result;
+  result.report = report::makeReport(contents);
+  report::writeJsonFile((tmp_dir / "report.json").string(), result.report);
+  tmp.commit([&] { commitFolder(tmp_dir, final_dir); });
+  result.output_dir = final_dir;
+  return result;
 }
 
 }  // namespace dingdent::pipeline

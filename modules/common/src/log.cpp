@@ -42,6 +42,11 @@ void release() {
 }
 Level level() { return g_level; }
 
+void stopForExit() {
+  g_mutex.lock();  // never unlocked: the process is about to _exit
+  std::cerr.flush();
+}
+
 void info(const std::string& message) {
   if (g_level >= Level::Normal) emit(message);
 }

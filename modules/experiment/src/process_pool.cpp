@@ -11,6 +11,8 @@
 #include <chrono>
 #include <map>
 
+#include "dingdent/common/stop_signals.h"
+
 extern char** environ;
 
 namespace dingdent::experiment {
@@ -58,7 +60,7 @@ void ProcessPool::run(const std::vector<ProcessJob>& jobs,
   };
   std::map<pid_t, Running> running;
   std::size_t next = 0;
-  while (next < jobs.size() || !running.empty()) {
+  while ((next < jobs.size() && !stop::requested()) || !running.empty()) {  // a stop signal: no new jobs
     while (next < jobs.size() && static_cast<int>(running.size()) < jobs_) {
       ProcessResult result;
       const pid_t pid = start(jobs[next], envp.data(), result);

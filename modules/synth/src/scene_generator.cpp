@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "dingdent/common/error.h"
+#include "dingdent/common/temporary_output.h"
 #include "dingdent/geometry/pcl_conversion.h"
 #include "dingdent/io/scan_writer.h"
 #include "dingdent/synth/exact_sampler.h"
@@ -273,13 +274,6 @@ void writeOrganisedPcd(const std::string& path, const GeneratedScene& scene, con
   if (pcl::io::savePCDFileBinaryCompressed(path, grid) != 0) throw InputError(path, "cannot write the organised PCD");
 }
 
-// A temporary name beside `path`, renamed over it once complete: a stopped synth never
-// leaves a half-written scan that a later evaluation would read.
-std::string temporaryBeside(const std::string& path) {
-  const std::filesystem::path p(path);
-  return (p.parent_path() / (".tmp-" + p.filename().string())).string();  // keeps the extension the writers go by
-}
-
 void renameInto(const std::string& from, const std::string& to) {
   std::error_code ec;
   std::filesystem::rename(from, to, ec);
@@ -299,7 +293,11 @@ std::vector<std::string> SceneGenerator::write(const GeneratedScene& scene, cons
   if (ec) throw InputError(dir, "cannot create the output folder (" + ec.message() + ")");
   const std::string scan_name = scene.name + "." + (scene.real ? std::string("pcd") : f);
   const std::string scan_path = (std::filesystem::path(dir) / scan_name).string();
-  const std::string scan_tmp = temporaryBeside(scan_path);
+  // Temporary names beside the final ones (removed on a stop signal or an error), renamed
+  // into place once complete: a stopped synth never leaves a half-written scan that a later
+  // evaluation would read. They keep the extension the writers go by.
+  TemporaryOutput scan_output(temporaryPathFor(scan_path, true));
+  const std::string scan_tmp = scan_output.path().string();
   if (scene.real) {
     writeInjectedScan(*scene.real, scan_tmp, s.real_scan->units == "m");
   } else if (scene.mesh) {
@@ -328,10 +326,11 @@ std::vector<std::string> SceneGenerator::write(const GeneratedScene& scene, cons
   truth.scan = scan_name;
   const std::string truth_name = scene.name + ".truth.json";
   const std::string truth_path = (std::filesystem::path(dir) / truth_name).string();
-  evaluation::writeGroundTruth(temporaryBeside(truth_path), truth);
+  TemporaryOutput truth_output(temporaryPathFor(truth_path, true));
+  evaluation::writeGroundTruth(truth_output.path().string(), truth);
   // The scan first: a truth file is only ever beside a complete scan.
-  renameInto(scan_tmp, scan_path);
-  renameInto(temporaryBeside(truth_path), truth_path);
+  scan_output.commit([&] { renameInto(scan_tmp, scan_path); });
+  truth_output.commit([&] { renameInto(truth_output.path().string(), truth_path); });
   return {scan_name, truth_name};
 }
 

@@ -24,6 +24,10 @@ void hold();
 void release();
 void discardHeld();  // drops what was kept and stops holding
 
+// For a process stopped by a signal (stop_signals.h): waits for a message being printed to
+// end, then keeps every thread's later messages from being printed; never returns the lock.
+void stopForExit();
+
 // Progress for long stages: prints "<label>: NN%" at most every few percent, only when
 // stderr is a terminal or verbose output is on, so logs from batch runs stay short.
 class Progress {
