@@ -26,7 +26,7 @@ configure_file(src/builtin_certainty.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_
 add_library(dingdent_pipeline STATIC
   src/parameters.cpp src/data_kind.cpp src/run_context.cpp src/stage_registry.cpp src/chain.cpp
   src/chain_runner.cpp src/scan_run.cpp src/outside.cpp src/builtin_stages.cpp src/memory_estimate.cpp
-  src/certainty_model_file.cpp ${CMAKE_CURRENT_BINARY_DIR}/default_chain.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_certainty.cpp
+  src/certainty_model_file.cpp src/unit_plausibility.cpp ${CMAKE_CURRENT_BINARY_DIR}/default_chain.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_certainty.cpp
   ${DINGDENT_STAGE_SOURCES})
 add_library(dingdent::pipeline ALIAS dingdent_pipeline)
 target_include_directories(dingdent_pipeline PUBLIC include PRIVATE stages)

@@ -2,6 +2,7 @@ dingdent_module(NAME io SOURCES
   src/blob_fields.cpp
   src/cloud_writer.cpp
   src/file_checks.cpp
+  src/stated_units.cpp
   src/mesh_writer.cpp
   src/pcd_header.cpp
   src/pcd_reader.cpp

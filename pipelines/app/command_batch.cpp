@@ -206,7 +206,7 @@ int runBatch(const BatchArgs& a) {
   common.insert(common.end(), {"--min-size", number});
   std::snprintf(number, sizeof number, "%.17g", a.max_size);
   common.insert(common.end(), {"--max-size", number});
-  common.insert(common.end(), {"--units", a.units});
+  if (a.units != "mm") common.insert(common.end(), {"--units", a.units});  // mm: each scan's header may state its own
   common.insert(common.end(), {"--max-memory", std::to_string(budget / static_cast<std::uint64_t>(a.jobs))});
   for (const auto& o : a.overrides) common.insert(common.end(), {"--set", o});
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());

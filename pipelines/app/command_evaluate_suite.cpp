@@ -98,6 +98,8 @@ void runInProcess(const SuiteArgs& args, const fs::path& scan, const evaluation:
   options.min_size_mm = minSize(truth);
   options.max_size_mm = maxSize(truth);
   options.unit_scale = truth.units == "m" ? 1000.0 : 1.0;
+  options.units_given = true;  // the truth file says which units its scan is in
+  options.units_name = truth.units;
   options.overrides = args.overrides;
   pipeline::runScan(options);
 }

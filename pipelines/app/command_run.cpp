@@ -7,6 +7,7 @@
 #include "option_values.h"
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
+#include "dingdent/common/progress.h"
 #include "dingdent/pipeline/memory_estimate.h"
 #include "dingdent/pipeline/scan_run.h"
 #include "dingdent/viz/run_report.h"  // report.html after the run (modules/viz)
@@ -19,6 +20,7 @@ struct RunArgs {
   double min_size = 5.0, max_size = 50.0;
   std::vector<std::string> overrides;
   std::string max_memory;  // empty: 75% of the physical memory
+  std::string progress;    // "json", or empty: on a terminal only
 };
 
 
@@ -58,6 +60,9 @@ void addRunCommand(CLI::App& app, Action& action) {
   run->add_option("--max-size", args->max_size, "largest deformation diameter of interest, mm")->capture_default_str();
   run->add_option("--set", args->overrides, "override a parameter: stage.key=value (stage: tag or type); repeatable");
   run->add_option("--units", args->units, "units of the input coordinates")->check(CLI::IsMember({"mm", "m"}))->capture_default_str();
+  run->add_option("--progress", args->progress,
+                  "json: one JSON line per progress update on stderr (stage, fraction, seconds), for a supervisor")
+      ->check(CLI::IsMember({"json"}));
   run->add_option("--max-memory", args->max_memory,
                   "refuse up front a scan estimated to need more (e.g. 16G; 0: no limit; default: 75% of RAM)");
   // The inspection page (modules/viz): first --no-html, second --html-images.
@@ -67,8 +72,9 @@ void addRunCommand(CLI::App& app, Action& action) {
   run->add_flag("--no-html", page->first, "do not write DIR/report.html (the inspection page)");
   run->add_flag("--html-images", page->second,
                 "no display: start a virtual one (Xvfb, if installed) for report.html's images");
-  run->callback([args, page, view, &action] {
-    action = [args, page, view] {
+  run->callback([args, page, view, run, &action] {
+    action = [args, page, view, run] {
+      if (args->progress == "json") progress::setOutput(progress::Output::Json);
       pipeline::ScanRunOptions options;
       options.input = args->input;
       if (!args->config.empty()) options.config_path = args->config;
@@ -78,6 +84,8 @@ void addRunCommand(CLI::App& app, Action& action) {
       options.min_size_mm = args->min_size;
       options.max_size_mm = args->max_size;
       options.unit_scale = args->units == "m" ? 1000.0 : 1.0;
+      options.units_given = run->count("--units") > 0;
+      options.units_name = args->units;
       options.overrides = args->overrides;
       options.max_memory_bytes = args->max_memory.empty() ? pipeline::defaultMaxMemoryBytes()
                                                           : pipeline::parseMemorySize(args->max_memory);

@@ -5,10 +5,13 @@
 #include <iostream>
 #include <new>
 
+#include <unistd.h>
+
 #include "commands.h"
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
 #include "dingdent/common/printable.h"
+#include "dingdent/common/progress.h"
 #include "dingdent/common/stop_signals.h"
 #include "dingdent/pipeline/version.h"
 
@@ -86,6 +89,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   log::setLevel(quiet ? log::Level::Quiet : verbose ? log::Level::Verbose : log::Level::Normal);
+  if (::isatty(STDERR_FILENO)) progress::setOutput(progress::Output::Terminal);  // a person is watching
   const int code = runAction(action);
   stop::waitIfStopping();  // a stop signal arrived: its thread ends the process
   return code;

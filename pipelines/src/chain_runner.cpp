@@ -9,6 +9,7 @@
 
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
+#include "dingdent/common/progress.h"
 
 namespace dingdent::pipeline {
 
@@ -55,9 +56,11 @@ std::vector<StageRecord> runChain(const Chain& chain, RunContext& context, bool 
       // Held only while it has an adjacency that may carry over to the stage's new mesh.
       geometry::TriangleMesh::ConstPtr mesh_before;
       if (context.data.adjacency && context.data.adjacency_of.lock() == context.data.mesh) mesh_before = context.data.mesh;
+      progress::beginStage(record.name, i, chain.stages.size());
       try {
         auto stage = config.info->create(config.params);
         stage->run(context);
+        progress::endStage();
         context.keepAdjacencyIfSameTriangles(mesh_before);
         mesh_before.reset();
       } catch (const InputError& e) {

@@ -1,5 +1,7 @@
 #include "dingdent/pipeline/run_context.h"
 
+#include "dingdent/common/progress.h"
+
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -11,6 +13,8 @@
 #include "dingdent/geometry/vertex_adjacency.h"
 
 namespace dingdent::pipeline {
+
+void RunContext::reportProgress(double fraction) const { progress::stageFraction(fraction); }
 
 DataSet ChainData::available() const {
   DataSet set = 0;

@@ -14,11 +14,13 @@
 #include "dingdent/filters/normal_estimation.h"
 #include "dingdent/geometry/pcl_conversion.h"
 #include "dingdent/io/scan_reader.h"
+#include "dingdent/io/stated_units.h"
 #include "dingdent/pipeline/chain.h"
 #include "dingdent/pipeline/chain_runner.h"
 #include "dingdent/pipeline/memory_estimate.h"
 #include "dingdent/pipeline/outside.h"
 #include "dingdent/pipeline/run_context.h"
+#include "dingdent/pipeline/unit_plausibility.h"
 #include "dingdent/report/report_json.h"
 
 namespace dingdent::pipeline {
@@ -109,6 +111,26 @@ void applyPanelSeed(Chain& chain, const Eigen::Vector3f& seed) {
   if (!found) throw InputError("--panel", "the chain has no filters.panel stage to take the seed point");
 }
 
+// Reads the scan in --units, or in the units its header states when --units was not given,
+// and refuses it when its size or spacing cannot be in those units (unit_plausibility.h).
+io::Scan readScanInItsUnits(const ScanRunOptions& options) {
+  io::ScanReadOptions read_options;
+  read_options.unit_scale = options.unit_scale;
+  std::string units_source = options.units_given ? "--units " + options.units_name : "millimetres (the default)";
+  if (const auto stated = io::readStatedUnits(options.input)) {
+    if (!options.units_given) {
+      read_options.unit_scale = stated->mm_per_unit;
+      units_source = "the file's units (" + stated->name + ")";
+      log::info(options.input + ": the header states the units: " + stated->name);
+    } else if (stated->mm_per_unit != options.unit_scale) {
+      log::warn(options.input + ": the header states " + stated->name + "; --units " + options.units_name + " overrides it");
+    }
+  }
+  io::Scan scan = io::readScan(options.input, read_options);
+  checkUnitsPlausible(*scan.cloud, options.input, options.min_size_mm, read_options.unit_scale, units_source);
+  return scan;
+}
+
 }  // namespace
 
 fs::path defaultOutputDir(const std::string& input) { return fs::path("out") / fs::path(input).stem(); }
@@ -135,9 +157,7 @@ ScanRunResult runScan(const ScanRunOptions& options) {
   for (const auto& assignment : options.overrides) applyOverride(chain, assignment);
   if (options.panel_seed) applyPanelSeed(chain, *options.panel_seed);
 
-  io::ScanReadOptions read_options;
-  read_options.unit_scale = options.unit_scale;
-  io::Scan scan = io::readScan(options.input, read_options);
+  io::Scan scan = readScanInItsUnits(options);
   {
     std::ostringstream os;
     os << "read " << options.input << ": " << scan.cloud->size() << " points";

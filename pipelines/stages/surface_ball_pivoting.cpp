@@ -24,6 +24,7 @@ struct BallPivotingStage {
     if (!p.isAuto("radii")) bpa.setRadii(p.getDoubleList("radii"));
     else bpa.setRadiusFactors(p.getDoubleList("radius_factors"));
     bpa.setMaxNormalAngle(p.getDouble("max_normal_angle"));
+    bpa.setProgressCallback([&context](double fraction) { context.reportProgress(fraction); });
     auto mesh = std::make_shared<geometry::TriangleMesh>();
     bpa.reconstruct(*mesh);
     const auto& st = bpa.stats();

@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <cstdint>
 #include <limits>
 #include <sstream>
@@ -141,7 +143,8 @@ std::vector<std::uint32_t> slabStarts(const SpatialGrid& grid, std::size_t n) {
 }
 
 // Every slab's front seeded and grown in parallel.
-std::vector<Front> growSlabs(const Pass* pass, const std::vector<std::uint32_t>& slab_start, const detail::Parallel& par) {
+std::vector<Front> growSlabs(const Pass* pass, const std::vector<std::uint32_t>& slab_start, const detail::Parallel& par,
+                             const std::function<void(double)>& slabs_done) {
   const std::size_t slabs = slab_start.size() - 1;
   std::vector<Front> fronts;
   fronts.reserve(slabs);
@@ -152,7 +155,11 @@ std::vector<Front> growSlabs(const Pass* pass, const std::vector<std::uint32_t>&
     fronts.back().edges.reserve(3 * pts_in_slab + pts_in_slab / 8 + 16);
     fronts.back().triangles.reserve(2 * pts_in_slab + pts_in_slab / 8 + 16);
   }
-  par.forEach(static_cast<std::int64_t>(slabs), 1, [&](std::int64_t s) { fronts[s].seedAndGrow(); });
+  std::atomic<std::size_t> done{0};
+  par.forEach(static_cast<std::int64_t>(slabs), 1, [&](std::int64_t s) {
+    fronts[s].seedAndGrow();
+    if (slabs_done) slabs_done(static_cast<double>(++done) / static_cast<double>(slabs));
+  });
   return fronts;
 }
 
@@ -200,8 +207,10 @@ void stitchSlabs(std::vector<Front>& fronts, const std::vector<std::uint32_t>& s
 // Larger radii: every open edge pivots again, then unused points may seed. The triangles
 // each radius added go to stats.
 void pivotLargerRadii(const Points& pts, const std::vector<double>& radii, Pass& pass, std::vector<std::uint8_t>& tried,
-                      Front& global, BallPivotingStats& stats, const detail::Parallel& par) {
+                      Front& global, BallPivotingStats& stats, const detail::Parallel& par,
+                      const std::function<void(double)>& radii_done) {
   for (std::size_t ri = 1; ri < radii.size(); ++ri) {
+    if (radii_done) radii_done(static_cast<double>(ri - 1) / static_cast<double>(radii.size() - 1));
     const std::size_t before = global.triangles.size();
     SpatialGrid grid;
     grid.build(pts.pos, kCellPerRadius * radii[ri], pts.bounds.lo, pts.bounds.hi, par);
@@ -292,7 +301,15 @@ void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
 
   stats_.seconds_setup = since(t_phase);
   t_phase = Clock::now();
-  std::vector<Front> fronts = growSlabs(&pass, slab_start, par);
+  // Progress by phase, weighted roughly as they take on a panel: setup 10 %, the slabs 50 %,
+  // the stitch 10 %, the larger radii 30 %.
+  auto report = [this](double from, double width) {
+    return [this, from, width](double f) {
+      if (progress_) progress_(from + width * f);
+    };
+  };
+  report(0.0, 0.1)(1.0);
+  std::vector<Front> fronts = growSlabs(&pass, slab_start, par, report(0.1, 0.5));
 
   // Stitch: concatenate the slabs' edges and triangles (offsetting their ids) into one front
   // over the whole cloud, and re-pivot the frozen edges.
@@ -305,7 +322,9 @@ void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
   stats_.seconds_stitch = since(t_phase);
   t_phase = Clock::now();
 
-  pivotLargerRadii(pts, radii, pass, tried, global, stats_, par);
+  report(0.6, 0.1)(1.0);
+  pivotLargerRadii(pts, radii, pass, tried, global, stats_, par, report(0.7, 0.3));
+  report(0.7, 0.3)(1.0);
   stats_.seconds_larger_radii = since(t_phase);
   stats_.seeds = global.seeds;
   std::size_t unused = 0;

@@ -81,6 +81,10 @@ struct RunContext {
   // moves vertices only), the adjacency of `before` is kept for the new mesh.
   void keepAdjacencyIfSameTriangles(const geometry::TriangleMesh::ConstPtr& before);
 
+  // A long stage calls this at coarse steps with the fraction (0..1) of its work done: the
+  // terminal and --progress json show it (dingdent/common/progress.h).
+  void reportProgress(double fraction) const;
+
   // The JSON object of the stage now running, copied into report.json's "stages" entry.
   nlohmann::json& stageReport() { return current_stage_report; }
   nlohmann::json current_stage_report = nlohmann::json::object();

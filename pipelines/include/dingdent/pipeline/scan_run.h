@@ -21,6 +21,10 @@ struct ScanRunOptions {
   double min_size_mm = 5.0;
   double max_size_mm = 50.0;
   double unit_scale = 1.0;                 // 1000 for --units m
+  // --units was given (units_name: its value). Otherwise the units a PLY or PCD header
+  // states (io/stated_units.h) are used, and unit_scale only when it states none.
+  bool units_given = false;
+  std::string units_name = "mm";
   std::vector<std::string> overrides;      // "stage.key=value"
   // --panel: a point on the panel; sets the seed of every filters.panel stage (the chain
   // must have one).

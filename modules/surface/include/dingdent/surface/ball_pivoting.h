@@ -27,6 +27,7 @@
 // Output: a mesh whose vertices are all input points (input order, with their normals) and
 // whose triangles are wound counter-clockwise seen from the side the normals point to.
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -83,6 +84,10 @@ public:
   void setNumberOfThreads(unsigned threads) { threads_ = threads; }
   unsigned getNumberOfThreads() const { return threads_; }
 
+  // Called now and then during reconstruct() with the fraction (0..1) of the work done, for
+  // a progress display; possibly from worker threads (one call at a time is not promised).
+  void setProgressCallback(std::function<void(double)> callback) { progress_ = std::move(callback); }
+
   // Throws dingdent::InputError when no cloud was set, a radius or factor is not positive, or a
   // point lacks a normal. An empty cloud gives an empty mesh.
   void reconstruct(geometry::TriangleMesh& mesh);
@@ -97,6 +102,7 @@ private:
   std::vector<double> factors_{1.5, 3.0};
   double max_normal_angle_deg_ = 90.0;
   unsigned threads_ = 0;
+  std::function<void(double)> progress_;
   BallPivotingStats stats_;
 };
 
