@@ -28,6 +28,7 @@
 #include "commands.h"
 #include "option_values.h"
 #include "dingdent/common/error.h"
+#include "dingdent/common/stop_signals.h"
 #include "dingdent/io/scan_reader.h"
 #include "dingdent/pipeline/chain.h"
 #include "dingdent/pipeline/memory_estimate.h"
@@ -233,7 +234,7 @@ int runBatch(const BatchArgs& a) {
                  job.error.empty() ? "" : ": ", job.error.c_str());
   };
   while (next < jobs.size() || running > 0) {
-    while (next < jobs.size() && running < static_cast<std::size_t>(a.jobs)) {
+    while (next < jobs.size() && running < static_cast<std::size_t>(a.jobs) && !stop::requested()) {  // a stop signal: no new scans
       ScanJob& job = jobs[next++];
       if (fs::exists(out_dir / job.name / "report.json", ec)) {
         job.status = "skipped";

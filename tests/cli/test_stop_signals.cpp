@@ -124,12 +124,13 @@ TEST_F(StopSignals, SigintStopsARunWith130) { expectCleanStop(SIGINT, "SIGINT");
 TEST_F(StopSignals, SighupStopsARunWith129) { expectCleanStop(SIGHUP, "SIGHUP"); }
 
 // The batch's workers (one `dingdent run` per scan) get the signal too: none is left
-// running, and none leaves a temporary folder.
+// running, none leaves a temporary folder, and no scan is started after the signal.
 TEST_F(StopSignals, SigtermStopsABatchAndItsWorkers) {
   TempDir dir;
   fs::create_directories(dir / "in");
   fs::create_symlink(largeScan(), dir / "in" / "a.xyz");
   fs::create_symlink(largeScan(), dir / "in" / "b.xyz");
+  fs::create_symlink(largeScan(), dir / "in" / "c.xyz");  // waits for a free job: never started
   const pid_t pid = startDingdent({"-q", "batch", (dir / "in").string(), "--output", (dir / "out").string(), "-j", "2"},
                                   dir.path());
   ASSERT_GT(pid, 0);
@@ -146,6 +147,7 @@ TEST_F(StopSignals, SigtermStopsABatchAndItsWorkers) {
   EXPECT_EQ(processesMentioning((dir / "out").string()), 0) << "a worker outlived the batch";
   EXPECT_TRUE(entriesContaining(dir / "out", ".tmp-").empty()) << entriesContaining(dir / "out", ".tmp-").front();
   EXPECT_FALSE(fs::exists(dir / "out" / "a" / "report.json"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "c.log")) << "a scan was started after the signal";
   // Each worker was stopped by the forwarded signal, and said so in its log.
   EXPECT_NE(readTextFile(dir / "out" / "a.log").find("stopped by SIGTERM"), std::string::npos) << readTextFile(dir / "out" / "a.log");
 }

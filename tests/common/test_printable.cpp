@@ -42,9 +42,9 @@ TEST(Printable, QuotedTokensAreCapped) {
   const std::string quoted = quotedToken(long_token);
   EXPECT_EQ(quoted, "'" + std::string(kQuotedTokenChars, 'z') + "...'");
   // Escapes count as the characters they print, and are never cut in half.
-  const std::string garbage(100, '\x01');
-  const std::string q = quotedToken(garbage);
-  EXPECT_EQ(q, "'" + std::string() + [] { std::string s; for (int i = 0; i < 10; ++i) s += "\\x01"; return s; }() + "...'");
+  std::string ten_escapes;
+  for (int i = 0; i < 10; ++i) ten_escapes += "\\x01";  // 40 characters: the cap
+  EXPECT_EQ(quotedToken(std::string(100, '\x01')), "'" + ten_escapes + "...'");
   // Multi-byte characters are not cut either.
   const std::string umlauts = quotedToken(std::string(60, 'a') + "ü");
   EXPECT_TRUE(test::isPrintableLine(umlauts, kQuotedTokenChars + 5)) << umlauts;

@@ -61,7 +61,7 @@ void ProcessPool::run(const std::vector<ProcessJob>& jobs,
   std::map<pid_t, Running> running;
   std::size_t next = 0;
   while ((next < jobs.size() && !stop::requested()) || !running.empty()) {  // a stop signal: no new jobs
-    while (next < jobs.size() && static_cast<int>(running.size()) < jobs_) {
+    while (next < jobs.size() && static_cast<int>(running.size()) < jobs_ && !stop::requested()) {
       ProcessResult result;
       const pid_t pid = start(jobs[next], envp.data(), result);
       if (pid < 0) on_done(next, result);
