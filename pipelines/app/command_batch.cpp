@@ -21,6 +21,7 @@
 #include "dingdent/cluster/shard.h"
 #include "dingdent/cluster/shard_manifest.h"
 #include "dingdent/common/error.h"
+#include "dingdent/common/stop_signals.h"
 #include "dingdent/viz/run_index.h"
 
 namespace dingdent::app {
@@ -85,7 +86,7 @@ int runBatch(const BatchArgs& a) {
   std::size_t next = 0, running = 0;
   std::map<pid_t, std::size_t> by_pid;
   while (next < jobs.size() || running > 0) {
-    while (next < jobs.size() && running < static_cast<std::size_t>(a.jobs)) {
+    while (next < jobs.size() && running < static_cast<std::size_t>(a.jobs) && !stop::requested()) {  // a stop signal: no new scans
       ScanJob& job = jobs[next++];
       if (fs::exists(out_dir / job.name / "report.json", ec)) {
         job.status = "skipped";

@@ -16,6 +16,9 @@
 #include "commands.h"
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
+#include "dingdent/common/printable.h"
+#include "dingdent/common/stop_signals.h"
+#include "dingdent/common/temporary_output.h"
 #include "dingdent/synth/scene_generator.h"
 #include "dingdent/synth/scene_spec_loader.h"
 
@@ -83,11 +86,12 @@ int makeScenesInProcesses(const std::vector<synth::SceneEntry>& chosen, const Sy
     const pid_t pid = fork();
     if (pid < 0) throw InputError("--jobs", "cannot start a process");
     if (pid == 0) {
+      stop::restartInForkedWorker();
       int status = 0;
       try {
         for (std::size_t i = next->fetch_add(1); i < chosen.size(); i = next->fetch_add(1)) makeScene(chosen[i], args.output);
       } catch (const std::exception& e) {
-        std::fprintf(stderr, "dingdent: error: %s\n", e.what());
+        std::fprintf(stderr, "%s\n", errorLine(e.what()).c_str());
         status = 2;
       }
       std::fflush(nullptr);
@@ -123,6 +127,7 @@ int runSynth(const SynthArgs& args) {
     }
     return 0;
   }
+  sweepStaleTemporaries(args.output);  // scans a stopped synth left half-written
   if (args.jobs > 1 && chosen.size() > 1) return makeScenesInProcesses(chosen, args);
   log::Progress progress("synth", chosen.size());
   for (std::size_t i = 0; i < chosen.size(); ++i) {

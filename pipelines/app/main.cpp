@@ -5,9 +5,14 @@
 #include <iostream>
 #include <new>
 
+#include <unistd.h>
+
 #include "commands.h"
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
+#include "dingdent/common/printable.h"
+#include "dingdent/common/progress.h"
+#include "dingdent/common/stop_signals.h"
 #include "dingdent/pipeline/version.h"
 
 #ifdef __GLIBC__
@@ -29,11 +34,29 @@ void keepFreedMemoryForReuse() {
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
 #endif
 }
+// Runs the chosen command; what it throws becomes the one error line and exit 2.
+int runAction(const dingdent::app::Action& action) {
+  using namespace dingdent;
+  try {
+    return action ? action() : 0;
+  } catch (const InputError& e) {
+    std::cerr << errorLine(e.what()) << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "dingdent: error: out of memory\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << errorLine(std::string("internal error: ") + e.what()) << "\n";
+    return 2;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace dingdent;
   keepFreedMemoryForReuse();
+  stop::installSignalHandling();  // SIGTERM, SIGINT, SIGHUP: temporaries removed, exit 128 + signal
   CLI::App app{"dingdent " + std::string(pipeline::kVersion) +
                ": finds dings and dents on automotive body panels in 3D scans, without a CAD model."};
   app.require_subcommand(1);
@@ -63,20 +86,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::Success& e) {
     return app.exit(e);  // --help, --help-all, --version (CLI11's CallForHelp is a Success)
   } catch (const CLI::ParseError& e) {
-    std::cerr << "dingdent: error: " << e.what() << " (see dingdent --help)\n";
+    std::cerr << errorLine(std::string(e.what()) + " (see dingdent --help)") << "\n";
     return 2;
   }
   log::setLevel(quiet ? log::Level::Quiet : verbose ? log::Level::Verbose : log::Level::Normal);
-  try {
-    return action ? action() : 0;
-  } catch (const InputError& e) {
-    std::cerr << "dingdent: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "dingdent: error: out of memory\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "dingdent: error: internal error: " << e.what() << "\n";
-    return 2;
-  }
+  if (::isatty(STDERR_FILENO)) progress::setOutput(progress::Output::Terminal);  // a person is watching
+  const int code = runAction(action);
+  stop::waitIfStopping();  // a stop signal arrived: its thread ends the process
+  return code;
 }
