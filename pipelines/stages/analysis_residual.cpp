@@ -28,6 +28,9 @@ struct ResidualStage {
     detector.setLocalNoise(p.getString("noise") == "local");
     std::vector<std::uint32_t> above, below;
     detector.compute(above, below);
+    auto deviation = std::make_shared<std::vector<float>>(detector.residuals().begin(), detector.residuals().end());
+    context.data.vertex_deviation = deviation;
+    context.data.deviation_of = context.data.mesh;
     const double tolerance = p.isAuto("cluster_tolerance") ? 2.0 * edge : p.getDouble("cluster_tolerance");
     const auto clusters = segmentation::clusterVertexSets(*context.data.mesh, {above, below}, tolerance,
                                                           static_cast<std::size_t>(min_points));

@@ -5,7 +5,9 @@
 #include <cmath>
 
 #include "dingdent/analysis/octree_analysis.h"
+#include "dingdent/analysis/residual_detector.h"
 #include "dingdent/common/error.h"
+#include "dingdent/geometry/mesh_topology.h"
 #include "dingdent/io/scan_writer.h"
 #include "dingdent/segmentation/segment_set.h"
 #include "stage_support.h"
@@ -25,8 +27,32 @@ std::array<unsigned char, 3> ramp(double t) {
   return c;
 }
 
+// The deviation map: each vertex's signed height above its local reference (mm, + toward the
+// outside, the ding side), what analysis.residual measured on this mesh or, when the chain
+// had no such stage, the same robust local quadric fitted here over the same auto radius.
+// Written only beside s (a mesh the analysis has looked at). 0 where no reference could be
+// fitted (a scrap too small for a quadric): viewers need no NaN case.
+std::vector<float> vertexDeviation(const RunContext& context) {
+  const auto& mesh = context.data.mesh;
+  std::vector<float> deviation;
+  if (context.data.vertex_deviation && context.data.deviation_of.lock() == mesh &&
+      context.data.vertex_deviation->size() == mesh->vertices.size()) {
+    deviation = *context.data.vertex_deviation;
+  } else {
+    analysis::ResidualDetector detector;
+    detector.setInputMesh(mesh);
+    detector.setFitRadius(std::max(context.max_size_mm, 10.0 * geometry::meanEdgeLength(*mesh)));
+    std::vector<std::uint32_t> above, below;
+    detector.compute(above, below);
+    deviation.assign(detector.residuals().begin(), detector.residuals().end());
+  }
+  for (float& d : deviation)
+    if (!std::isfinite(d)) d = 0.0f;
+  return deviation;
+}
+
 // The mesh with what the analysis and segmentation found on it, for viewers: per-vertex s,
-// the segment id (an int property; 0: none) and colours by s from 0 to twice the threshold.
+// the deviation, the segment id (an int property; 0: none) and colours by s from 0 to twice the threshold.
 io::MeshExtras meshExtras(const RunContext& context) {
   io::MeshExtras extras;
   const auto& mesh = *context.data.mesh;
@@ -37,6 +63,7 @@ io::MeshExtras meshExtras(const RunContext& context) {
     const double top = a.threshold.value > 0 ? 2.0 * a.threshold.value : std::max(1e-9, a.histogram.max);
     extras.colors.resize(n);
     for (std::size_t v = 0; v < n; ++v) extras.colors[v] = ramp(a.vertex_s[v] / top);
+    extras.scalars.push_back({"deviation", vertexDeviation(context)});
   }
   if (context.data.segments && context.data.segments->triangle_segment.size() == mesh.triangles.size()) {
     std::vector<float> label(n, 0.0f);
@@ -72,7 +99,8 @@ void registerWritersPly(StageRegistry& registry) {
   registry.add(makeStageInfo<WritePly>(
       "writers.ply",
       "Writes the current mesh (or cloud) as binary PLY into the output folder. After the analysis, the mesh carries "
-      "per-vertex s, the segment id (an int property; 0: none) and colours by s (blue 0 .. red 2 x the threshold).",
+      "per-vertex s, the deviation (mm above the local reference quadric, + toward the outside), the segment id (an int "
+      "property; 0: none) and colours by s (blue 0 .. red 2 x the threshold).",
       {ParamSpec::text("filename", "processed.ply", "file name inside the output folder"),
        ParamSpec::choice("what", "auto", {"auto", "cloud", "mesh"}, "auto: the mesh when there is one, else the cloud")},
       bits(DataKind::Points), 0, false));

@@ -1,8 +1,10 @@
 // Reading a run folder's mesh.ply on the viewer side: the per-vertex segment label is an int
-// property (writers.ply), or a float one in runs written before it wrote ints.
+// property (writers.ply), or a float one in runs written before it wrote ints; the signed
+// deviation from the local reference is a float property, absent in older runs.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "dingdent/io/scan_writer.h"
 #include "dingdent/viz/run_folder.h"
@@ -14,10 +16,11 @@ namespace {
 TEST(RunFolder, ReadsTheSegmentLabelWrittenAsAnIntOrAsAFloat) {
   const geometry::TriangleMesh mesh = makeGridMesh(6, 1.0f);
   const std::size_t n = mesh.vertices.size();
-  io::VertexScalar s{"s", {}}, label{"segment", {}};
+  io::VertexScalar s{"s", {}}, label{"segment", {}}, deviation{"deviation", {}};
   for (std::size_t i = 0; i < n; ++i) {
     s.values.push_back(0.5f * float(i));
     label.values.push_back(float(i % 4));
+    deviation.values.push_back(0.01f * float(i) - 0.2f);
   }
   for (const bool integer : {true, false}) {
     SCOPED_TRACE(integer ? "int segment" : "float segment");
@@ -25,7 +28,7 @@ TEST(RunFolder, ReadsTheSegmentLabelWrittenAsAnIntOrAsAFloat) {
     writeTextFile(dir / "report.json", R"({"deformations": []})");
     label.integer = integer;
     io::MeshExtras extras;
-    extras.scalars = {s, label};
+    extras.scalars = {s, deviation, label};
     io::writeMesh((dir / "mesh.ply").string(), mesh, extras);
     const std::string header = readTextFile(dir / "mesh.ply").substr(0, 400);
     EXPECT_NE(header.find(integer ? "property int segment\n" : "property float segment\n"), std::string::npos);
@@ -34,7 +37,48 @@ TEST(RunFolder, ReadsTheSegmentLabelWrittenAsAnIntOrAsAFloat) {
     EXPECT_EQ(run.mesh->vertices.size(), n);
     EXPECT_EQ(run.vertex_s, s.values);
     EXPECT_EQ(run.vertex_segment, label.values);
+    EXPECT_EQ(run.vertex_deviation, deviation.values);
   }
+}
+
+TEST(RunFolder, AMeshWithoutDeviationLeavesItEmpty) {
+  TempDir dir;
+  writeTextFile(dir / "report.json", R"({"deformations": []})");
+  io::MeshExtras extras;
+  extras.scalars = {{"s", std::vector<float>(36, 0.1f)}};
+  io::writeMesh((dir / "mesh.ply").string(), makeGridMesh(6, 1.0f), extras);
+  const viz::RunFolder run = viz::loadRunFolder(dir.path());
+  ASSERT_TRUE(run.mesh);
+  EXPECT_EQ(run.vertex_s.size(), 36u);
+  EXPECT_TRUE(run.vertex_deviation.empty());
+}
+
+// The known panel has a dent 1.5 mm deep and a ding 1.2 mm high: the written deviation is
+// below the reference at the dent, above it at the ding, near zero on the flat around them.
+TEST(KnownRun, MeshPlyHasTheSignedDeviationFromTheLocalReference) {
+  auto run = knownRun();
+  ASSERT_TRUE(run->mesh);
+  ASSERT_EQ(run->vertex_deviation.size(), run->mesh->vertices.size());
+  auto extreme = [&](float cx, float cy, bool lowest) {
+    float best = 0.0f;
+    for (std::size_t i = 0; i < run->mesh->vertices.size(); ++i) {
+      const auto& p = run->mesh->vertices[i];
+      if (std::hypot(p.x() - cx, p.y() - cy) > 4.0f) continue;
+      best = lowest ? std::min(best, run->vertex_deviation[i]) : std::max(best, run->vertex_deviation[i]);
+    }
+    return best;
+  };
+  EXPECT_LT(extreme(40.0f, 40.0f, true), -1.0f);
+  EXPECT_GT(extreme(82.0f, 78.0f, false), 0.8f);
+  std::vector<float> far;
+  for (std::size_t i = 0; i < run->mesh->vertices.size(); ++i) {
+    const auto& p = run->mesh->vertices[i];
+    if (std::hypot(p.x() - 30.0f, p.y() - 30.0f) > 25.0f && std::hypot(p.x() - 61.5f, p.y() - 58.5f) > 25.0f)
+      far.push_back(std::abs(run->vertex_deviation[i]));
+  }
+  ASSERT_FALSE(far.empty());
+  std::nth_element(far.begin(), far.begin() + far.size() / 2, far.end());
+  EXPECT_LT(far[far.size() / 2], 0.1f);
 }
 
 TEST(KnownRun, MeshPlyHasAnIntSegmentThatTheViewerReads) {

@@ -78,7 +78,7 @@ std::optional<AnalysisSummary> parseAnalysis(const nlohmann::json& stages) {
   return std::nullopt;
 }
 
-// Reads x y z [nx ny nz] [s] [segment] and the faces of a PLY mesh; false when it has no faces.
+// Reads x y z [nx ny nz] [s] [deviation] [segment] and the faces of a PLY mesh; false when it has no faces.
 // segment is an int property (a float one in runs written before writers.ply wrote ints).
 bool readMeshFile(const fs::path& path, RunFolder& run) {
   pcl::PolygonMesh blob;
@@ -122,6 +122,10 @@ bool readMeshFile(const fs::path& path, RunFolder& run) {
   if (const auto* fs_ = field("s")) {
     run.vertex_s.resize(n);
     for (std::size_t i = 0; i < n; ++i) run.vertex_s[i] = value(fs_, i);
+  }
+  if (const auto* fd = field("deviation")) {
+    run.vertex_deviation.resize(n);
+    for (std::size_t i = 0; i < n; ++i) run.vertex_deviation[i] = value(fd, i);
   }
   if (const auto* fg = field("segment")) {
     run.vertex_segment.resize(n);

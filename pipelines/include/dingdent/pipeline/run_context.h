@@ -45,6 +45,11 @@ struct ChainData {
   // Set (possibly empty) by the classification stages; rejected segments carry a reason.
   std::shared_ptr<const report::DeformationList> deformations;
   std::shared_ptr<const report::DeformationList> rejected;
+  // Set by analysis.residual: each vertex's signed height above its local reference quadric
+  // (mm, + toward the outside; NaN where no reference could be fitted), for the deviation map
+  // writers.ply writes. Valid for `mesh` only while deviation_of is `mesh`.
+  std::shared_ptr<const std::vector<float>> vertex_deviation;
+  std::weak_ptr<const geometry::TriangleMesh> deviation_of;
   // The vertex adjacency of adjacency_of's triangles, when a stage has asked for it
   // (RunContext::vertexAdjacency). Valid for `mesh` only while adjacency_of is `mesh`; the
   // runner keeps it across a stage that replaces the mesh with the same triangles.

@@ -1,6 +1,6 @@
 #pragma once
 // A run folder as `dingdent run` leaves it: report.json and the mesh a writers.ply stage wrote
-// with the analysis's per-vertex "s" and "segment" (see pipelines/stages/writers_ply.cpp).
+// with the analysis's per-vertex "s", "deviation" and "segment" (see pipelines/stages/writers_ply.cpp).
 // Everything the inspection tools show is read from here, never recomputed.
 #include <nlohmann/json.hpp>
 
@@ -43,6 +43,9 @@ struct RunFolder {
   geometry::TriangleMesh::Ptr mesh;         // null when there is none
   std::vector<float> vertex_s;              // per vertex, empty when the file has no "s"
   std::vector<float> vertex_segment;        // per vertex, empty when the file has no "segment"
+  // Per vertex, mm above the local reference surface (+ toward the outside, the ding side),
+  // empty when the file has no "deviation" (runs written before it was).
+  std::vector<float> vertex_deviation;
   std::optional<AnalysisSummary> analysis;  // absent when the chain had no analysis.octree
   std::vector<InspectedDeformation> deformations;  // kept ones first (report order), then rejected
 
