@@ -1,4 +1,5 @@
-// dingdent snapshot RUN_DIR --output PNG [--deformation ID] [--size WxH]: the inspection
+// dingdent snapshot RUN_DIR --output PNG [--deformation ID] [--size WxH] [--colour C]
+// [--deviation-range MM]: the inspection
 // scene rendered off screen. Headless machines: xvfb-run -a dingdent snapshot ...
 #include <iostream>
 #include <memory>
@@ -12,8 +13,9 @@
 namespace dingdent::app {
 namespace {
 struct SnapshotArgs {
-  std::string run_dir, output, size = "1600x1000";
+  std::string run_dir, output, size = "1600x1000", colour = "s";
   int deformation = 0;
+  double deviation_range = 0.0;
   bool html = false;
 };
 }  // namespace
@@ -26,6 +28,13 @@ void addSnapshotCommand(CLI::App& app, Action& action) {
   cmd->add_option("--output,-o", args->output, "PNG file to write");
   cmd->add_option("--deformation", args->deformation, "close up on this deformation id (report.json); default: whole panel");
   cmd->add_option("--size", args->size, "image size WIDTHxHEIGHT in pixels")->capture_default_str();
+  cmd->add_option("--colour", args->colour,
+                  "colour the surface by s, deviation (mm above/below the local reference, zero white) or segments")
+      ->check(CLI::IsMember({"s", "deviation", "segments"}))
+      ->capture_default_str();
+  cmd->add_option("--deviation-range", args->deviation_range,
+                  "the deviation map's +- range in mm (default: the deepest deformation found)")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--html", args->html, "instead: (re)write RUN_DIR/report.html with all its images");
   cmd->callback([args, &action] {
     action = [args] {
@@ -43,6 +52,8 @@ void addSnapshotCommand(CLI::App& app, Action& action) {
       renderer.setInputRun(run);
       renderer.setSize(w, h);
       renderer.setDeformation(args->deformation);
+      renderer.setColouring(viz::parseColouring(args->colour));
+      renderer.setDeviationRange(args->deviation_range);
       renderer.render(args->output);
       std::cout << "snapshot: " << args->output << " (" << w << "x" << h << ")\n";
       return 0;

@@ -92,10 +92,13 @@ TEST(RunReport, WithImagesIsWellFormedSelfContainedAndListsEveryDeformation) {
   EXPECT_EQ(checkWellFormed(html), "");
   EXPECT_EQ(outsideReferences(html), std::vector<std::string>{});
   expectListsEveryDeformation(html, *run);
-  // Overview + histogram + a close-up and a profile per deformation.
+  // Overview (by s, and by deviation: the known run's mesh.ply has it) + histogram + a
+  // close-up and a profile per deformation.
   std::size_t images = 0;
   for (std::size_t p = html.find("<img"); p != std::string::npos; p = html.find("<img", p + 1)) ++images;
-  EXPECT_EQ(images, 2 + 2 * run->keptCount());
+  ASSERT_FALSE(run->vertex_deviation.empty());
+  EXPECT_EQ(images, 3 + 2 * run->keptCount());
+  EXPECT_NE(html.find("coloured by its deviation"), std::string::npos);
   EXPECT_EQ(html.find("images-skipped"), std::string::npos);
   // The embedded images decode to PNGs of the sizes the page uses.
   const std::string marker = "data:image/png;base64,";

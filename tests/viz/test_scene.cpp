@@ -203,7 +203,7 @@ TEST(Viewer, KeyNFliesToTheFirstDeformationAndTheKeyHelpIsShown) {
   const auto& d1 = run->deformations[static_cast<std::size_t>(run->findKept(1))].d;
   EXPECT_GE(matching(first, {400, 250}, viz::deformationColor(d1.type), 3), 30);
   EXPECT_LT(matching(start, {400, 250}, viz::deformationColor(d1.type), 3), 30) << "the overview is not already there";
-  // The key help sits in the top-right corner; h hides it, which changes that corner.
+  // The key help sits at the top-left, below the title; h hides it, which changes that part.
   viz::InspectionViewer viewer;
   viewer.setInputRun(run);
   viewer.setWindowSize(800, 500);
@@ -211,8 +211,8 @@ TEST(Viewer, KeyNFliesToTheFirstDeformationAndTheKeyHelpIsShown) {
   viewer.spin();
   const Png nohelp = readPng(dir / "nohelp.png");
   int changed = 0;
-  for (int row = 5; row < 110; ++row)
-    for (int col = 640; col < 795; ++col) {
+  for (int row = 70; row < 180; ++row)
+    for (int col = 10; col < 170; ++col) {
       const auto a = start.at(col, row), b = nohelp.at(col, row);
       changed += std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) > 90 ? 1 : 0;
     }

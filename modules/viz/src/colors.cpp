@@ -17,6 +17,19 @@ Rgb rampColor(double t) {
           (1 - f) * stops[i][2] + f * stops[i + 1][2]};
 }
 
+Rgb divergingColor(double t) {
+  // ColorBrewer RdBu's ends and middle tones, zero pure white so "on the reference" reads as
+  // no colour at all.
+  static const double stops[5][3] = {
+      {0.13, 0.40, 0.67}, {0.57, 0.77, 0.87}, {1.0, 1.0, 1.0}, {0.96, 0.65, 0.51}, {0.70, 0.09, 0.17}};
+  t = std::clamp(std::isfinite(t) ? t : 0.0, -1.0, 1.0);
+  const double x = (t + 1.0) * 2.0;
+  const int i = std::min(3, static_cast<int>(x));
+  const double f = x - i;
+  return {(1 - f) * stops[i][0] + f * stops[i + 1][0], (1 - f) * stops[i][1] + f * stops[i + 1][1],
+          (1 - f) * stops[i][2] + f * stops[i + 1][2]};
+}
+
 Rgb deformationColor(report::DeformationType type) {
   return type == report::DeformationType::Ding ? Rgb{0.93, 0.16, 0.82} : Rgb{0.0, 0.86, 1.0};
 }

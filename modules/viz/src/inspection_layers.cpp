@@ -17,14 +17,15 @@
 #include "dingdent/common/format.h"
 #include "dingdent/io/scan_reader.h"
 #include "dingdent/viz/colors.h"
+#include "dingdent/viz/display_level.h"
 #include "dingdent/viz/height_profile.h"
+#include "dingdent/viz/rejection_summary.h"
 #include "inspection_scene_impl.h"
 #include "scene_props.h"
 
 namespace dingdent::viz {
 
 using detail::LineSet;
-using detail::label;
 using detail::rectangle2D;
 using detail::sLookupTable;
 
@@ -79,11 +80,18 @@ void InspectionScene::Builder::frame() {
     impl_.up = a2;
   }
   impl_.extent_points = pts;
+  if (run.report.contains("viewpoint") && run.report["viewpoint"].is_array() && run.report["viewpoint"].size() == 3) {
+    const auto& v = run.report["viewpoint"];
+    if (v[0].is_number() && v[1].is_number() && v[2].is_number())
+      impl_.viewpoint = Eigen::Vector3d(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
+  }
   size_ref_ = 1.0;
   for (const auto& p : pts) size_ref_ = std::max(size_ref_, (p - impl_.center).norm());
 }
 
-// Surface coloured by s, with the rejected segments and the feature voxels over it.
+// Surface coloured by s (deviation and segments ready as other arrays), with the rejected
+// segments and the feature voxels over it. A mesh beyond the display budget is drawn through
+// its display level of detail.
 void InspectionScene::Builder::surface() {
   const RunFolder& run = run_;
   threshold_ = run.analysis ? run.analysis->threshold : 0.0;
@@ -91,9 +99,13 @@ void InspectionScene::Builder::surface() {
   if (s_top_ <= 0)
     for (float s : run.vertex_s) s_top_ = std::max(s_top_, static_cast<double>(s));
   if (s_top_ <= 0) s_top_ = 1.0;
-  auto lut = sLookupTable(s_top_);
+  impl_.s_top = s_top_;
+  impl_.s_bar_title = std::string("s, level ") + (run.analysis ? std::to_string(run.analysis->level) : "?");
+  impl_.deviation_range = scene_.deviation_range_ > 0 ? scene_.deviation_range_ : detail::autoDeviationRange(run);
   if (!run.mesh) return;
-  const auto& m = *run.mesh;
+  const DisplayLevel level = makeDisplayLevel(*run.mesh, scene_.display_limit_);
+  const auto& m = level.reduced ? level.mesh : *run.mesh;
+  impl_.display_triangles = m.triangles.size();
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetNumberOfPoints(static_cast<vtkIdType>(m.vertices.size()));
   for (std::size_t i = 0; i < m.vertices.size(); ++i)
@@ -114,24 +126,15 @@ void InspectionScene::Builder::surface() {
       normals->SetTuple3(static_cast<vtkIdType>(i), m.vertex_normals[i].x(), m.vertex_normals[i].y(), m.vertex_normals[i].z());
     poly->GetPointData()->SetNormals(normals);
   }
+  detail::addColourArrays(poly, run, level.reduced ? &level.source_vertex : nullptr);
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   mapper->SetInputData(poly);
-  if (run.vertex_s.size() == m.vertices.size()) {
-    auto s = vtkSmartPointer<vtkFloatArray>::New();
-    s->SetName("s");
-    s->SetNumberOfTuples(static_cast<vtkIdType>(m.vertices.size()));
-    for (std::size_t i = 0; i < m.vertices.size(); ++i) s->SetValue(static_cast<vtkIdType>(i), run.vertex_s[i]);
-    poly->GetPointData()->SetScalars(s);
-    mapper->SetLookupTable(lut);
-    mapper->SetScalarRange(0.0, s_top_);
-    mapper->SetScalarModeToUsePointData();
-    mapper->InterpolateScalarsBeforeMappingOn();
-    mapper->ScalarVisibilityOn();
-  } else {
-    mapper->ScalarVisibilityOff();
-  }
+  mapper->ScalarVisibilityOff();
   mapper->SetResolveCoincidentTopologyToPolygonOffset();
   mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(1.0, 1.0);
+  impl_.surface = poly;
+  impl_.surface_mapper = mapper;
+  scene_.setColouring(Colouring::S);
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(0.8, 0.8, 0.8);
@@ -140,25 +143,31 @@ void InspectionScene::Builder::surface() {
   actor->GetProperty()->SetSpecular(0.15);
   actor->GetProperty()->SetSpecularPower(20);
   add(Layer::Surface, actor);
-  rejectedSegments(points, poly);
+  std::vector<float> segment_drawn;
+  if (run.vertex_segment.size() == run.mesh->vertices.size()) {
+    segment_drawn.resize(m.vertices.size());
+    for (std::size_t i = 0; i < m.vertices.size(); ++i) segment_drawn[i] = run.vertex_segment[level.reduced ? level.source_vertex[i] : i];
+  }
+  rejectedSegments(m, segment_drawn, points, poly);
   featureVoxels();
 }
 
-// Rejected segments: their triangles muted grey over the surface.
-void InspectionScene::Builder::rejectedSegments(const vtkSmartPointer<vtkPoints>& points,
+// Rejected segments: their triangles a faint grey veil over the surface (its colour still
+// shows through), no label: the legend counts them by reason.
+void InspectionScene::Builder::rejectedSegments(const geometry::TriangleMesh& m, const std::vector<float>& segment,
+                                                const vtkSmartPointer<vtkPoints>& points,
                                                 const vtkSmartPointer<vtkPolyData>& poly) {
   const RunFolder& run = run_;
-  const auto& m = *run.mesh;
-  if (run.vertex_segment.size() != m.vertices.size()) return;
+  if (segment.size() != m.vertices.size()) return;
     std::set<int> rejected;
     for (const auto& d : run.deformations)
       if (!d.kept && d.segment > 0) rejected.insert(d.segment);
     auto muted = vtkSmartPointer<vtkCellArray>::New();
     for (const auto& t : m.triangles) {
-      const int s0 = static_cast<int>(std::lround(run.vertex_segment[static_cast<std::size_t>(t[0])]));
+      const int s0 = static_cast<int>(std::lround(segment[static_cast<std::size_t>(t[0])]));
       if (!rejected.count(s0)) continue;
       bool same = true;
-      for (int k = 1; k < 3; ++k) same = same && std::lround(run.vertex_segment[static_cast<std::size_t>(t[k])]) == s0;
+      for (int k = 1; k < 3; ++k) same = same && std::lround(segment[static_cast<std::size_t>(t[k])]) == s0;
       if (!same) continue;
       const vtkIdType ids[3] = {t[0], t[1], t[2]};
       muted->InsertNextCell(3, ids);
@@ -178,6 +187,7 @@ void InspectionScene::Builder::rejectedSegments(const vtkSmartPointer<vtkPoints>
       const Rgb g = rejectedColor();
       ma->GetProperty()->SetColor(g[0], g[1], g[2]);
       ma->GetProperty()->SetAmbient(0.3);
+      ma->GetProperty()->SetOpacity(0.45);
       add(Layer::Rejected, ma);
     }
 }
@@ -218,91 +228,71 @@ void InspectionScene::Builder::featureVoxels() {
     if (voxels.lines->GetNumberOfCells() > 0) add(Layer::FeatureVoxels, voxels.actor(featureVoxelColor(), 1.0, 0.3));
 }
 
-// Deformations and rejected segments: boxes, marks, labels, height profile lines.
+// Kept deformations: box, mark, height profile line; their numbered labels are laid out in 2D
+// per image (overview_overlay.cpp). Rejected segments have no label and no box.
 void InspectionScene::Builder::deformations() {
   const RunFolder& run = run_;
   const double font_scale_ = scene_.font_scale_;
-  const int base_font = base_font_;
   const double size_ref = size_ref_;
-  const Eigen::Vector3d up = impl_.up;
   impl_.profile_lines.assign(run.deformations.size(), nullptr);
-  LineSet rejected_boxes;
-  const bool few_rejected = run.deformations.size() - run.keptCount() <= 5;
   for (std::size_t i = 0; i < run.deformations.size(); ++i) {
     const auto& item = run.deformations[i];
     const auto& d = item.d;
-    const Eigen::Vector3d box_center = 0.5 * (d.bbox_min + d.bbox_max);
-    const Eigen::Vector3d half = 0.5 * (d.bbox_max - d.bbox_min);
-    const double up_extent = std::abs(half.x() * up.x()) + std::abs(half.y() * up.y()) + std::abs(half.z() * up.z());
-    const Eigen::Vector3d anchor = box_center + up * up_extent;
-    if (item.kept) {
-      const Rgb color = deformationColor(d.type);
-      LineSet box;
-      box.addBox(d.bbox_min, d.bbox_max);
-      add(Layer::Deformations, box.actor(color, 3.0 * std::max(1.0, font_scale_)));
-      auto sphere = vtkSmartPointer<vtkSphereSource>::New();
-      sphere->SetCenter(d.centroid.x(), d.centroid.y(), d.centroid.z());
-      sphere->SetRadius(std::clamp(0.12 * std::max(d.width_mm, 1.0), 0.4, 0.02 * size_ref + 0.4));
-      sphere->SetThetaResolution(24);
-      sphere->SetPhiResolution(16);
-      auto sm = vtkSmartPointer<vtkPolyDataMapper>::New();
-      sm->SetInputConnection(sphere->GetOutputPort());
-      auto mark = vtkSmartPointer<vtkActor>::New();
-      mark->SetMapper(sm);
-      mark->GetProperty()->SetColor(color[0], color[1], color[2]);
-      mark->GetProperty()->LightingOff();  // flat: the mark has exactly the deformation's colour
-      add(Layer::Deformations, mark);
-      const std::string text = "#" + std::to_string(d.id) + " " + report::toString(d.type) + "  certainty " + fixed(d.certainty, 3);
-      addLabel(Layer::Deformations, label(text, anchor, {0.05, 0.05, 0.08}, color, 0.9, base_font, true));
-      if (run.mesh) {
-        HeightProfile profile;
-        profile.setInputMesh(run.mesh);
-        profile.setDeformation(d);
-        HeightProfileResult r;
-        profile.compute(r);
-        std::vector<Eigen::Vector3d> line;
-        const double lift = 0.02 * std::max(d.width_mm, 1.0);
-        for (const auto& s : r.samples) line.push_back(r.origin + s.t * r.direction + (s.height + lift) * r.normal);
-        LineSet ls;
-        ls.addPolyline(line);
-        if (ls.lines->GetNumberOfCells() > 0) {
-          auto actor = ls.actor(profileLineColor(), 3.0 * std::max(1.0, font_scale_));
-          impl_.profile_lines[i] = actor;
-          add(Layer::ProfileLine, actor);
-        }
-      }
-    } else {
-      rejected_boxes.addBox(d.bbox_min, d.bbox_max);
-      // Few rejected segments: the reason on the label; many: a tag, the reasons in the legend.
-      const std::string text = "R" + std::to_string(d.id) + (few_rejected ? ": " + d.reason : "");
-      addLabel(Layer::Rejected, label(text, anchor, {0.25, 0.25, 0.28}, {0.93, 0.93, 0.94}, 0.8,
-                                      static_cast<int>(std::lround(base_font * 0.8)), false));
+    if (!item.kept) continue;
+    const Rgb color = deformationColor(d.type);
+    LineSet box;
+    box.addBox(d.bbox_min, d.bbox_max);
+    add(Layer::Deformations, box.actor(color, 2.0 * std::max(1.0, font_scale_)));
+    auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+    sphere->SetCenter(d.centroid.x(), d.centroid.y(), d.centroid.z());
+    sphere->SetRadius(std::clamp(0.12 * std::max(d.width_mm, 1.0), 0.4, 0.02 * size_ref + 0.4));
+    sphere->SetThetaResolution(24);
+    sphere->SetPhiResolution(16);
+    auto sm = vtkSmartPointer<vtkPolyDataMapper>::New();
+    sm->SetInputConnection(sphere->GetOutputPort());
+    auto mark = vtkSmartPointer<vtkActor>::New();
+    mark->SetMapper(sm);
+    mark->GetProperty()->SetColor(color[0], color[1], color[2]);
+    mark->GetProperty()->LightingOff();  // flat: the mark has exactly the deformation's colour
+    add(Layer::Deformations, mark);
+    if (!run.mesh) continue;
+    HeightProfile profile;
+    profile.setInputMesh(run.mesh);
+    profile.setDeformation(d);
+    HeightProfileResult r;
+    profile.compute(r);
+    std::vector<Eigen::Vector3d> line;
+    const double lift = 0.02 * std::max(d.width_mm, 1.0);
+    for (const auto& s : r.samples) line.push_back(r.origin + s.t * r.direction + (s.height + lift) * r.normal);
+    LineSet ls;
+    ls.addPolyline(line);
+    if (ls.lines->GetNumberOfCells() > 0) {
+      auto actor = ls.actor(profileLineColor(), 3.0 * std::max(1.0, font_scale_));
+      impl_.profile_lines[i] = actor;
+      add(Layer::ProfileLine, actor);
     }
   }
-  if (rejected_boxes.lines->GetNumberOfCells() > 0)
-    add(Layer::Rejected, rejected_boxes.actor(rejectedColor(), 1.5 * std::max(1.0, font_scale_)));
 }
 
-// The colour bar of s.
+// The colour bar (of s, or of the deviation: setColouring swaps its table), bottom of the
+// right-hand column.
 void InspectionScene::Builder::colourBar() {
   const RunFolder& run = run_;
   const double font_scale_ = scene_.font_scale_;
   const int base_font = base_font_;
   if (!(run.mesh && !run.vertex_s.empty())) return;
   auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
-  auto bar_lut = sLookupTable(s_top_);
-  bar->SetLookupTable(bar_lut);
-  const std::string bar_title = std::string("s, level ") + (run.analysis ? std::to_string(run.analysis->level) : "?");
-  bar->SetTitle(bar_title.c_str());
+  bar->SetLookupTable(sLookupTable(s_top_));
+  bar->SetTitle(impl_.s_bar_title.c_str());
   bar->SetNumberOfLabels(5);
   bar->SetLabelFormat("%.3f");
   bar->SetDrawAnnotations(false);
   bar->SetAnnotationTextScaling(false);
   bar->SetMaximumWidthInPixels(static_cast<int>(120 * font_scale_));
   bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  bar->GetPositionCoordinate()->SetValue(0.875, 0.12);
-  bar->SetWidth(0.11);
-  bar->SetHeight(0.62);
+  bar->GetPositionCoordinate()->SetValue(kBarX, kBarY);
+  bar->SetWidth(kBarW);
+  bar->SetHeight(kBarH);
   bar->SetUnconstrainedFontSize(true);
   for (vtkTextProperty* p : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty(), bar->GetAnnotationTextProperty()}) {
     p->SetColor(0.08, 0.08, 0.1);
@@ -314,99 +304,93 @@ void InspectionScene::Builder::colourBar() {
   bar->DrawBackgroundOn();
   bar->GetBackgroundProperty()->SetColor(1.0, 1.0, 1.0);
   bar->GetBackgroundProperty()->SetOpacity(0.75);
+  impl_.bar = bar;
   add(Layer::Legend, bar);
+  scene_.setColouring(impl_.colouring);  // the bar follows the colouring already chosen
 }
 
-// The legend: a white panel, a square and a line per entry.
+// The legend, top-right: the kept deformations by type, the rejected segments counted by
+// reason (at most kLegendReasons lines however many there are), the other marks.
 void InspectionScene::Builder::legend() {
   const RunFolder& run = run_;
-  const int base_font = base_font_;
   struct Entry {
     std::string text;
     Rgb color;
   };
   std::vector<Entry> entries;
-  bool has_ding = false, has_dent = false, has_rejected = false;
+  std::size_t dings = 0, dents = 0;
+  std::vector<std::string> reasons;
   for (const auto& d : run.deformations) {
-    if (!d.kept) has_rejected = true;
-    else if (d.d.type == report::DeformationType::Ding) has_ding = true;
-    else has_dent = true;
+    if (!d.kept) reasons.push_back(d.d.reason);
+    else (d.d.type == report::DeformationType::Ding ? dings : dents) += 1;
   }
-  if (has_ding) entries.push_back({"ding (kept): box, mark, label", deformationColor(report::DeformationType::Ding)});
-  if (has_dent) entries.push_back({"dent (kept): box, mark, label", deformationColor(report::DeformationType::Dent)});
-  if (has_rejected) {
-    if (run.deformations.size() - run.keptCount() <= 5) {
-      entries.push_back({"rejected segment (reason on its label)", rejectedColor()});
-    } else {
-      std::map<std::string, std::vector<int>> by_reason;
-      for (const auto& d : run.deformations)
-        if (!d.kept) by_reason[d.d.reason].push_back(d.d.id);
-      for (const auto& [reason, ids] : by_reason) {
-        std::string tags;
-        for (std::size_t k = 0; k < ids.size() && k < 4; ++k) tags += (k ? ", R" : "R") + std::to_string(ids[k]);
-        if (ids.size() > 4) tags += ", ... (" + std::to_string(ids.size()) + ")";
-        std::string why = reason.size() > 72 ? reason.substr(0, 69) + "..." : reason;
-        entries.push_back({"rejected " + tags + ": " + why, rejectedColor()});
-      }
-    }
+  auto plural = [](std::size_t n, const char* one) { return std::to_string(n) + " " + one + (n == 1 ? "" : "s"); };
+  if (dings) entries.push_back({plural(dings, "ding") + " (numbered)", deformationColor(report::DeformationType::Ding)});
+  if (dents) entries.push_back({plural(dents, "dent") + " (numbered)", deformationColor(report::DeformationType::Dent)});
+  if (!reasons.empty()) {
+    entries.push_back({plural(reasons.size(), "segment") + " rejected (grey):", rejectedColor()});
+    for (const auto& r : summariseRejections(reasons, kLegendReasons)) entries.push_back({"  " + r.text(), {-1, -1, -1}});
   }
-  if (scene_.hasLayer(Layer::FeatureVoxels))
-    entries.push_back({"feature voxel: s >= threshold", featureVoxelColor()});
-  if (!impl_.profile_lines.empty() && scene_.hasLayer(Layer::ProfileLine))
-    entries.push_back({"height profile line (close-ups)", profileLineColor()});
-  if (!entries.empty()) {
-    // Drawn in pixels from the bottom-left corner: a white panel, a square and a line per entry.
-    const int font = static_cast<int>(std::lround(base_font * 0.9));
-    const int line = static_cast<int>(std::lround(font * 1.45)), pad = static_cast<int>(std::lround(font * 0.6));
-    const int x0 = pad, y0 = pad;
-    std::size_t longest = 0;
-    for (const auto& e : entries) longest = std::max(longest, e.text.size());
-    const int box_w = static_cast<int>(2.2 * font + 0.56 * font * static_cast<double>(longest)) + 2 * pad;
-    const int box_h = line * static_cast<int>(entries.size()) + 2 * pad - (line - font) ;
-    auto addBox = [&](vtkSmartPointer<vtkProp> prop) {
-      impl_.legend_box.push_back(prop);
-      add(Layer::Legend, prop);
-    };
-    addBox(rectangle2D(x0, y0, box_w, box_h, {1.0, 1.0, 1.0}, 0.88));
-    for (std::size_t i = 0; i < entries.size(); ++i) {
-      const int y = y0 + pad + line * static_cast<int>(entries.size() - 1 - i);
-      addBox(rectangle2D(x0 + pad, y, font, font, entries[i].color, 1.0));
-      auto text = vtkSmartPointer<vtkTextActor>::New();
-      text->SetInput(entries[i].text.c_str());
-      text->SetDisplayPosition(x0 + pad + static_cast<int>(1.6 * font), y);
-      text->GetTextProperty()->SetFontSize(font);
-      text->GetTextProperty()->SetColor(0.08, 0.08, 0.1);
-      text->GetTextProperty()->SetVerticalJustificationToBottom();
-      addBox(text);
-    }
+  if (scene_.hasLayer(Layer::FeatureVoxels)) entries.push_back({"feature voxel: s >= threshold", featureVoxelColor()});
+  if (entries.empty()) return;
+  const int font = static_cast<int>(std::lround(base_font_ * 0.85));
+  const int line = static_cast<int>(std::lround(font * 1.4)), pad = static_cast<int>(std::lround(font * 0.5));
+  double text_w = 0;
+  std::vector<vtkSmartPointer<vtkTextActor>> texts;
+  for (const auto& e : entries) {
+    auto text = vtkSmartPointer<vtkTextActor>::New();
+    text->SetInput(e.text.c_str());
+    text->GetTextProperty()->SetFontSize(font);
+    text->GetTextProperty()->SetColor(0.08, 0.08, 0.1);
+    text->GetTextProperty()->SetVerticalJustificationToBottom();
+    text_w = std::max(text_w, detail::textSize(text->GetTextProperty(), e.text).x());
+    texts.push_back(text);
+  }
+  impl_.legend_w = text_w + 1.6 * font + 2 * pad;
+  impl_.legend_h = line * static_cast<double>(entries.size()) + 2 * pad - (line - font);
+  auto piece = [&](vtkSmartPointer<vtkProp> prop, double x, double y, bool text) {
+    impl_.legend_pieces.push_back({prop, x, y, text});
+    impl_.legend_box.push_back(prop);
+    add(Layer::Legend, prop);
+  };
+  piece(rectangle2D(0, 0, static_cast<int>(impl_.legend_w), static_cast<int>(impl_.legend_h), {1.0, 1.0, 1.0}, 0.85), 0, 0, false);
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const int y = pad + line * static_cast<int>(entries.size() - 1 - i);
+    if (entries[i].color[0] >= 0) piece(rectangle2D(pad, y, font, font, entries[i].color, 1.0), 0, 0, false);
+    piece(texts[i], pad + 1.6 * font, y, true);
   }
 }
 
-// Title: what was scanned, what was found, how it was decided.
+// Title: what was scanned, what was found and in which size range, how it was decided.
 void InspectionScene::Builder::title() {
   const RunFolder& run = run_;
   const int base_font = base_font_;
   const double threshold = threshold_;
-  std::string line1 = run.inputName() + "  -  " + std::to_string(run.keptCount()) + " deformation" +
-                      (run.keptCount() == 1 ? "" : "s") + " kept, " +
-                      std::to_string(run.deformations.size() - run.keptCount()) + " segment" +
-                      (run.deformations.size() - run.keptCount() == 1 ? "" : "s") + " rejected";
-  std::string line2;
-  if (run.analysis) {
-    line2 = "octree level " + std::to_string(run.analysis->level) + " (cell " + fixed(run.analysis->cell_size_mm, 2) +
-            " mm), feature where " + run.analysis->metric + " >= " + fixed(threshold, 4) +
-            (run.analysis->threshold_method.empty() ? "" : " (" + run.analysis->threshold_method + ")") +
-            ", mid-scale on the bar";
-  }
+  std::size_t dings = 0, dents = 0;
+  for (const auto& d : run.deformations)
+    if (d.kept) (d.d.type == report::DeformationType::Ding ? dings : dents) += 1;
+  const std::size_t rejected = run.deformations.size() - run.keptCount();
+  auto count = [](std::size_t n, const char* what) { return std::to_string(n) + " " + what + (n == 1 ? "" : "s"); };
+  std::string found = dings && dents ? count(dings, "ding") + " and " + count(dents, "dent")
+                      : dings        ? count(dings, "ding")
+                      : dents        ? count(dents, "dent")
+                                     : std::string("no ding or dent");
+  found += " found";
   if (run.report.contains("operator")) {
     const auto& op = run.report["operator"];
-    if (!line2.empty()) line2 += ",  ";
-    line2 += "size range " + fixed(op.value("min_size_mm", 0.0), 0) + "-" + fixed(op.value("max_size_mm", 0.0), 0) + " mm";
+    found += " (" + fixed(op.value("min_size_mm", 0.0), 0) + "-" + fixed(op.value("max_size_mm", 0.0), 0) + " mm across)";
   }
+  std::string line1 = run.inputName() + ":  " + found + ",  " + std::to_string(rejected) + " segment" +
+                      (rejected == 1 ? "" : "s") + " rejected";
+  std::string line2;
+  if (run.analysis)
+    line2 = "octree level " + std::to_string(run.analysis->level) + " (cell " + fixed(run.analysis->cell_size_mm, 2) +
+            " mm), feature where " + run.analysis->metric + " >= " + fixed(threshold, 4) +
+            (run.analysis->threshold_method.empty() ? "" : " (" + run.analysis->threshold_method + ")");
   auto title = vtkSmartPointer<vtkTextActor>::New();
   title->SetInput((line1 + (line2.empty() ? "" : "\n" + line2)).c_str());
   title->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  title->GetPositionCoordinate()->SetValue(0.012, 0.985);
+  title->GetPositionCoordinate()->SetValue(0.008, 0.99);
   auto* p = title->GetTextProperty();
   p->SetFontSize(static_cast<int>(std::lround(base_font * 1.1)));
   p->SetColor(0.05, 0.05, 0.08);
@@ -416,6 +400,7 @@ void InspectionScene::Builder::title() {
   p->SetBackgroundOpacity(0.75);
   impl_.title = title;
   impl_.overview_title = line1 + (line2.empty() ? "" : "\n" + line2);
+  impl_.title_size = detail::textSize(p, impl_.overview_title);
   addLabel(Layer::Title, title);  // above the 3D labels
 }
 
@@ -448,6 +433,8 @@ void InspectionScene::addTo(pcl::visualization::PCLVisualizer& viewer) {
   build.deformations();
   build.colourBar();
   build.legend();
+  build.markerLabels();
+  build.scaleAndUp();
   build.title();
   build.rawCloud();
   for (auto& [layer, list] : impl_->props) impl_->shown[layer] = true;

@@ -29,6 +29,8 @@ const char* layerName(Layer layer) {
   return "?";
 }
 
+std::size_t InspectionScene::displayTriangles() const { return impl_->display_triangles; }
+
 InspectionScene::InspectionScene() : impl_(std::make_unique<Impl>()) {}
 InspectionScene::~InspectionScene() = default;
 
@@ -76,9 +78,11 @@ void InspectionScene::setFocus(int index) {
 
 CameraPose InspectionScene::overviewCamera(double aspect) const {
   CameraPose pose;
-  const double tilt = 20.0 * kPi / 180.0;
-  const Eigen::Vector3d dir = std::cos(tilt) * impl_->normal - std::sin(tilt) * impl_->up;  // toward the camera
-  const Eigen::Vector3d up = (std::cos(tilt) * impl_->up + std::sin(tilt) * impl_->normal).normalized();
+  Eigen::Vector3d dir = impl_->normal;  // toward the camera: the panel's outside
+  if (impl_->viewpoint && (*impl_->viewpoint - impl_->center).dot(dir) < 0) dir = -dir;
+  Eigen::Vector3d up = impl_->up - impl_->up.dot(dir) * dir;
+  if (up.norm() < 1e-6) up = dir.unitOrthogonal();
+  up.normalize();
   const Eigen::Vector3d right = up.cross(dir).normalized();
   double r0 = 1e300, r1 = -1e300, u0 = 1e300, u1 = -1e300, z1 = 0.0;
   for (const auto& p : impl_->extent_points) {
@@ -87,15 +91,17 @@ CameraPose InspectionScene::overviewCamera(double aspect) const {
     u0 = std::min(u0, q.dot(up)), u1 = std::max(u1, q.dot(up));
     z1 = std::max(z1, q.dot(dir));
   }
-  if (impl_->extent_points.empty()) r0 = u0 = -1, r1 = u1 = 1;
+  if (impl_->extent_points.empty()) r0 = u0 = -1, r1 = u1 = 1, z1 = 0;
   const double half_w = 0.5 * (r1 - r0), half_h = 0.5 * (u1 - u0);
   const double t = std::tan(0.5 * pose.view_angle_deg * kPi / 180.0);
-  // Room for the title (top), the legend (bottom) and the colour bar (right).
-  const double use_w = 0.74, use_h = 0.72;
+  // The panel goes into the part of the image left of the legend column and below the title
+  // strip, with a small margin; its nearest point (z1) must fit as well as the plane.
+  const double use_w = kColumnX - 0.02, top = 0.075, use_h = 1.0 - top - 0.02;
   const double dist = std::max(half_h / (t * use_h), half_w / (t * aspect * use_w)) + z1;
   const double vis_h = 2.0 * t * (dist - z1), vis_w = vis_h * aspect;
   Eigen::Vector3d focal = impl_->center + right * (0.5 * (r0 + r1)) + up * (0.5 * (u0 + u1));
-  focal += right * (0.08 * vis_w) + up * (-0.01 * vis_h);  // panel slightly left of centre, clear of the bar
+  // Shift so the panel's box centre lands in the middle of that part, not of the image.
+  focal -= right * ((0.01 + 0.5 * use_w - 0.5) * vis_w) + up * ((0.5 - top - 0.5 * use_h) * vis_h);
   pose.focal = focal;
   pose.position = focal + dir * dist;
   pose.up = up;

@@ -11,29 +11,20 @@
 #include <vtkTextProperty.h>
 
 #include <cmath>
+#include <filesystem>
+#include <iostream>
 
 #include "dingdent/common/error.h"
+#include "dingdent/common/format.h"
 #include "dingdent/common/log.h"
 #include "dingdent/viz/display.h"
 #include "dingdent/viz/inspection_scene.h"
+#include "dingdent/viz/point_probe.h"
+#include "dingdent/viz/viewer_keys.h"
 #include "vtk_png.h"
 
 namespace dingdent::viz {
 namespace {
-
-const char* kHelp =
-    "keys (h hides this)\n"
-    "n / b   next / previous deformation\n"
-    "z       whole panel\n"
-    "m       surface coloured by s\n"
-    "i       raw input cloud\n"
-    "v       feature voxels\n"
-    "d       deformations (kept)\n"
-    "k       rejected segments\n"
-    "l       profile line\n"
-    "y       colour bar + legend\n"
-    "r       reset camera\n"
-    "q       quit";
 
 CameraPose currentPose(vtkCamera* cam) {
   CameraPose p;
@@ -51,9 +42,9 @@ CameraPose currentPose(vtkCamera* cam) {
 // The key help, in the top-right corner (h hides it); fonts scale with the window's height.
 vtkSmartPointer<vtkTextActor> helpOverlay(int height) {
   auto help = vtkSmartPointer<vtkTextActor>::New();
-  help->SetInput(kHelp);
+  help->SetInput(viewerHelp().c_str());
   help->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  help->GetPositionCoordinate()->SetValue(0.79, 0.985);
+  help->GetPositionCoordinate()->SetValue(0.01, 0.88);
   help->GetTextProperty()->SetJustificationToLeft();
   help->GetTextProperty()->SetVerticalJustificationToTop();
   help->GetTextProperty()->SetFontFamilyToCourier();
@@ -118,31 +109,32 @@ public:
   void say(const std::string& text) { status_->SetInput(text.c_str()); }
 
   void press(const std::string& key) {
-    if (key == "n" || key == "b") {
-      if (kept_.empty()) {
-        say("no deformations in this run");
-        return;
+    const ViewerAction action = viewerAction(key);
+    switch (action) {
+      case ViewerAction::NextDeformation:
+      case ViewerAction::PreviousDeformation: {
+        if (kept_.empty()) {
+          say("no deformations in this run");
+          return;
+        }
+        const int n = static_cast<int>(kept_.size());
+        focus(action == ViewerAction::NextDeformation ? (current_ + 1) % n : (current_ <= 0 ? n - 1 : current_ - 1));
+        break;
       }
-      const int n = static_cast<int>(kept_.size());
-      focus(key == "n" ? (current_ + 1) % n : (current_ <= 0 ? n - 1 : current_ - 1));
-    } else if (key == "z") {
-      focus(-1);
-    } else if (key == "m") {
-      toggle(Layer::Surface);
-    } else if (key == "i") {
-      toggleRawCloud();
-    } else if (key == "v") {
-      toggle(Layer::FeatureVoxels);
-    } else if (key == "d") {
-      toggle(Layer::Deformations);
-    } else if (key == "k") {
-      toggle(Layer::Rejected);
-    } else if (key == "l") {
-      toggle(Layer::ProfileLine);
-    } else if (key == "y") {
-      toggle(Layer::Legend);
-    } else if (key == "h") {
-      help_->SetVisibility(!help_->GetVisibility());
+      case ViewerAction::Overview: focus(-1); break;
+      case ViewerAction::ColourS: colour(Colouring::S); break;
+      case ViewerAction::ColourDeviation: colour(Colouring::Deviation); break;
+      case ViewerAction::ColourSegments: colour(Colouring::Segments); break;
+      case ViewerAction::RawPoints: toggleRawCloud(); break;
+      case ViewerAction::ToggleRejected: toggle(Layer::Rejected); break;
+      case ViewerAction::ToggleFeatureVoxels: toggle(Layer::FeatureVoxels); break;
+      case ViewerAction::ToggleDeformations: toggle(Layer::Deformations); break;
+      case ViewerAction::ToggleProfileLine: toggle(Layer::ProfileLine); break;
+      case ViewerAction::ToggleLegend: toggle(Layer::Legend); break;
+      case ViewerAction::ToggleSurface: toggle(Layer::Surface); break;
+      case ViewerAction::Snapshot: snapshot(); break;
+      case ViewerAction::ToggleHelp: help_->SetVisibility(!help_->GetVisibility()); break;
+      case ViewerAction::None: break;
     }
   }
 
@@ -178,6 +170,29 @@ private:
     scene_.setVisible(Layer::Surface, !raw);
     scene_.setVisible(Layer::Rejected, !raw);
     say(raw ? "raw input cloud (i: back to the surface)" : "surface coloured by s");
+  }
+  void colour(Colouring c) {
+    if (scene_.visible(Layer::RawCloud)) toggleRawCloud();
+    if (!scene_.setColouring(c)) {
+      say(std::string("no ") + colouringName(c) + " in this run" +
+          (c == Colouring::Deviation ? " (its mesh.ply predates the deviation map: run it again)" : ""));
+      return;
+    }
+    say(c == Colouring::S          ? std::string("colour: s")
+        : c == Colouring::Segments ? std::string("colour: segments (kept: their type's colour, rejected: grey)")
+                                   : "colour: deviation from the local reference, +-" + fixed(scene_.deviationRange(), 2) + " mm");
+  }
+  // The window as it is, to RUN_DIR/view-N.png (the first N not taken).
+  void snapshot() {
+    std::filesystem::path png;
+    for (int k = 1; png.empty() || std::filesystem::exists(png); ++k) png = run_.dir / ("view-" + std::to_string(k) + ".png");
+    try {
+      detail::writeBinaryFile(png, detail::windowToPng(viewer_.getRenderWindow()));
+      say("snapshot: " + png.string());
+      std::cout << "snapshot: " << png.string() << std::endl;
+    } catch (const std::exception& e) {
+      say(std::string("snapshot failed: ") + e.what());
+    }
   }
   // k: index into the kept deformations; -1: the whole panel.
   void focus(int k) {
@@ -230,8 +245,30 @@ void InspectionViewer::spin() {
     if (e.keyDown()) controls.press(e.getKeySym());
   });
 
+  viewer.registerPointPickingCallback([&](const pcl::visualization::PointPickingEvent& e) {
+    float x, y, z;
+    e.getPoint(x, y, z);
+    const std::string text = probePoint(*run_, Eigen::Vector3f(x, y, z));
+    std::cout << text << std::endl;
+    controls.say(text);
+  });
+  // The labels, leader lines and scale bar follow the camera: laid out before every frame.
+  struct LayoutTarget {
+    InspectionScene* scene;
+    vtkRenderer* renderer;
+  } target{&scene, renderer};
+  auto layout = vtkSmartPointer<vtkCallbackCommand>::New();
+  layout->SetClientData(&target);
+  layout->SetCallback([](vtkObject*, unsigned long, void* data, void*) {
+    auto* t = static_cast<LayoutTarget*>(data);
+    const int* size = t->renderer->GetRenderWindow()->GetSize();
+    t->scene->layoutOverlay(currentPose(t->renderer->GetActiveCamera()), size[0], size[1]);
+  });
+  renderer->AddObserver(vtkCommand::StartEvent, layout);
+
   InspectionScene::applyCamera(viewer, scene.overviewCamera(static_cast<double>(width_) / height_));
-  controls.say("n: next deformation   h: keys");
+  controls.say("n: next deformation   1/2/3: colour by s/deviation/segment   h: keys");
+
   if (!screenshot_.empty()) {
     // Scripted: each key's flight to its end, then the window to the PNG.
     vtkRenderWindowInteractor* interactor = viewer.getRenderWindow()->GetInteractor();

@@ -65,7 +65,7 @@ th{background:#eef1f5}td.l,th.l{text-align:left}img.full{width:100%;border:1px s
 struct Images {
   bool render = false;
   std::string note;
-  std::string overview, histogram;
+  std::string overview, deviation, histogram;  // deviation: the overview coloured by it
   std::vector<std::string> closeups, profiles;  // one per deformation (kept ones only)
   std::vector<std::string> problems;
 };
@@ -107,6 +107,11 @@ void renderImages(const std::shared_ptr<RunFolder>& run, Images& images) {
     snap.setInputRun(run);
     snap.setSize(1600, 1000);
     overview = snap.renderPng();
+    if (!run->vertex_deviation.empty()) {
+      snap.setColouring(Colouring::Deviation);
+      images.deviation = snap.renderPng();
+      snap.setColouring(Colouring::S);
+    }
     snap.setSize(900, 640);
     for (std::size_t i = 0; i < run->deformations.size(); ++i) {
       if (!run->deformations[i].kept) continue;
@@ -189,6 +194,10 @@ void writeOverviewAndThreshold(std::ostringstream& h, const RunFolder& run, cons
     << toHex(deformationColor(report::DeformationType::Dent)) << "\"></span>dent <span class=\"swatch\" style=\"background:"
     << toHex(deformationColor(report::DeformationType::Ding)) << "\"></span>ding <span class=\"swatch\" style=\"background:"
     << toHex(rejectedColor()) << "\"></span>rejected segment; thin dark boxes: feature voxels (s &ge; threshold).</p>\n";
+  if (!images.deviation.empty())
+    h << img(images.deviation, "the whole panel coloured by its deviation from the local reference", "full") << "\n"
+      << "<p class=\"meta\">Deviation map: each point's height above (red) or below (blue) its local reference surface, "
+         "mm, zero white, the range from the deepest deformation found.</p>\n";
 
   h << "<h2>Threshold</h2>\n";
   if (run.analysis) {

@@ -3,6 +3,7 @@
 #include <vtkPolyDataMapper2D.h>
 #include <vtkProperty2D.h>
 #include <vtkTextProperty.h>
+#include <vtkTextRenderer.h>
 
 #include <algorithm>
 
@@ -40,6 +41,21 @@ vtkSmartPointer<vtkBillboardTextActor3D> label(const std::string& text, const Ei
   p->SetVerticalJustificationToBottom();
   a->SetDisplayOffset(0, std::max(4, size / 3));
   return a;
+}
+
+Eigen::Vector2d textSize(vtkTextProperty* property, const std::string& text) {
+  int box[4] = {0, 0, 0, 0};
+  vtkTextRenderer* renderer = vtkTextRenderer::GetInstance();
+  if (!renderer || !renderer->GetBoundingBox(property, text, box, 72)) {
+    // No text renderer: the usual proportions of the default font.
+    std::size_t longest = 0, lines = 1, run = 0;
+    for (char c : text) {
+      if (c == '\n') ++lines, run = 0;
+      else longest = std::max(longest, ++run);
+    }
+    return {0.6 * property->GetFontSize() * static_cast<double>(longest), 1.25 * property->GetFontSize() * static_cast<double>(lines)};
+  }
+  return {static_cast<double>(box[1] - box[0] + 1), static_cast<double>(box[3] - box[2] + 1)};
 }
 
 // A filled rectangle in pixels from the viewport's bottom-left corner.

@@ -11,17 +11,26 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkSmartPointer.h>
+#include <vtkTextProperty.h>
 #include <Eigen/Core>
 
 #include <string>
 #include <vector>
 
 #include "dingdent/viz/colors.h"
+#include "dingdent/viz/run_folder.h"
 
 namespace dingdent::viz::detail {
 
 // The colour ramp of s from 0 to top (above it: the ramp's top colour).
 vtkSmartPointer<vtkLookupTable> sLookupTable(double top);
+
+// The deviation map's diverging ramp over [-range, range] mm (surface_colouring.cpp), its
+// automatic range, and the point arrays of every colouring ("s", "deviation", "segments")
+// for the drawn vertices (source: each one's full-mesh vertex; null: the same vertices).
+vtkSmartPointer<vtkLookupTable> deviationLookupTable(double range);
+double autoDeviationRange(const RunFolder& run);
+void addColourArrays(vtkPolyData* poly, const RunFolder& run, const std::vector<std::uint32_t>* source);
 
 // Lines between pairs of points, as one polydata.
 struct LineSet {
@@ -66,6 +75,9 @@ struct LineSet {
 // A billboard label at `at`, centred above it.
 vtkSmartPointer<vtkBillboardTextActor3D> label(const std::string& text, const Eigen::Vector3d& at, const Rgb& fg,
                                                 const Rgb& bg, double bg_opacity, int size, bool bold);
+
+// The pixel size (width, height) of this text drawn with this property.
+Eigen::Vector2d textSize(vtkTextProperty* property, const std::string& text);
 
 // A filled rectangle in pixels from the viewport's bottom-left corner.
 vtkSmartPointer<vtkActor2D> rectangle2D(int x, int y, int w, int h, const Rgb& color, double opacity);

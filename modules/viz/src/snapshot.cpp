@@ -37,6 +37,8 @@ std::string SnapshotRenderer::renderPng() {
     window->SetOffScreenRendering(1);
     impl->scene.setInputRun(run_);
     impl->scene.setFontScale(std::max(0.6, height_ / 800.0));
+    impl->scene.setDeviationRange(deviation_range_);
+    impl->scene.setDisplayTriangleLimit(display_limit_);
     impl->scene.addTo(*impl->viewer);
     impl_ = std::move(impl);
   }
@@ -46,6 +48,9 @@ std::string SnapshotRenderer::renderPng() {
   }
   const double aspect = static_cast<double>(width_) / height_;
   InspectionScene& scene = impl_->scene;
+  if (scene.colouring() != colouring_ && !scene.setColouring(colouring_))
+    throw InputError(run_->dir.string(), std::string("has no ") + colouringName(colouring_) + " to colour by" +
+                                             (colouring_ == Colouring::Deviation ? " (its mesh.ply predates the deviation map: run it again)" : ""));
   if (index < 0) {
     camera_ = scene.overviewCamera(aspect);
     scene.setFocus(-1);
@@ -58,9 +63,14 @@ std::string SnapshotRenderer::renderPng() {
     scene.setVisible(Layer::ProfileLine, true);
     scene.setLegendBoxVisible(false);
   }
+  // Feature voxels are cells of s: drawn over s, left out of the other colourings.
+  if (scene.hasLayer(Layer::FeatureVoxels)) scene.setVisible(Layer::FeatureVoxels, colouring_ == Colouring::S);
   InspectionScene::applyCamera(*impl_->viewer, camera_);
+  scene.layoutOverlay(camera_, width_, height_);
   return detail::windowToPng(impl_->viewer->getRenderWindow());
 }
+
+const InspectionScene* SnapshotRenderer::scene() const { return impl_ ? &impl_->scene : nullptr; }
 
 void SnapshotRenderer::render(const std::filesystem::path& png) { detail::writeBinaryFile(png, renderPng()); }
 

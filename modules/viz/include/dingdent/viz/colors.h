@@ -15,6 +15,10 @@ using Rgb = std::array<double, 3>;  // 0..1
 Rgb rampColor(double t);
 inline constexpr int kRampStops = 5;
 
+// The deviation map's diverging ramp for t in [-1, 1]: blue (below the reference, dent side)
+// .. white (0) .. red (above, ding side), as surface-inspection software colours it.
+Rgb divergingColor(double t);
+
 Rgb deformationColor(report::DeformationType type);  // ding: magenta, dent: cyan
 Rgb rejectedColor();                                  // muted grey
 Rgb featureVoxelColor();

@@ -1,11 +1,11 @@
 #pragma once
 // `dingdent view RUN_DIR`: the inspection scene in an interactive PCLVisualizer window.
-// Keys (also shown in the window, h hides them):
-//   n / b  next / previous deformation (the camera flies to it), z  whole panel
-//   m  surface coloured by s      i  raw input cloud instead of the surface
-//   v  feature voxels             d  kept deformations (boxes, marks, labels)
-//   k  rejected segments          y  colour bar and legend      l  profile line
-//   q  quit; PCL's own keys (r reset camera, j screenshot, +/- point size, ...) work too.
+// Keys (viz/viewer_keys.h, also shown in the window, h hides them): n / b next / previous
+// deformation (the camera flies to it), z back to the whole panel; 1 / 2 / 3 colour by s /
+// deviation / segment, i raw input points; k, v, d, l, y, m layers on and off; t a snapshot
+// to RUN_DIR/view-N.png; shift+click prints the point's position, s and deviation. PCL's own
+// keys (q quit, r reset camera, +/- point size, ...) work too. A mesh over the display budget
+// is drawn through a level of detail (viz/display_level.h).
 #include <filesystem>
 #include <memory>
 #include <string>
