@@ -2,6 +2,7 @@
 // be checked without a person (pixels of snapshots under Xvfb, label boxes, the key table).
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -169,6 +170,51 @@ TEST(Overview, FillsTheImageWithTheSurfaceAndItsLabelsNeverOverlap) {
   // The camera looks straight at the panel (a flat grid facing +z): along its normal.
   const Eigen::Vector3d view = (renderer.camera().focal - renderer.camera().position).normalized();
   EXPECT_LT(view.dot(Eigen::Vector3d::UnitZ()), -0.999);
+}
+
+// A crop cut at 45 degrees to the world axes (a diamond when upright) and a long thin strip:
+// the fitted camera keeps every vertex in the image, clear of the legend column, and fills
+// the usable part in one direction at least.
+TEST(Overview, TheCameraIsFittedToThePanelWhateverItsShape) {
+  const geometry::TriangleMesh grid = makeGridMesh(81, 1.0f);
+  for (const auto& [name, transform] : std::vector<std::pair<std::string, Eigen::Matrix3f>>{
+           {"diamond", Eigen::AngleAxisf(0.785398f, Eigen::Vector3f::UnitZ()).toRotationMatrix()},
+           {"strip", Eigen::Vector3f(4.0f, 0.5f, 1.0f).asDiagonal().toDenseMatrix()}}) {
+    SCOPED_TRACE(name);
+    TempDir dir;
+    geometry::TriangleMesh mesh = grid;
+    io::MeshExtras extras;
+    extras.scalars.push_back({"s", {}});
+    for (auto& v : mesh.vertices) {
+      extras.scalars[0].values.push_back(0.2f + 0.01f * v.x());  // a ramp: coloured, saturated
+      v = transform * v;
+    }
+    io::writeMesh((dir / "mesh.ply").string(), mesh, extras);
+    writeTextFile(dir / "report.json", R"({"deformations": [], "viewpoint": [0, 0, 800]})");
+    auto run = std::make_shared<viz::RunFolder>(viz::loadRunFolder(dir.path()));
+    DINGDENT_REQUIRE_DISPLAY();
+    viz::SnapshotRenderer renderer;
+    renderer.setInputRun(run);
+    renderer.setSize(1200, 750);
+    renderer.renderPng();
+    double c0 = 1e9, c1 = -1e9, r0 = 1e9, r1 = -1e9;
+    for (const auto& v : mesh.vertices) {
+      bool in_front = false;
+      const Eigen::Vector2d p = viz::InspectionScene::project(renderer.camera(), 1200, 750, v.cast<double>(), &in_front);
+      ASSERT_TRUE(in_front);
+      c0 = std::min(c0, p.x()), c1 = std::max(c1, p.x()), r0 = std::min(r0, p.y()), r1 = std::max(r1, p.y());
+    }
+    EXPECT_GE(c0, 0.0);
+    EXPECT_LE(c1, 0.80 * 1200);  // left of the legend column
+    EXPECT_GE(r0, 0.0);
+    EXPECT_LE(r1, 750.0);
+    EXPECT_TRUE(c1 - c0 > 0.85 * 0.78 * 1200 || r1 - r0 > 0.85 * 0.9 * 750) << (c1 - c0) << " x " << (r1 - r0);
+    // The diamond is turned upright into a square: it covers the image's share a square can.
+    // (An 8:1 strip cannot cover 40% of a 1.6:1 image; filling its length is all there is.)
+    if (name == "diamond") {
+      EXPECT_GE(surfaceFraction(decodePng(renderer.renderPng())), 0.40);
+    }
+  }
 }
 
 TEST(Overview, ManyRejectedSegmentsAreCountedInAShortLegendAndCrowdedLabelsStayApart) {

@@ -80,23 +80,46 @@ CameraPose InspectionScene::overviewCamera(double aspect) const {
   CameraPose pose;
   Eigen::Vector3d dir = impl_->normal;  // toward the camera: the panel's outside
   if (impl_->viewpoint && (*impl_->viewpoint - impl_->center).dot(dir) < 0) dir = -dir;
-  Eigen::Vector3d up = impl_->up - impl_->up.dot(dir) * dir;
-  if (up.norm() < 1e-6) up = dir.unitOrthogonal();
-  up.normalize();
-  const Eigen::Vector3d right = up.cross(dir).normalized();
-  double r0 = 1e300, r1 = -1e300, u0 = 1e300, u1 = -1e300, z1 = 0.0;
-  for (const auto& p : impl_->extent_points) {
-    const Eigen::Vector3d q = p - impl_->center;
-    r0 = std::min(r0, q.dot(right)), r1 = std::max(r1, q.dot(right));
-    u0 = std::min(u0, q.dot(up)), u1 = std::max(u1, q.dot(up));
-    z1 = std::max(z1, q.dot(dir));
-  }
-  if (impl_->extent_points.empty()) r0 = u0 = -1, r1 = u1 = 1, z1 = 0;
-  const double half_w = 0.5 * (r1 - r0), half_h = 0.5 * (u1 - u0);
-  const double t = std::tan(0.5 * pose.view_angle_deg * kPi / 180.0);
+  Eigen::Vector3d up0 = impl_->up - impl_->up.dot(dir) * dir;
+  if (up0.norm() < 1e-6) up0 = dir.unitOrthogonal();
+  up0.normalize();
+  const Eigen::Vector3d right0 = up0.cross(dir).normalized();
   // The panel goes into the part of the image left of the legend column and below the title
   // strip, with a small margin; its nearest point (z1) must fit as well as the plane.
   const double use_w = kColumnX - 0.02, top = 0.075, use_h = 1.0 - top - 0.02;
+  struct Extent {
+    double r0 = 1e300, r1 = -1e300, u0 = 1e300, u1 = -1e300, z1 = 0.0;
+    double fill(double aspect, double w, double h) const {  // image share per unit size, larger is better
+      return std::min(w * aspect / std::max(r1 - r0, 1e-9), h / std::max(u1 - u0, 1e-9));
+    }
+  };
+  auto extent = [&](const Eigen::Vector3d& right, const Eigen::Vector3d& up) {
+    Extent e;
+    for (const auto& p : impl_->extent_points) {
+      const Eigen::Vector3d q = p - impl_->center;
+      e.r0 = std::min(e.r0, q.dot(right)), e.r1 = std::max(e.r1, q.dot(right));
+      e.u0 = std::min(e.u0, q.dot(up)), e.u1 = std::max(e.u1, q.dot(up));
+      e.z1 = std::max(e.z1, q.dot(dir));
+    }
+    if (impl_->extent_points.empty()) e.r0 = e.u0 = -1, e.r1 = e.u1 = 1, e.z1 = 0;
+    return e;
+  };
+  // Turned in the image plane when that fills the frame clearly better (a crop cut at 45
+  // degrees to the world axes is a diamond upright, a rectangle turned): the up arrow then
+  // shows where world up went.
+  Eigen::Vector3d up = up0, right = right0;
+  Extent best = extent(right0, up0);
+  const double upright = best.fill(aspect, use_w, use_h);
+  for (int deg = 3; deg < 180; deg += 3) {
+    const double a = deg * kPi / 180.0;
+    const Eigen::Vector3d u = std::cos(a) * up0 + std::sin(a) * right0, r = u.cross(dir).normalized();
+    const Extent e = extent(r, u);
+    if (e.fill(aspect, use_w, use_h) > 1.15 * upright && e.fill(aspect, use_w, use_h) > best.fill(aspect, use_w, use_h))
+      best = e, up = u, right = r;
+  }
+  const double r0 = best.r0, r1 = best.r1, u0 = best.u0, u1 = best.u1, z1 = best.z1;
+  const double half_w = 0.5 * (r1 - r0), half_h = 0.5 * (u1 - u0);
+  const double t = std::tan(0.5 * pose.view_angle_deg * kPi / 180.0);
   const double dist = std::max(half_h / (t * use_h), half_w / (t * aspect * use_w)) + z1;
   const double vis_h = 2.0 * t * (dist - z1), vis_w = vis_h * aspect;
   Eigen::Vector3d focal = impl_->center + right * (0.5 * (r0 + r1)) + up * (0.5 * (u0 + u1));

@@ -149,21 +149,30 @@ void InspectionScene::layoutOverlay(const CameraPose& pose, int width, int heigh
     addSegment(im.scale_bar, x0, y0, x0 + len, y0);
     addSegment(im.scale_bar, x0, y0 - tick, x0, y0 + tick);
     addSegment(im.scale_bar, x0 + len, y0 - tick, x0 + len, y0 + tick);
-    const std::string scale = fixed(mm, mm < 1 ? 1 : 0) + " mm";
+    const std::string scale = fixed(mm, std::max(0, -static_cast<int>(std::floor(std::log10(mm) + 1e-9)))) + " mm";
     im.scale_text->SetInput(scale.c_str());
     im.scale_text->SetDisplayPosition(static_cast<int>(x0), static_cast<int>(y0 + tick + 2));
     const Eigen::Vector2d st = detail::textSize(im.scale_text->GetTextProperty(), scale);
-    // The up arrow beside the bar's right end: the direction the image's top shows.
-    const double ax = x0 + len + 4 * pad, ah = 0.06 * H;
-    addSegment(im.up_arrow, ax, y0 - tick, ax, y0 + ah);
-    addSegment(im.up_arrow, ax, y0 + ah, ax - 0.35 * ah / 2, y0 + ah - 0.35 * ah);
-    addSegment(im.up_arrow, ax, y0 + ah, ax + 0.35 * ah / 2, y0 + ah - 0.35 * ah);
-    const std::string up = "up " + axisName(pose.up);
+    // The up arrow beside the bar's right end: where the panel's up (world +y laid into it,
+    // or +z) points in the image; straight up unless the overview turned the panel to fill.
+    const Eigen::Vector3d view = (pose.focal - pose.position).normalized();
+    const Eigen::Vector3d screen_right = view.cross(pose.up).normalized(), screen_up = screen_right.cross(view);
+    Eigen::Vector2d d(im.up.dot(screen_right), im.up.dot(screen_up));
+    if (d.norm() < 1e-6) d = Eigen::Vector2d(0, 1);
+    d.normalize();
+    const Eigen::Vector2d side(-d.y(), d.x());
+    const double ah = 0.06 * H, ax = x0 + len + 3 * pad + 0.5 * ah, ay = y0 + 0.5 * ah;
+    const Eigen::Vector2d tail = Eigen::Vector2d(ax, ay) - 0.5 * ah * d, head = Eigen::Vector2d(ax, ay) + 0.5 * ah * d;
+    const Eigen::Vector2d barb1 = head - 0.3 * ah * d + 0.15 * ah * side, barb2 = head - 0.3 * ah * d - 0.15 * ah * side;
+    addSegment(im.up_arrow, tail.x(), tail.y(), head.x(), head.y());
+    addSegment(im.up_arrow, head.x(), head.y(), barb1.x(), barb1.y());
+    addSegment(im.up_arrow, head.x(), head.y(), barb2.x(), barb2.y());
+    const std::string up = "up " + axisName(im.up);
     im.up_text->SetInput(up.c_str());
-    im.up_text->SetDisplayPosition(static_cast<int>(ax + 0.35 * ah / 2 + 4), static_cast<int>(y0 + 0.5 * ah));
+    im.up_text->SetDisplayPosition(static_cast<int>(ax + 0.5 * ah + 4), static_cast<int>(y0));
     const Eigen::Vector2d ut = detail::textSize(im.up_text->GetTextProperty(), up);
     touched(im.scale_bar), touched(im.up_arrow);
-    im.scale_px = {x0 - tick, H - (y0 + ah + 2), std::max(x0 + std::max(len, st.x()), ax + 0.2 * ah + 4 + ut.x()) + 2, H - (y0 - tick)};
+    im.scale_px = {x0 - tick, H - (y0 + ah + 2), std::max(x0 + std::max(len, st.x()), ax + 0.5 * ah + 4 + ut.x()) + 2, H - (y0 - tick)};
   }
 
   // Labels: beside their marks, in report order (the most certain first).
