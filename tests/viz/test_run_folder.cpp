@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dented_grid.h"
 #include "dingdent/io/scan_writer.h"
+#include "dingdent/pipeline/scan_run.h"
 #include "dingdent/viz/run_folder.h"
 #include "viz_test_support.h"
 
@@ -79,6 +81,33 @@ TEST(KnownRun, MeshPlyHasTheSignedDeviationFromTheLocalReference) {
   ASSERT_FALSE(far.empty());
   std::nth_element(far.begin(), far.begin() + far.size() / 2, far.end());
   EXPECT_LT(far[far.size() / 2], 0.1f);
+}
+
+// The default chain's analysis.residual measures the deviation; a chain without it gets the
+// same reference fitted in writers.ply. Either way mesh.ply carries the same values.
+TEST(Deviation, WritersPlyFitsTheSameReferenceAsAnalysisResidual) {
+  TempDir dir;
+  const auto mesh = makeDeformedGrid(101, 0.8f, {{40, 40, 20, -1.0f}}, 0.01f);
+  io::writeMesh((dir / "panel.ply").string(), mesh);
+  const std::string tail = "  - type: classification.weighted\n  - type: classification.bounds\n  - type: writers.ply\n    filename: mesh.ply\n";
+  writeTextFile(dir / "with.yaml", "pipeline:\n  - type: analysis.octree\n  - type: segmentation.blobs\n  - type: analysis.residual\n    add: true\n" + tail);
+  writeTextFile(dir / "without.yaml", "pipeline:\n  - type: analysis.octree\n  - type: segmentation.blobs\n" + tail);
+  std::vector<std::vector<float>> deviation;
+  for (const char* chain : {"with", "without"}) {
+    pipeline::ScanRunOptions options;
+    options.input = (dir / "panel.ply").string();
+    options.config_path = (dir / (std::string(chain) + ".yaml")).string();
+    options.output_dir = (dir / chain).string();
+    options.viewpoint = Eigen::Vector3f(40, 40, 500);
+    options.min_size_mm = 8;
+    options.max_size_mm = 30;
+    const viz::RunFolder run = viz::loadRunFolder(pipeline::runScan(options).output_dir);
+    ASSERT_TRUE(run.mesh);
+    ASSERT_EQ(run.vertex_deviation.size(), run.mesh->vertices.size()) << chain;
+    deviation.push_back(run.vertex_deviation);
+  }
+  EXPECT_EQ(deviation[0], deviation[1]);
+  EXPECT_LT(*std::min_element(deviation[0].begin(), deviation[0].end()), -0.7f);  // the dent, below
 }
 
 TEST(KnownRun, MeshPlyHasAnIntSegmentThatTheViewerReads) {
