@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -88,9 +89,33 @@ void addColourArrays(vtkPolyData* poly, const RunFolder& run, const std::vector<
   floats("deviation", run.vertex_deviation);
   if (run.vertex_segment.size() == full && full > 0) {
     // Kept deformations' segments in their type's colour, rejected ones grey, the rest pale.
+    // A segment the report's boxes did not match (RunFolder::matchSegments) is the one whose
+    // vertex box holds the deformation's centroid, kept ones first.
     std::map<int, Rgb> colour;
     for (const auto& d : run.deformations)
       if (d.segment > 0) colour[d.segment] = d.kept ? deformationColor(d.d.type) : rejectedColor();
+    std::map<int, std::pair<Eigen::Vector3f, Eigen::Vector3f>> boxes;
+    for (std::size_t i = 0; i < full; ++i) {
+      const int label = static_cast<int>(std::lround(run.vertex_segment[i]));
+      if (label <= 0 || colour.count(label)) continue;
+      const Eigen::Vector3f& p = run.mesh->vertices[i];
+      auto [it, fresh] = boxes.try_emplace(label, p, p);
+      if (!fresh) it->second.first = it->second.first.cwiseMin(p), it->second.second = it->second.second.cwiseMax(p);
+    }
+    for (const bool kept : {true, false})
+      for (const auto& d : run.deformations) {
+        if (d.kept != kept || d.segment > 0) continue;
+        const Eigen::Vector3f c = d.d.centroid.cast<float>();
+        int best = 0;  // the smallest box holding it: a deformation inside a long segment is not all of it
+        float best_size = std::numeric_limits<float>::infinity();
+        for (const auto& [label, box] : boxes) {
+          const float size = (box.second - box.first).norm();
+          if (!colour.count(label) && size < best_size && (c.array() >= box.first.array() - 1.0f).all() &&
+              (c.array() <= box.second.array() + 1.0f).all())
+            best = label, best_size = size;
+        }
+        if (best > 0) colour[best] = kept ? deformationColor(d.d.type) : rejectedColor();
+      }
     auto rgb = vtkSmartPointer<vtkUnsignedCharArray>::New();
     rgb->SetName("segments");
     rgb->SetNumberOfComponents(3);
