@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <cstddef>
 #include <string>
 
 namespace dingdent::app {
@@ -23,7 +24,8 @@ void addReconstructCommand(CLI::App& app, Action& action);
 void addBatchCommand(CLI::App& app, Action& action);
 void addViewCommand(CLI::App& app, Action& action);
 // The inspection window on a run folder (dingdent view, run --view); exit code.
-int viewRunFolder(const std::string& run_dir);
+// display_triangles: meshes above it are drawn through a level of detail (viz/display_level.h).
+int viewRunFolder(const std::string& run_dir, std::size_t display_triangles = 3000000);
 void addSnapshotCommand(CLI::App& app, Action& action);
 void addExperimentCommand(CLI::App& app, Action& action);
 void addFitCertaintyCommand(CLI::App& app, Action& action);

@@ -230,6 +230,7 @@ void InspectionViewer::spin() {
   InspectionScene scene;
   scene.setInputRun(run_);
   scene.setLoadRawCloud(true);
+  scene.setDisplayTriangleLimit(display_limit_);
   scene.setFontScale(height_ / 800.0);
   scene.addTo(viewer);
   if (!scene.rawCloudProblem().empty()) log::warn("raw cloud not shown: " + scene.rawCloudProblem());

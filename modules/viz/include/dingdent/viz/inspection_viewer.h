@@ -19,6 +19,8 @@ class InspectionViewer {
 public:
   void setInputRun(std::shared_ptr<const RunFolder> run) { run_ = std::move(run); }
   void setWindowSize(int width, int height) { width_ = width, height_ = height; }
+  // InspectionScene::setDisplayTriangleLimit (default 3 M).
+  void setDisplayTriangleLimit(std::size_t triangles) { display_limit_ = triangles; }
   // Opens the window and returns when it is closed. Throws InputError without a display.
   void spin();
   // For tests and demos: instead of waiting for a person, press these keys one after the
@@ -30,6 +32,7 @@ public:
 private:
   std::shared_ptr<const RunFolder> run_;
   int width_ = 1500, height_ = 950;
+  std::size_t display_limit_ = 3000000;
   std::vector<std::string> script_;
   std::filesystem::path screenshot_;
 };
