@@ -29,6 +29,9 @@ struct ResidualStage {
     detector.setFineScale(p.getDouble("fine_scale"));
     std::vector<std::uint32_t> above, below;
     detector.compute(above, below);
+    auto deviation = std::make_shared<std::vector<float>>(detector.residuals().begin(), detector.residuals().end());
+    context.data.vertex_deviation = deviation;
+    context.data.deviation_of = context.data.mesh;
     const double tolerance = p.isAuto("cluster_tolerance") ? 2.0 * edge : p.getDouble("cluster_tolerance");
     const auto clusters = segmentation::clusterVertexSets(*context.data.mesh, {above, below}, tolerance,
                                                           static_cast<std::size_t>(min_points));

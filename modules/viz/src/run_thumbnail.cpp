@@ -9,7 +9,7 @@
 #include <cmath>
 #include <limits>
 
-#include "surface_colouring.h"
+#include "page_colouring.h"
 
 namespace dingdent::viz {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "base64.h"
 #include "html_escape.h"
-#include "surface_colouring.h"
+#include "page_colouring.h"
 #include "dingdent/common/format.h"
 #include "dingdent/viz/colors.h"
 #include "dingdent/viz/display_mesh.h"
