@@ -70,9 +70,9 @@ void registerAnalysisResidual(StageRegistry& registry) {
       {ParamSpec::realAuto("fit_radius", "radius of the reference fit, mm; auto: --max-size (twice the largest radius), at "
                                          "least 10 mean mesh edges", 0.001, 1e6),
        ParamSpec::real("k", 4.0, "threshold in robust noise sigmas (1.4826 MAD of the residuals)", 0, 1000),
-       ParamSpec::real("fine_scale", 0.5,
+       ParamSpec::real("fine_scale", 0.0,
                        "a second reference over this fraction of fit_radius, used where the large one scatters more than "
-                       "twice as much (it does not follow the panel there: a design line, a recess); 0: none", 0, 1),
+                       "twice as much (it does not follow the panel there: a design line, a recess); 0: none (the default: 0.5 found more on the corpus's train split but reported a real door's design line)", 0, 1),
        ParamSpec::choice("noise", "local", {"local", "global"},
                          "whose noise sigma a vertex is judged by: its own fit neighbourhood's (local; kept between a quarter "
                          "of the whole mesh's and the whole mesh's) or the whole mesh's (global)"),

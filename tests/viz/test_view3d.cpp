@@ -55,7 +55,7 @@ viz::RunReportResult pageWithoutImages() {
   return viz::writeRunReport(knownRunDir(), options);
 }
 
-TEST(View3d, ThePageCarriesTheMeshColouredBySAndAMarkerPerTableRow) {
+TEST(View3d, ThePageCarriesTheMeshColouredByDeviationAndAMarkerPerTableRow) {
   const auto run = knownRun();
   const auto result = pageWithoutImages();
   const std::string html = readTextFile(result.path);
@@ -71,12 +71,14 @@ TEST(View3d, ThePageCarriesTheMeshColouredBySAndAMarkerPerTableRow) {
   ASSERT_EQ(scalar.size(), run->mesh->vertexCount());
   ASSERT_EQ(triangles.size(), 3 * run->mesh->triangleCount());
   EXPECT_EQ(result.view3d_triangles, run->mesh->triangleCount());
-  EXPECT_EQ(data["colors"]["by"], "s");
+  // Every run's mesh.ply carries the deviation (writers.ply), so the page colours by it.
+  ASSERT_EQ(run->vertex_deviation.size(), run->mesh->vertexCount());
+  EXPECT_EQ(data["colors"]["by"], "deviation");
   EXPECT_EQ(data["colors"]["table"].size(), 256u);
-  // The scalar decodes to the run's s within one quantisation step.
+  // The scalar decodes to the run's deviation within one quantisation step.
   const float lo = data["scalar_range"][0], hi = data["scalar_range"][1];
   for (std::size_t i = 0; i < scalar.size(); i += 97)
-    ASSERT_NEAR(lo + (hi - lo) * scalar[i] / 65535.0f, run->vertex_s[i], (hi - lo) / 65535.0f + 1e-6f) << i;
+    ASSERT_NEAR(lo + (hi - lo) * scalar[i] / 65535.0f, run->vertex_deviation[i], (hi - lo) / 65535.0f + 1e-6f) << i;
   // One marker per kept and per rejected deformation, each with its table row.
   std::set<std::string> keys, rows;
   for (const auto& m : data["markers"]) keys.insert(m["key"].get<std::string>());

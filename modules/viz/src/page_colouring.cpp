@@ -6,29 +6,17 @@
 #include "dingdent/common/format.h"
 
 namespace dingdent::viz::detail {
-namespace {
-
-// Signed deviation: blue (below, dents) - white - red (above, dings).
-Rgb divergingColor(double t) {
-  const Rgb lo{0.13, 0.32, 0.72}, mid{0.96, 0.96, 0.96}, hi{0.80, 0.12, 0.14};
-  t = std::clamp(std::isfinite(t) ? t : 0.5, 0.0, 1.0);
-  const Rgb& a = t < 0.5 ? lo : mid;
-  const Rgb& b = t < 0.5 ? mid : hi;
-  const double f = t < 0.5 ? 2 * t : 2 * t - 1;
-  return {a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])};
-}
-
-}  // namespace
 
 Rgb SurfaceColouring::colorAt(double value) const {
   if (!values) return {0.7, 0.7, 0.7};
   const double t = hi > lo ? (value - lo) / (hi - lo) : 0.0;
-  return diverging ? divergingColor(t) : rampColor(t);
+  if (!diverging) return rampColor(t);
+  return divergingColor(2.0 * std::clamp(std::isfinite(t) ? t : 0.5, 0.0, 1.0) - 1.0);  // the deviation map's ramp
 }
 
-SurfaceColouring chooseColouring(const RunFolder& run) {
+SurfaceColouring chooseColouring(const RunFolder& run, bool prefer_deviation) {
   SurfaceColouring c;
-  if (!run.vertex_deviation.empty()) {
+  if (!run.vertex_deviation.empty() && (prefer_deviation || run.vertex_s.empty())) {
     double extent = 0.0;
     for (float v : run.vertex_deviation)
       if (std::isfinite(v)) extent = std::max(extent, static_cast<double>(std::fabs(v)));

@@ -20,6 +20,8 @@ struct SurfaceColouring {
   Rgb colorAt(double value) const;  // the table's colour at value (clamped)
 };
 
-SurfaceColouring chooseColouring(const RunFolder& run);
+// prefer_deviation false: s when the mesh has it (a thumbnail, where the deviation map's white
+// zero would vanish into the page's light background).
+SurfaceColouring chooseColouring(const RunFolder& run, bool prefer_deviation = true);
 
 }  // namespace dingdent::viz::detail

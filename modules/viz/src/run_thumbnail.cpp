@@ -104,7 +104,7 @@ std::string runThumbnailPng(const RunFolder& run, int width, int height) {
   if (!run.mesh || run.mesh->triangles.empty() || width < 8 || height < 8) return {};
   const geometry::TriangleMesh& mesh = *run.mesh;
   const Projection pr = fit(run, width, height);
-  const detail::SurfaceColouring colouring = detail::chooseColouring(run);
+  const detail::SurfaceColouring colouring = detail::chooseColouring(run, /*prefer_deviation=*/false);
   Canvas canvas(width, height);
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const Eigen::Vector3i& f = mesh.triangles[t];

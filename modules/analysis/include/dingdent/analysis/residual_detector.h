@@ -17,8 +17,10 @@
 // fraction of the radius is fitted too, and a vertex is measured against it where the large
 // one's robust scatter is more than twice the small one's (there the large one does not follow
 // the panel); elsewhere the large one stays, since a deformation as wide as --max-size is left
-// out of its fit but pulls a small one toward itself. On the corpus's train split this took
-// recall from 0.580 to 0.608 at precision 0.84 -> 0.83 (docs/results.md).
+// out of its fit but pulls a small one toward itself. Off by default (analysis.residual
+// fine_scale: 0): on the corpus's train split 0.5 took recall from 0.580 to 0.608 at precision
+// 0.840 -> 0.833, but it reported a design line of the real Ferrari door as a deformation, and
+// the chain must not (docs/results-notes.md, "A second reference scale").
 #include <cstddef>
 #include <cstdint>
 #include <vector>
