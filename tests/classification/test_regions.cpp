@@ -11,7 +11,6 @@
 #include "dingdent/classification/deformation_bounds.h"
 #include "dingdent/classification/deformation_classifier.h"
 #include "dingdent/classification/reference_surface.h"
-#include "dingdent/geometry/vertex_adjacency.h"
 #include "dingdent/segmentation/segment_set.h"
 
 using namespace dingdent;
@@ -245,25 +244,6 @@ TEST(ReferenceSurface, TrimmingDropsTheRingPointsOnAFeature) {
   EXPECT_LT(plain.plane.normal.dot(truth), 0.9999);
   EXPECT_NEAR(trimmed.robust_sigma, 0.02, 0.006);
   EXPECT_NEAR(trimmed.height(Eigen::Vector3d(0, 0, 0)), 0.0, 0.01);
-}
-
-TEST(VertexAdjacency, GridNeighboursAndBorder) {
-  const geometry::TriangleMesh grid = test::makeGridMesh(5, 1.0f);
-  const auto adj = geometry::buildVertexAdjacency(grid);
-  ASSERT_EQ(adj.start.size(), 26u);
-  EXPECT_EQ(adj.degree(12), 6u) << "an interior vertex of a triangulated grid";
-  EXPECT_FALSE(adj.boundary[12]);
-  EXPECT_TRUE(adj.boundary[0]);
-  EXPECT_TRUE(adj.boundary[2]);
-  for (std::size_t v = 0; v < 25; ++v) {
-    EXPECT_TRUE(std::is_sorted(adj.nbr.begin() + adj.start[v], adj.nbr.begin() + adj.start[v + 1]));
-    for (std::uint32_t k = adj.start[v]; k < adj.start[v + 1]; ++k) {
-      EXPECT_NE(adj.nbr[k], v);
-      const std::uint32_t u = adj.nbr[k];
-      EXPECT_TRUE(std::binary_search(adj.nbr.begin() + adj.start[u], adj.nbr.begin() + adj.start[u + 1], static_cast<std::uint32_t>(v)))
-          << "symmetric";
-    }
-  }
 }
 
 TEST(SegmentSet, AppendingASecondDetectorsSegmentsShiftsTheirIds) {

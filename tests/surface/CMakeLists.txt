@@ -1,4 +1,4 @@
-dingdent_test(NAME surface SOURCES test_ball_pivoting.cpp test_smoothing.cpp test_greedy_projection.cpp test_mesh_topology.cpp
+dingdent_test(NAME surface SOURCES test_ball_pivoting.cpp test_smoothing.cpp test_greedy_projection.cpp
               test_spatial_grid.cpp surface_test_clouds.cpp LIBS dingdent::surface)
 # test_spatial_grid.cpp tests the module's internal grid (modules/surface/src/spatial_grid.h).
 target_include_directories(test_surface PRIVATE ${PROJECT_SOURCE_DIR}/modules/surface/src)

@@ -64,7 +64,27 @@ TEST(Random, IndexCoversTheRangeEvenly) {
 TEST(Random, ForkedStreamsDifferFromTheParentAndEachOther) {
   Random parent(11);
   Random a = parent.fork(1), b = parent.fork(2);
-  int same = 0;
-  for (int i = 0; i < 100; ++i) same += a.uniform() == b.uniform();
-  EXPECT_LT(same, 2);
+  int a_b = 0, a_parent = 0, b_parent = 0;
+  for (int i = 0; i < 100; ++i) {
+    const double x = a.uniform(), y = b.uniform(), p = parent.uniform();
+    a_b += x == y;
+    a_parent += x == p;
+    b_parent += y == p;
+  }
+  EXPECT_LT(a_b, 2);
+  EXPECT_LT(a_parent, 2);
+  EXPECT_LT(b_parent, 2);
+}
+
+// What fork is for: a part of a scene drawn from its own fork does not shift the next part,
+// however many numbers it draws.
+TEST(Random, AForkDoesNotShiftWhenTheOneBeforeItDrawsMore) {
+  auto second_fork_after = [](int drawn_by_first) {
+    Random parent(11);
+    Random first = parent.fork(1);
+    for (int i = 0; i < drawn_by_first; ++i) first.uniform();
+    Random second = parent.fork(2);
+    return std::vector<double>{second.uniform(), second.uniform(), second.uniform()};
+  };
+  EXPECT_EQ(second_fork_after(5), second_fork_after(500));
 }
