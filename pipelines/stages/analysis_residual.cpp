@@ -18,7 +18,7 @@ struct ResidualStage {
   explicit ResidualStage(const Parameters& params) : p(params) {}
   void run(RunContext& context) {
     const double edge = geometry::meanEdgeLength(requireMesh(context, "analysis.residual", "to analyse"));
-    const double radius = p.isAuto("fit_radius") ? std::max(context.max_size_mm, 10.0 * edge) : p.getDouble("fit_radius");
+    const double radius = p.isAuto("fit_radius") ? autoResidualFitRadius(context, edge) : p.getDouble("fit_radius");
     const double min_points = p.isAuto("min_cluster_size") ? autoMinClusterSize(context, edge) : p.getDouble("min_cluster_size");
     analysis::ResidualDetector detector;
     detector.setInputMesh(context.data.mesh);

@@ -52,6 +52,10 @@ double autoMinClusterSize(const RunContext& context, double mean_edge_mm) {
   return std::max(5.0, std::round(0.1 * disc_vertices));
 }
 
+double autoResidualFitRadius(const RunContext& context, double mean_edge_mm) {
+  return std::max(context.max_size_mm, 10.0 * mean_edge_mm);
+}
+
 std::string checkedOutputName(const std::string& name, const std::string& stage_type) {
   const std::filesystem::path p(name);
   if (name.empty() || p.is_absolute() || p.has_parent_path() || name == "." || name == "..")

@@ -66,6 +66,10 @@ void setSegments(RunContext& context, std::shared_ptr<const segmentation::Segmen
 // --min-size disc holds at the mesh's mean edge length, at least 5.
 double autoMinClusterSize(const RunContext& context, double mean_edge_mm);
 
+// analysis.residual's reference radius when fit_radius is auto (and the deviation writers.ply
+// fits when the chain had no residual stage): --max-size, at least 10 mean mesh edges.
+double autoResidualFitRadius(const RunContext& context, double mean_edge_mm);
+
 // A file name for a writer: plain, relative, inside the output folder.
 std::string checkedOutputName(const std::string& name, const std::string& stage_type);
 

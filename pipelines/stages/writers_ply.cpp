@@ -41,7 +41,7 @@ std::vector<float> vertexDeviation(const RunContext& context) {
   } else {
     analysis::ResidualDetector detector;
     detector.setInputMesh(mesh);
-    detector.setFitRadius(std::max(context.max_size_mm, 10.0 * geometry::meanEdgeLength(*mesh)));
+    detector.setFitRadius(autoResidualFitRadius(context, geometry::meanEdgeLength(*mesh)));
     std::vector<std::uint32_t> above, below;
     detector.compute(above, below);
     deviation.assign(detector.residuals().begin(), detector.residuals().end());
