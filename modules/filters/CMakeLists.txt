@@ -1,6 +1,6 @@
 dingdent_module(NAME filters
   SOURCES src/cloud_filters.cpp src/normal_estimation.cpp src/panel_crown.cpp src/point_spacing.cpp src/neighbour_grid.cpp
-          src/panel_selection.cpp
+          src/panel_selection.cpp src/panel_gaps.cpp
   DEPENDS dingdent::geometry dingdent::common PCL)
 # oneTBB for the parallel neighbour searches when available (OpenMP otherwise; see src/neighbour_grid.h).
 if(TARGET TBB::tbb)

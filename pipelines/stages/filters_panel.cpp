@@ -54,9 +54,14 @@ void describe(const filters::PanelSelectionResult& r, RunContext& context) {
   report["left_out_stray_points"] = stray_points;
   report["left_out_largest"] = listed;
   if (r.decided_by == "seed") report["seed_distance_mm"] = r.seed_distance_mm;
+  report["joined_across_missing_data"] = r.joined.size();
+  report["joined_points"] = r.joined_points;
 
   std::ostringstream os;
   os << "filters.panel: analysing " << r.kept.points << " points (" << extentText(r.kept) << ", " << r.decided_by << ")";
+  if (!r.joined.empty())
+    os << "; " << r.joined.size() << " piece" << (r.joined.size() == 1 ? "" : "s") << " (" << r.joined_points
+       << " points) joined across gaps seen edge-on (missing data, not a border)";
   if (r.left_out_points == 0) {
     os << "; nothing left out";
   } else {
@@ -87,6 +92,8 @@ struct Panel {
     selection.setToleranceFactor(p.getDouble("tolerance_factor"));
     selection.setMaxLocalFactor(p.getDouble("max_local_factor"));
     selection.setFrontShare(p.getDouble("front_share"));
+    selection.setMaxGap(p.getDouble("max_gap"));
+    selection.setDropoutAngle(p.getDouble("dropout_angle"));
     selection.setViewpoint(context.viewpoint.position);
     if (!p.isAuto("seed")) selection.setSeed(p.getVector3("seed").cast<float>());
     const auto result = selection.compute();
@@ -114,7 +121,12 @@ void registerFiltersPanel(StageRegistry& registry) {
        ParamSpec::real("max_local_factor", 3.0, "the local spacing is at most this multiple of the mean spacing "
                                                 "(so a stray point cannot bridge two surfaces)", 1, 100),
        ParamSpec::real("front_share", 0.2, "a nearer surface inside the largest one's outline, seen from the viewpoint, "
-                                           "is the panel when it is at least this share of the largest one's size (solid angle)", 0, 1)},
+                                           "is the panel when it is at least this share of the largest one's size (solid angle)", 0, 1),
+       ParamSpec::real("max_gap", 20.0, "mm: surfaces farther apart are never one panel; a larger surface is a background "
+                                        "behind a nearer one (a wall) only when at least this far from it everywhere", 0, 1000),
+       ParamSpec::real("dropout_angle", 70.0, "degrees: a gap narrower than max_gap is missing data, and the surfaces on "
+                                              "both sides one panel, when a surface spanning it would be seen at this "
+                                              "incidence or more (the scanner loses such points); 90 joins nothing", 0, 90)},
       bits(DataKind::Points), bits(DataKind::Points), true));
 }
 

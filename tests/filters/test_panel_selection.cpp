@@ -102,6 +102,8 @@ TEST(PanelSelection, NeighbourAcrossAGapIsLeftOutAndASeedPicksIt) {
   EXPECT_TRUE(allWithinX(*r.panel, -1, 201));
   ASSERT_EQ(r.left_out.size(), 1u);
   EXPECT_NEAR(r.left_out[0].extent().x(), 60.0f, 1.0f);
+  // The seam faces the scanner as the panels do: a real gap, not missing data.
+  EXPECT_TRUE(r.joined.empty());
 
   const auto seeded = select(cloud, Eigen::Vector3f(100, 75, 600), Eigen::Vector3f(230, 70, 3));
   EXPECT_EQ(seeded.decided_by, "seed");
@@ -111,6 +113,77 @@ TEST(PanelSelection, NeighbourAcrossAGapIsLeftOutAndASeedPicksIt) {
   // The kept points are the input's, in input order.
   for (std::size_t k = 1; k < seeded.indices.size(); ++k) EXPECT_LT(seeded.indices[k - 1], seeded.indices[k]);
   EXPECT_EQ((*seeded.panel)[0].x, (*cloud)[static_cast<std::size_t>(seeded.indices[0])].x);
+}
+
+namespace {
+// The wall points a panel over [0, w] x [0, h] at z = 0 hides from the viewpoint are left out.
+void addVisibleWall(Cloud& cloud, const Cloud& wall, float w, float h, const Eigen::Vector3f& viewpoint) {
+  for (const auto& p : wall) {
+    const Eigen::Vector3f q = p.getVector3fMap();
+    const float t = (0.0f - q.z()) / (viewpoint.z() - q.z());
+    const Eigen::Vector3f hit = q + t * (viewpoint - q);
+    if (hit.x() >= 0 && hit.x() <= w && hit.y() >= 0 && hit.y() <= h) continue;
+    cloud.push_back(p);
+  }
+}
+}  // namespace
+
+TEST(PanelSelection, AWallSeenOnlyOnTwoSidesOfThePanelIsStillBehindIt) {
+  // The panel stands before the wall's corner: the wall shows left of it and below it only
+  // (the scan's frame clips the rest), yet it is 150 mm behind: the background.
+  auto cloud = std::make_shared<Cloud>();
+  addSheet(*cloud, 0, 0, 200, 150, 0, 1.0f, 21);
+  const std::size_t panel_points = cloud->size();
+  Cloud wall;
+  addSheet(wall, -300, -250, 450, 350, -150, 1.5f, 22);
+  const Eigen::Vector3f viewpoint(100, 75, 600);
+  addVisibleWall(*cloud, wall, 200, 150, viewpoint);
+  const auto r = select(cloud, viewpoint);
+  EXPECT_EQ(r.decided_by, "in front of the largest");
+  EXPECT_EQ(r.kept.points, panel_points);
+}
+
+TEST(PanelSelection, ANearerNeighbourAtThePanelsCornerIsNotTakenForThePanel) {
+  // An L-shaped panel holds a neighbour 2 mm proud of it across a 5 mm seam in its corner: the
+  // panel shows on two sides of the neighbour, as a wall would, but it is not behind it.
+  auto cloud = std::make_shared<Cloud>();
+  addSheet(*cloud, 0, 0, 200, 150, 0, 1.0f, 23);
+  addSheet(*cloud, 201, 0, 64, 25, 0, 1.0f, 24);
+  const std::size_t panel_points = cloud->size();
+  addSheet(*cloud, 205, 30, 60, 120, 2.0f, 1.0f, 25);
+  const auto r = select(cloud, Eigen::Vector3f(235, 90, 600));
+  EXPECT_EQ(r.decided_by, "largest");
+  EXPECT_EQ(r.kept.points, panel_points);
+  // Told apart only by the distance: with max_gap 0, anything seen around is "behind".
+  filters::PanelSelection no_gap;
+  no_gap.setInputCloud(cloud);
+  no_gap.setViewpoint(Eigen::Vector3f(235, 90, 600));
+  no_gap.setMaxGap(0.0);
+  EXPECT_EQ(no_gap.compute().decided_by, "in front of the largest");
+}
+
+TEST(PanelSelection, APanelSplitWhereItTurnedAwayFromTheScannerIsOnePanel) {
+  // A crease's far wall, 3 mm down over 3 mm across, seen edge-on from the viewpoint: its
+  // points are lost and the panel falls into two pieces 4.2 mm apart (beyond the 1.5 mm
+  // reach). A surface spanning the gap would face the scanner at 90 degrees: missing data.
+  auto cloud = std::make_shared<Cloud>();
+  addSheet(*cloud, 0, 0, 100, 150, 0, 1.0f, 26);
+  addSheet(*cloud, 103, 0, 97, 150, -3.0f, 1.0f, 27);
+  const Eigen::Vector3f viewpoint(101.5f - 420.0f, 75, -1.5f + 420.0f);  // along the gap's chord
+  const auto r = select(cloud, viewpoint);
+  EXPECT_EQ(r.kept.points, cloud->size());
+  ASSERT_EQ(r.joined.size(), 1u);
+  EXPECT_EQ(r.joined_points, r.joined[0].points);
+  EXPECT_TRUE(r.left_out.empty());
+  // With joining off (90 degrees), or without a viewpoint, the pieces stay apart.
+  filters::PanelSelection apart;
+  apart.setInputCloud(cloud);
+  apart.setViewpoint(viewpoint);
+  apart.setDropoutAngle(90.0);
+  EXPECT_LT(apart.compute().kept.points, cloud->size());
+  EXPECT_LT(select(cloud).kept.points, cloud->size());
+  // Seen from straight above, the same gap faces the scanner: a real gap, left out.
+  EXPECT_TRUE(select(cloud, Eigen::Vector3f(100, 75, 600)).joined.empty());
 }
 
 TEST(PanelSelection, ASparsePatchStaysPartOfThePanel) {
@@ -183,6 +256,7 @@ TEST(PanelStage, ReportNamesWhatWasLeftOutAndModeAllKeepsEverything) {
   ASSERT_EQ(report["left_out_largest"].size(), 1u);
   EXPECT_NEAR(report["left_out_largest"][0]["extent_mm"][0].get<double>(), 50.0, 1.0);
   EXPECT_GT(report["tolerance_mm"].get<double>(), 0.0);
+  EXPECT_EQ(report["joined_across_missing_data"], 0);  // the seam faces the scanner
   EXPECT_LT(context.data.cloud->size(), all);
 
   auto everything = contextWith(cloud);

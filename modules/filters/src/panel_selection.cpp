@@ -12,11 +12,21 @@
 #include "dingdent/common/error.h"
 #include "dingdent/filters/point_spacing.h"
 #include "neighbour_grid.h"
+#include "panel_gaps.h"
 
 namespace dingdent::filters {
 namespace {
 
 bool finite(const pcl::PointNormal& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+
+// The points of component c, in input order.
+CloudPtr componentCloud(const Cloud& cloud, const std::vector<int>& label, std::size_t c, std::size_t points) {
+  auto part = std::make_shared<Cloud>();
+  part->reserve(points);
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (label[i] == static_cast<int>(c)) part->push_back(cloud[i]);
+  return part;
+}
 
 // Union-find whose root is the smallest index of its set, safe to use from several threads
 // at once (a root is only ever linked under a smaller one, by compare-and-swap): the sets,
@@ -168,10 +178,25 @@ struct ViewFrame {
   }
 };
 
+// Two components described as one.
+PanelComponent unite(const PanelComponent& a, const PanelComponent& b) {
+  PanelComponent u;
+  u.points = a.points + b.points;
+  u.min = a.min.cwiseMin(b.min);
+  u.max = a.max.cwiseMax(b.max);
+  const double wa = static_cast<double>(a.points) / static_cast<double>(u.points), wb = 1.0 - wa;
+  u.centroid = (wa * a.centroid.cast<double>() + wb * b.centroid.cast<double>()).cast<float>();
+  u.mean_range = wa * a.mean_range + wb * b.mean_range;
+  u.solid_angle = a.solid_angle + b.solid_angle;
+  return u;
+}
+
 // The component that is the panel, without a seed: the largest, unless a nearer one with at
-// least front_share of its points sits inside its outline seen from the viewpoint.
+// least front_share of its size has the largest behind it (seen around it, and at least
+// max_gap away from it everywhere).
 std::size_t choosePanel(const Cloud& cloud, const std::vector<int>& label, const std::vector<PanelComponent>& parts,
-                        const std::optional<Eigen::Vector3f>& viewpoint, double front_share, std::string& decided_by) {
+                        const std::optional<Eigen::Vector3f>& viewpoint, double front_share, double max_gap,
+                        std::string& decided_by) {
   // Seen from the viewpoint, size is the solid angle: a far background of many points looks
   // small. Without one, the number of points.
   auto size = [&](std::size_t c) { return viewpoint ? parts[c].solid_angle : static_cast<double>(parts[c].points); };
@@ -191,9 +216,10 @@ std::size_t choosePanel(const Cloud& cloud, const std::vector<int>& label, const
       box.hi = box.hi.cwiseMax(*q);
     }
   }
-  // The largest one is behind a nearer one when it surrounds it in the view: it has points
-  // beyond the nearer one's outline on at least 3 of its 4 sides (a wall around the panel; its
-  // clipped edge may miss one). A neighbour beside the panel has the panel on one side.
+  // The largest one is seen around a nearer one when it has points beyond the nearer one's
+  // outline on at least 2 of its 4 sides (a wall around the panel; its clipped edges may miss
+  // two). A neighbour beside the panel has it on one side, or on two at a corner: what tells
+  // it from a wall is the distance (behind(), below).
   auto sides = [&](std::size_t c) {
     const ViewBox& box = outline[c];
     bool side[4] = {false, false, false, false};
@@ -210,12 +236,18 @@ std::size_t choosePanel(const Cloud& cloud, const std::vector<int>& label, const
     }
     return int(side[0]) + int(side[1]) + int(side[2]) + int(side[3]);
   };
+  // ... and lies behind it: nowhere within max_gap of it.
+  std::optional<detail::GapMeter> largest_surface;
+  auto behind = [&](std::size_t c) {
+    if (!largest_surface) largest_surface.emplace(componentCloud(cloud, label, largest, parts[largest].points));
+    return largest_surface->fartherThan(*componentCloud(cloud, label, c, parts[c].points), max_gap);
+  };
   std::optional<std::size_t> front;
   for (std::size_t c = 0; c < parts.size(); ++c) {
     if (c == largest || size(c) < front_share * size(largest)) continue;
     if (!(parts[c].mean_range < parts[largest].mean_range)) continue;
     if (front && size(c) <= size(*front)) continue;
-    if (sides(c) >= 3) front = c;
+    if (sides(c) >= 2 && behind(c)) front = c;
   }
   if (!front) return largest;
   decided_by = "in front of the largest";
@@ -238,12 +270,52 @@ std::size_t seededPanel(const Cloud& cloud, const std::vector<int>& label, const
   return component;
 }
 
+// The components joined to the panel across gaps of missing data (panel_gaps.h), the panel
+// first. Each joined piece may bring the next: a crease lost across a panel, then another.
+// Only components holding at least a hundredth of the panel's points are measured (smaller
+// ones are stray points, and a kd-tree per piece would cost more than they matter).
+std::vector<std::size_t> joinAcrossMissingData(const Cloud& cloud, const std::vector<int>& label,
+                                               const std::vector<PanelComponent>& parts, std::size_t panel,
+                                               const Eigen::Vector3f& viewpoint, double spacing, double max_gap,
+                                               double dropout_angle) {
+  std::vector<std::size_t> kept{panel};
+  std::vector<char> taken(parts.size(), 0);
+  taken[panel] = 1;
+  std::vector<detail::GapMeter> meters;
+  meters.emplace_back(componentCloud(cloud, label, panel, parts[panel].points));
+  const std::size_t least = std::max<std::size_t>(10, parts[panel].points / 100);
+  for (bool joined = true; joined;) {
+    joined = false;
+    for (std::size_t c = 0; c < parts.size(); ++c) {
+      if (taken[c] || parts[c].points < least) continue;
+      const bool near = std::any_of(kept.begin(), kept.end(), [&](std::size_t k) {
+        const Eigen::Vector3f apart = (parts[c].min - parts[k].max).cwiseMax(parts[k].min - parts[c].max).cwiseMax(0.0f);
+        return apart.norm() <= max_gap;
+      });
+      if (!near) continue;  // the boxes are farther apart than any gap that is joined
+      const CloudPtr piece = componentCloud(cloud, label, c, parts[c].points);
+      for (const auto& meter : meters) {
+        const auto gap = meter.measure(*piece, viewpoint, spacing, max_gap);
+        if (!gap || gap->spanning_incidence_deg < dropout_angle) continue;
+        taken[c] = 1;
+        kept.push_back(c);
+        meters.emplace_back(piece);
+        joined = true;
+        break;
+      }
+    }
+  }
+  return kept;
+}
+
 }  // namespace
 
 PanelSelectionResult PanelSelection::compute() const {
   if (!cloud_) throw InputError("filters.panel", "no input cloud set");
-  if (!(tolerance_factor_ > 0.0) || local_k_ < 1 || !(max_local_factor_ >= 1.0) || !(front_share_ >= 0.0))
-    throw InputError("filters.panel", "tolerance_factor > 0, local_k >= 1, max_local_factor >= 1 and front_share >= 0 are needed");
+  if (!(tolerance_factor_ > 0.0) || local_k_ < 1 || !(max_local_factor_ >= 1.0) || !(front_share_ >= 0.0) ||
+      !(max_gap_ >= 0.0) || !(dropout_angle_ >= 0.0 && dropout_angle_ <= 90.0))
+    throw InputError("filters.panel", "tolerance_factor > 0, local_k >= 1, max_local_factor >= 1, front_share >= 0, "
+                                      "max_gap >= 0 and dropout_angle in [0, 90] are needed");
   const Cloud& cloud = *cloud_;
   PanelSelectionResult result;
   result.panel = std::make_shared<Cloud>();
@@ -271,18 +343,28 @@ PanelSelectionResult PanelSelection::compute() const {
     panel = seededPanel(cloud, label, *seed_, result.seed_distance_mm);
     result.decided_by = "seed";
   } else {
-    panel = choosePanel(cloud, label, parts, viewpoint_, front_share_, result.decided_by);
+    panel = choosePanel(cloud, label, parts, viewpoint_, front_share_, max_gap_, result.decided_by);
   }
+  std::vector<std::size_t> kept{panel};
+  if (viewpoint_ && dropout_angle_ < 90.0 && parts.size() > 1)
+    kept = joinAcrossMissingData(cloud, label, parts, panel, *viewpoint_, spacing, max_gap_, dropout_angle_);
+  std::vector<char> keep(parts.size(), 0);
+  for (std::size_t c : kept) keep[c] = 1;
   result.kept = parts[panel];
+  for (std::size_t k = 1; k < kept.size(); ++k) {
+    result.joined.push_back(parts[kept[k]]);
+    result.joined_points += parts[kept[k]].points;
+    result.kept = unite(result.kept, parts[kept[k]]);
+  }
   for (std::size_t i = 0; i < cloud.size(); ++i)
-    if (label[i] == static_cast<int>(panel)) result.indices.push_back(static_cast<int>(i));
+    if (label[i] >= 0 && keep[static_cast<std::size_t>(label[i])]) result.indices.push_back(static_cast<int>(i));
   result.panel->reserve(result.indices.size());
   for (int i : result.indices) result.panel->push_back(cloud[static_cast<std::size_t>(i)]);
   result.panel->header = cloud.header;
   result.panel->sensor_origin_ = cloud.sensor_origin_;
   result.panel->sensor_orientation_ = cloud.sensor_orientation_;
   for (std::size_t c = 0; c < parts.size(); ++c)
-    if (c != panel) {
+    if (!keep[c]) {
       result.left_out_points += parts[c].points;
       result.left_out.push_back(parts[c]);
     }

@@ -22,10 +22,15 @@
 //     otherwise the largest: with a viewpoint, the one that looks largest from it (solid
 //     angle, each point standing for spacing^2 of surface: a far background of many points
 //     looks small), without one the one with the most points. Then, with a viewpoint, a
-//     nearer component at least front_share as large that the largest one surrounds in the
-//     view (has points beyond its outline on at least 3 of 4 sides) is preferred: the larger
-//     one is the background behind the panel (a wall around the hole the panel hides). A
-//     neighbour beside the panel has it on one side only.
+//     nearer component at least front_share as large is preferred when the largest one is a
+//     background behind it: seen around it (points beyond its outline on at least 2 of 4
+//     sides: a wall around the hole the panel hides, its clipped edges may miss two) and
+//     nowhere nearer to it than max_gap (a wall stands tens of mm or more behind a panel; a
+//     neighbouring panel beside it is across a seam of a few mm, and is left out as it is);
+//   - then, with a viewpoint, other components are joined to the panel across gaps of missing
+//     data (src/panel_gaps.h): at most max_gap wide, and a surface spanning the gap would be
+//     seen at dropout_angle or more from the scanner, which loses such points (the far flank
+//     of a crease, a pocket's side). The seam to a neighbour faces the scanner and stays a gap.
 //     Components are compared by the order of their first point, so ties do not depend on
 //     threads or timing.
 //
@@ -63,6 +68,8 @@ struct PanelSelectionResult {
   double tolerance_mm = 0.0;              // tolerance_factor x the mean spacing (the smallest reach)
   double max_tolerance_mm = 0.0;          // the largest reach any point had
   std::string decided_by;                 // "seed", "largest", "in front of the largest", "single surface"
+  std::vector<PanelComponent> joined;     // components joined to the panel across missing data
+  std::size_t joined_points = 0;
   double seed_distance_mm = 0.0;          // from the seed to the panel's nearest point, with a seed
 };
 
@@ -98,6 +105,15 @@ public:
   void setFrontShare(double share) { front_share_ = share; }
   double getFrontShare() const { return front_share_; }
 
+  // Two surfaces farther apart than this (mm) are never one panel; a nearer one is in front
+  // of a larger one only when at least this far from it everywhere.
+  void setMaxGap(double mm) { max_gap_ = mm; }
+  double getMaxGap() const { return max_gap_; }
+  // A gap across which a spanning surface would be seen at this incidence (degrees) or more
+  // is missing data; 90 (or no viewpoint) joins nothing.
+  void setDropoutAngle(double degrees) { dropout_angle_ = degrees; }
+  double getDropoutAngle() const { return dropout_angle_; }
+
   // Throws dingdent::InputError when no cloud was set or a setting is out of range. An
   // empty cloud gives an empty result.
   PanelSelectionResult compute() const;
@@ -109,6 +125,8 @@ private:
   int local_k_ = 3;
   double max_local_factor_ = 3.0;
   double front_share_ = 0.2;
+  double max_gap_ = 20.0;
+  double dropout_angle_ = 70.0;
   std::optional<Eigen::Vector3f> viewpoint_;
   std::optional<Eigen::Vector3f> seed_;
 };
