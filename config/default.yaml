@@ -11,6 +11,7 @@ pipeline:
   - type: surface.ball_pivoting           # radii 1.5x and 3x the mean spacing
   - type: surface.laplacian               # Taubin: noise down, panel and deformations kept
     iterations: 5
+  - type: surface.ripple                  # a scanner's ripple (one plane wave) out of the mesh
   - type: analysis.octree                 # area-weighted normal spread, s over L-1..L+1, auto threshold
   - type: segmentation.blobs              # 26-connected feature voxels
   - type: analysis.residual               # second detector: distance from a robust local quadric,

@@ -6,7 +6,7 @@ set(DINGDENT_STAGE_SOURCES
   stages/filters_crop_box.cpp stages/filters_passthrough.cpp stages/filters_statistical_outlier.cpp
   stages/filters_radius_outlier.cpp stages/filters_voxel_grid.cpp stages/filters_panel.cpp stages/filters_mls.cpp stages/filters_normals.cpp
   stages/writers_ply.cpp stages/writers_pcd.cpp
-  stages/surface_ball_pivoting.cpp stages/surface_laplacian.cpp stages/surface_greedy_projection.cpp
+  stages/surface_ball_pivoting.cpp stages/surface_laplacian.cpp stages/surface_greedy_projection.cpp stages/surface_ripple.cpp
   stages/analysis_octree.cpp stages/analysis_curvature.cpp stages/analysis_residual.cpp
   stages/segmentation_blobs.cpp stages/classification_point_count.cpp stages/classification_weighted.cpp
   stages/classification_bounds.cpp

@@ -3,7 +3,7 @@
 # from a robust local quadric (analysis.residual). They flag; modules/segmentation groups.
 dingdent_module(NAME analysis SOURCES
   src/octree_analysis.cpp src/octree_result.cpp src/threshold_selection.cpp src/radix_sort.cpp
-  src/robust_statistics.cpp src/curvature_detector.cpp src/residual_detector.cpp
+  src/robust_statistics.cpp src/curvature_detector.cpp src/residual_detector.cpp src/ripple_fit.cpp
   DEPENDS dingdent::geometry dingdent::common PCL)
 # oneTBB for the parallel loops when available (OpenMP otherwise; see src/parallel.h).
 if(TARGET TBB::tbb)

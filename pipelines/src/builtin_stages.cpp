@@ -14,6 +14,7 @@ void registerWritersPly(StageRegistry&);
 void registerWritersPcd(StageRegistry&);
 void registerSurfaceBallPivoting(StageRegistry&);
 void registerSurfaceLaplacian(StageRegistry&);
+void registerSurfaceRipple(StageRegistry&);
 void registerSurfaceGreedyProjection(StageRegistry&);
 void registerAnalysisOctree(StageRegistry&);
 void registerAnalysisCurvature(StageRegistry&);
@@ -40,6 +41,7 @@ void registerBuiltinStages(StageRegistry& registry) {
   registerWritersPcd(registry);
   registerSurfaceBallPivoting(registry);
   registerSurfaceLaplacian(registry);
+  registerSurfaceRipple(registry);
   registerSurfaceGreedyProjection(registry);
   registerAnalysisOctree(registry);
   registerAnalysisCurvature(registry);

@@ -26,6 +26,7 @@ const std::map<std::string, double>& measuredStages() {
       {"filters.normals", 50.0},               // 36
       {"surface.ball_pivoting", 50.0},         // 34
       {"surface.laplacian", 10.0},             // below the peak
+      {"surface.ripple", 15.0},                // not measured: a copy of the mesh and a residual per vertex
       {"analysis.octree", 10.0},               // below the peak
       {"segmentation.blobs", 5.0},             // below the peak
       {"classification.weighted", 5.0},        // below the peak
