@@ -1,19 +1,41 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include "dingdent/common/log.h"
 #include "dingdent/filters/cloud_filters.h"
 #include "stage_support.h"
 
 namespace dingdent::pipeline::stages {
 namespace {
 struct StatisticalOutlier {
-  int mean_k;
-  double stddev;
-  explicit StatisticalOutlier(const Parameters& p) : mean_k(static_cast<int>(p.getInt("mean_k"))), stddev(p.getDouble("stddev")) {}
+  Parameters p;
+  explicit StatisticalOutlier(const Parameters& params) : p(params) {}
   void run(RunContext& context) {
     const Cloud& in = requireCloud(context);
-    auto out = filters::statisticalOutlierRemoval(in, mean_k, stddev);
-    context.stageReport()["removed"] = in.size() - out->size();
+    const int mean_k = static_cast<int>(p.getInt("mean_k"));
+    const double stddev = p.getDouble("stddev");
+    // A scan several times denser than the analysis needs (a fringe projector's 0.1-0.15 mm
+    // against a 0.5 mm voxel leaf) is judged on the centroids of that leaf grid: the k
+    // nearest of 10 M points cost seconds, of the 1.4 M centroids a tenth of that, and a stray
+    // point or mixed pixel (millimetres off the surface) has a leaf of its own, so it is still
+    // one point far from its neighbours. The centroids are passed on; filters.voxel_grid at the
+    // same leaf finds one point per leaf and keeps it. Scans at or near the leaf's spacing
+    // (every scan of the chapter and sweep sets) are judged point by point, as before.
+    const double leaf = p.getDoubleOr("thin_leaf", context.min_size_mm / 10.0);
+    const double thin_below = p.getDouble("thin_below");
+    const Cloud* judged = &in;
+    CloudPtr thinned;
+    if (thin_below > 0.0 && context.pointSpacing() < thin_below * leaf) {
+      thinned = filters::voxelGrid(in, leaf);
+      judged = thinned.get();
+      context.stageReport()["thinned_leaf_mm"] = leaf;
+      context.stageReport()["thinned_points"] = thinned->size();
+      log::info("filters.statistical_outlier: spacing " + std::to_string(context.pointSpacing()) +
+                " mm is below " + std::to_string(thin_below) + " x the leaf " + std::to_string(leaf) + " mm: judged on " +
+                std::to_string(thinned->size()) + " leaf centroids of " + std::to_string(in.size()) + " points");
+    }
+    auto out = filters::statisticalOutlierRemoval(*judged, mean_k, stddev);
+    context.stageReport()["removed"] = judged->size() - out->size();
     setCloud(context, out, context.data.has_normals);
   }
 };
@@ -23,9 +45,16 @@ void registerFiltersStatisticalOutlier(StageRegistry& registry) {
   registry.add(makeStageInfo<StatisticalOutlier>(
       "filters.statistical_outlier",
       "Drops points whose mean distance to their mean_k neighbours exceeds the cloud's mean by stddev "
-      "standard deviations (pcl::StatisticalOutlierRemoval).",
+      "standard deviations (pcl::StatisticalOutlierRemoval). A scan much denser than the analysis's voxel leaf "
+      "is judged (and passed on) as the centroids of that leaf grid (pcl::VoxelGrid).",
       {ParamSpec::integer("mean_k", 16, "neighbours per point", 1, 1000),
-       ParamSpec::real("stddev", 3.0, "standard deviations above the mean distance that make an outlier", 0.01, 100)},
+       ParamSpec::real("stddev", 3.0, "standard deviations above the mean distance that make an outlier", 0.01, 100),
+       ParamSpec::real("thin_below", 0.5,
+                       "when the mean point spacing is below this fraction of thin_leaf, judge the centroids of a "
+                       "thin_leaf voxel grid instead of the points (0: never)",
+                       0, 1),
+       ParamSpec::realAuto("thin_leaf", "leaf edge (mm) of that grid; auto: --min-size / 10, filters.voxel_grid's auto leaf",
+                           1e-6, 1e6)},
       bits(DataKind::Points), bits(DataKind::Points), true));
 }
 

@@ -115,16 +115,32 @@ CloudPtr voxelGrid(const Cloud& cloud, double leaf_size) {
   // it, so no leaf is cut), until every part fits.
   const auto f = static_cast<float>(leaf_size);
   const double max_leaves = 0.25 * static_cast<double>(std::numeric_limits<std::int32_t>::max());
+  const auto leavesOf = [&](const Cloud& part, pcl::PointNormal& lo, pcl::PointNormal& hi) {
+    pcl::getMinMax3D(part, lo, hi);
+    const Eigen::Vector3d extent = (hi.getVector3fMap() - lo.getVector3fMap()).cast<double>();
+    return (std::floor(extent.x() / leaf_size) + 1) * (std::floor(extent.y() / leaf_size) + 1) *
+           (std::floor(extent.z() / leaf_size) + 1);
+  };
+  const auto filterInto = [&](const Cloud& part, Cloud& result) {
+    pcl::VoxelGrid<pcl::PointNormal> filter;
+    filter.setInputCloud(share(part));
+    filter.setLeafSize(f, f, f);
+    filter.filter(result);
+  };
   std::vector<Cloud> pending;
-  pending.push_back(cloud);
+  {
+    pcl::PointNormal lo, hi;
+    // The usual case, a box that fits: filtered straight from the caller's cloud (a copy of a
+    // 10 M-point scan costs 480 MB and, in page faults, about as long as the filter).
+    if (leavesOf(cloud, lo, hi) <= max_leaves || cloud.size() < 2) filterInto(cloud, *out);
+    else pending.push_back(cloud);
+  }
   while (!pending.empty()) {
     Cloud part = std::move(pending.back());
     pending.pop_back();
     pcl::PointNormal lo, hi;
-    pcl::getMinMax3D(part, lo, hi);
+    const double leaves = leavesOf(part, lo, hi);
     const Eigen::Vector3d extent = (hi.getVector3fMap() - lo.getVector3fMap()).cast<double>();
-    const double leaves = (std::floor(extent.x() / leaf_size) + 1) * (std::floor(extent.y() / leaf_size) + 1) *
-                          (std::floor(extent.z() / leaf_size) + 1);
     int axis = 0;
     extent.maxCoeff(&axis);
     const double lo_a = lo.getVector3fMap()[axis], hi_a = hi.getVector3fMap()[axis];
@@ -144,11 +160,8 @@ CloudPtr voxelGrid(const Cloud& cloud, double leaf_size) {
       if (strays_cut > lo_a && strays_cut < hi_a) cut = strays_cut;
     }
     if (leaves <= max_leaves || part.size() < 2 || !(cut > lo.getVector3fMap()[axis])) {
-      pcl::VoxelGrid<pcl::PointNormal> filter;
-      filter.setInputCloud(share(part));
-      filter.setLeafSize(f, f, f);
       Cloud filtered;
-      filter.filter(filtered);
+      filterInto(part, filtered);
       *out += filtered;
       continue;
     }
