@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -95,6 +96,7 @@ BatchSetup setupBatch(const BatchArgs& a, const std::string& input_dir) {
   // The memory budget is the whole batch's: each of the N concurrent scans gets 1/N of it.
   const std::uint64_t budget = a.max_memory.empty() ? pipeline::defaultMaxMemoryBytes() : pipeline::parseMemorySize(a.max_memory);
   BatchSetup setup;
+  setup.progress_json = a.progress == "json";
   setup.input_dir = input_dir;
   setup.output_dir = a.output_dir;
   const fs::path& out_dir = setup.output_dir;
@@ -138,6 +140,7 @@ std::vector<ScanJob> listScans(const fs::path& dir) {
     ScanJob job;
     job.input = f;
     job.name = stems[f.stem().string()] > 1 ? f.filename().string() : f.stem().string();
+    job.index = static_cast<long long>(jobs.size());
     jobs.push_back(job);
   }
   return jobs;
@@ -170,6 +173,11 @@ void writeSummary(const fs::path& out_dir, const std::vector<ScanJob>& jobs) {
 pid_t startScan(const ScanJob& job, const BatchSetup& setup) {
   std::vector<std::string> args = {"dingdent", "run", job.input.string(), "--output", (setup.output_dir / job.name).string()};
   args.insert(args.end(), setup.run_args.begin(), setup.run_args.end());
+  constexpr int kProgressFd = 3;  // the batch's stderr, in the child
+  if (setup.progress_json) {
+    for (const char* a : {"--progress", "json", "--progress-fd", "3", "--progress-scan"}) args.emplace_back(a);
+    args.push_back(std::to_string(job.index) + ":" + job.input.filename().string());
+  }
   const std::string log = (setup.output_dir / (job.name + ".log")).string();
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
@@ -178,6 +186,7 @@ pid_t startScan(const ScanJob& job, const BatchSetup& setup) {
   // watcher must not leave a scan writing into a folder its restart writes again).
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (::getppid() != parent) ::_exit(127);  // the batch died before prctl
+  if (setup.progress_json) ::dup2(2, kProgressFd);  // before the log takes fd 2 (and may take fd 3)
   const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd >= 0) {
     ::dup2(fd, 1);
@@ -205,6 +214,15 @@ void finishScan(ScanJob& job, int status, const BatchSetup& setup) {
       const std::string how = describeStatus(status);
       job.error = job.error.empty() ? how : job.error + " (" + how + ")";
     }
+  }
+  if (setup.progress_json) {
+    nlohmann::json line = {{"scan_index", job.index}, {"scan", job.input.filename().string()}, {"status", job.status},
+                           {"seconds", std::round(job.seconds * 1000.0) / 1000.0}};
+    if (job.status == "ok") line["deformations"] = job.deformations;
+    if (!job.error.empty()) line["error"] = job.error;
+    std::fprintf(stderr, "%s\n", line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+    std::fflush(stderr);
+    return;
   }
   std::fprintf(stderr, "[%s] %s%s%s\n", job.status.c_str(), job.input.filename().string().c_str(),
                job.error.empty() ? "" : ": ", job.error.c_str());

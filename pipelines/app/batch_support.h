@@ -23,6 +23,7 @@ struct BatchArgs {
   double watch_settle = 2.0;    // --watch-settle: a file is complete when unchanged this long
   std::string watch_ready = "stable";  // "stable" (size and time unchanged) or "marker" (FILE.done)
   double watch_poll = 0.5;      // --watch-poll SECONDS
+  std::string progress;         // "json": each scan's progress lines on the batch's stderr
 };
 
 // The checked setup: everything that would make every scan fail is checked once, up front
@@ -31,6 +32,9 @@ struct BatchSetup {
   std::filesystem::path input_dir, output_dir;
   std::vector<std::string> run_args;  // `run`'s options after INPUT --output DIR, the same for every scan
   std::string omp_threads;            // OMP_NUM_THREADS for each scan ("" : inherit)
+  // --progress json: each scan's process writes its progress lines, with its index and name,
+  // to the batch's stderr (fd 3 in the child), and a finished scan is a JSON line too.
+  bool progress_json = false;
 };
 BatchSetup setupBatch(const BatchArgs& args, const std::string& input_dir);
 
@@ -43,6 +47,7 @@ struct ScanJob {
   std::string error;
   pid_t pid = -1;
   std::chrono::steady_clock::time_point start;
+  long long index = -1;  // its place in the sorted folder (a watched folder: in arrival order)
 };
 
 // Whether readScan takes the file, by its extension.

@@ -167,6 +167,7 @@ void FolderWatcher::start(const fs::path& file) {
   bool taken = state_.names.count(job.name) > 0;
   for (const auto& [pid, other] : running_) taken = taken || other.name == job.name;
   if (taken) job.name = file.filename().string();  // a.ply after a.pcd: a.ply/
+  job.index = static_cast<long long>(state_.scans.size() + running_.size());
   job.start = Clock::now();
   job.pid = startScan(job, setup_);
   if (job.pid < 0) {

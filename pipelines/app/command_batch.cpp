@@ -151,6 +151,10 @@ void addBatchCommand(CLI::App& app, Action& action) {
   cmd->add_option("--max-size", args->max_size, "largest deformation diameter of interest, mm")->capture_default_str();
   cmd->add_option("--set", args->overrides, "override a parameter: stage.key=value; repeatable");
   cmd->add_option("--units", args->units, "units of the input coordinates")->check(CLI::IsMember({"mm", "m"}))->capture_default_str();
+  cmd->add_option("--progress", args->progress,
+                  "json: one JSON line per progress update on stderr (scan_index, scan, stage, fraction, seconds), "
+                  "and one as each scan ends (status)")
+      ->check(CLI::IsMember({"json"}));
   cmd->add_option("--max-memory", args->max_memory, "memory of the whole batch, shared by the jobs (default: 75% of RAM)");
   cmd->add_option("--shard", args->shard,
                   "K/N: every N-th scan of the sorted list from the K-th (K 0-based, as SLURM_ARRAY_TASK_ID); "

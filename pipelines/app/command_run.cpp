@@ -21,6 +21,11 @@ struct RunArgs {
   std::vector<std::string> overrides;
   std::string max_memory;  // empty: 75% of the physical memory
   std::string progress;    // "json", or empty: on a terminal only
+  // What `dingdent batch --progress json` passes each scan's process (hidden options): the
+  // descriptor of the batch's stderr, the scan's "INDEX:NAME", the seconds between lines.
+  int progress_fd = -1;
+  std::string progress_scan;
+  double progress_interval = 0.5;
 };
 
 
@@ -63,6 +68,11 @@ void addRunCommand(CLI::App& app, Action& action) {
   run->add_option("--progress", args->progress,
                   "json: one JSON line per progress update on stderr (stage, fraction, seconds), for a supervisor")
       ->check(CLI::IsMember({"json"}));
+  run->add_option("--progress-fd", args->progress_fd, "--progress json: write the lines to this descriptor")
+      ->check(CLI::NonNegativeNumber)->group("");
+  run->add_option("--progress-scan", args->progress_scan, "--progress json: INDEX:NAME of the batch's scan")->group("");
+  run->add_option("--progress-interval", args->progress_interval, "--progress json: seconds between lines in a stage")
+      ->check(CLI::NonNegativeNumber)->group("");
   run->add_option("--max-memory", args->max_memory,
                   "refuse up front a scan estimated to need more (e.g. 16G; 0: no limit; default: 75% of RAM)");
   // The inspection page (modules/viz): first --no-html, second --html-images.
@@ -74,7 +84,14 @@ void addRunCommand(CLI::App& app, Action& action) {
                 "no display: start a virtual one (Xvfb, if installed) for report.html's images");
   run->callback([args, page, view, run, &action] {
     action = [args, page, view, run] {
-      if (args->progress == "json") progress::setOutput(progress::Output::Json);
+      if (args->progress == "json") {
+        progress::setOutput(progress::Output::Json);
+        progress::setJsonInterval(args->progress_interval);
+        if (args->progress_fd >= 0) progress::setJsonDescriptor(args->progress_fd);
+        const auto colon = args->progress_scan.find(':');
+        if (colon != std::string::npos)
+          progress::setJsonScan(std::stoll(args->progress_scan.substr(0, colon)), args->progress_scan.substr(colon + 1));
+      }
       pipeline::ScanRunOptions options;
       options.input = args->input;
       if (!args->config.empty()) options.config_path = args->config;

@@ -25,8 +25,11 @@ struct StatisticalOutlier {
     const double thin_below = p.getDouble("thin_below");
     const Cloud* judged = &in;
     CloudPtr thinned;
+    double judging_from = 0.0;  // of the stage's progress: the voxel grid's share comes first
     if (thin_below > 0.0 && context.pointSpacing() < thin_below * leaf) {
       thinned = filters::voxelGrid(in, leaf);
+      judging_from = 0.5;  // about its share of the stage's time on a 10 M-point scan
+      context.reportProgress(judging_from);
       judged = thinned.get();
       context.stageReport()["thinned_leaf_mm"] = leaf;
       context.stageReport()["thinned_points"] = thinned->size();
@@ -34,7 +37,9 @@ struct StatisticalOutlier {
                 " mm is below " + std::to_string(thin_below) + " x the leaf " + std::to_string(leaf) + " mm: judged on " +
                 std::to_string(thinned->size()) + " leaf centroids of " + std::to_string(in.size()) + " points");
     }
-    auto out = filters::statisticalOutlierRemoval(*judged, mean_k, stddev);
+    auto out = filters::statisticalOutlierRemoval(*judged, mean_k, stddev, [&](double fraction) {
+      context.reportProgress(judging_from + (1.0 - judging_from) * fraction);
+    });
     context.stageReport()["removed"] = judged->size() - out->size();
     setCloud(context, out, context.data.has_normals);
   }

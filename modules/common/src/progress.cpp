@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <mutex>
+#include <string>
 
 #include "dingdent/common/log.h"
 
@@ -14,12 +15,15 @@ namespace dingdent::progress {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr double kJsonInterval = 0.5;      // seconds between JSON lines within a stage
 constexpr double kTerminalAfter = 2.0;     // a stage shows progress on a terminal after this long
 constexpr double kTerminalInterval = 2.0;  // and then at most this often
 
 std::mutex g_mutex;
 Output g_output = Output::None;
+double g_json_interval = 0.5;  // seconds between JSON lines within a stage
+std::FILE* g_json_out = nullptr;  // nullptr: stderr
+long long g_scan_index = -1;   // -1: no scan fields
+std::string g_scan_name;
 std::string g_stage;
 std::size_t g_index = 0, g_count = 1;
 double g_reported = 0.0;  // the last fraction written: what is written never decreases
@@ -31,10 +35,17 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 // With g_mutex held.
 void writeJson(double fraction) {
   g_reported = std::max(g_reported, std::clamp(fraction, 0.0, 1.0));
-  const nlohmann::json line = {{"stage", g_stage}, {"fraction", g_reported},
-                               {"seconds", std::round(since(g_chain_start) * 1000.0) / 1000.0}};
-  std::fprintf(stderr, "%s\n", line.dump().c_str());
-  std::fflush(stderr);
+  nlohmann::json line = nlohmann::json::object();
+  if (g_scan_index >= 0) line = {{"scan_index", g_scan_index}, {"scan", g_scan_name}};
+  line["stage"] = g_stage;
+  line["fraction"] = g_reported;
+  line["seconds"] = std::round(since(g_chain_start) * 1000.0) / 1000.0;
+  // One write per line: the scans of a batch share one stderr, and a line under PIPE_BUF
+  // written at once is never interleaved with another's.
+  const std::string text = line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+  std::FILE* out = g_json_out ? g_json_out : stderr;
+  std::fwrite(text.data(), 1, text.size(), out);
+  std::fflush(out);
   g_last_line = Clock::now();
 }
 
@@ -47,6 +58,24 @@ double overall(double stage_fraction) {
 void setOutput(Output output) {
   std::lock_guard<std::mutex> lock(g_mutex);
   g_output = output;
+}
+
+void setJsonDescriptor(int fd) {
+  std::lock_guard<std::mutex> lock(g_mutex);
+  if (g_json_out) std::fclose(g_json_out);
+  g_json_out = fd >= 0 ? ::fdopen(fd, "w") : nullptr;
+  if (g_json_out) std::setvbuf(g_json_out, nullptr, _IOFBF, 1 << 14);  // flushed once per line
+}
+
+void setJsonScan(long long index, const std::string& name) {
+  std::lock_guard<std::mutex> lock(g_mutex);
+  g_scan_index = index;
+  g_scan_name = name;
+}
+
+void setJsonInterval(double seconds) {
+  std::lock_guard<std::mutex> lock(g_mutex);
+  g_json_interval = std::max(0.0, seconds);
 }
 
 Output output() {
@@ -73,7 +102,7 @@ void endStage() {
 void stageFraction(double fraction) {
   std::lock_guard<std::mutex> lock(g_mutex);
   if (g_output == Output::Json) {
-    if (since(g_last_line) >= kJsonInterval) writeJson(overall(fraction));
+    if (since(g_last_line) >= g_json_interval) writeJson(overall(fraction));
   } else if (g_output == Output::Terminal) {
     if (since(g_stage_start) < kTerminalAfter || since(g_last_line) < kTerminalInterval) return;
     g_last_line = Clock::now();

@@ -12,6 +12,7 @@
 #include <pcl/search/kdtree.h>
 #include <pcl/surface/mls.h>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -50,7 +51,8 @@ CloudPtr passThrough(const Cloud& cloud, const std::string& field, float min, fl
   return out;
 }
 
-CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev_mul) {
+CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev_mul,
+                                   const std::function<void(double)>& progress) {
   auto out = std::make_shared<Cloud>();
   if (cloud.size() <= static_cast<std::size_t>(mean_k)) {
     *out = cloud;  // too few points to judge; PCL would drop everything
@@ -70,7 +72,17 @@ CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev
   const detail::NeighbourGrid grid(cloud, detail::NeighbourGrid::cellForK(cloud, searcher_k));
   std::vector<float> distances(cloud.size(), 0.0f);  // 0 for a non-finite point, as in PCL
   std::vector<unsigned char> valid(cloud.size(), 0);
+  // Progress in steps of 16 Ki points per thread: an atomic add per point would be contended.
+  std::atomic<std::size_t> judged{0};
+  const double total = static_cast<double>(std::max<std::size_t>(grid.size(), 1));
   grid.nearestKDistancesForAll(searcher_k, 0, [&](int i, const std::vector<float>& nn) {
+    if (progress) {
+      thread_local std::size_t since_report = 0;
+      if (++since_report == 16384) {
+        progress(static_cast<double>(judged += since_report) / total);
+        since_report = 0;
+      }
+    }
     if (nn.empty()) return;
     double dist_sum = 0.0;  // ascending, as the tree returns them
     for (std::size_t k = 1; k < nn.size(); ++k) dist_sum += std::sqrt(static_cast<double>(nn[k]));

@@ -16,6 +16,14 @@ enum class Output { None, Terminal, Json };
 void setOutput(Output output);
 Output output();
 
+// JSON lines go to this file descriptor instead of stderr (`dingdent batch` hands each scan's
+// process its own stderr this way, while the scan's log takes fd 2). -1: stderr.
+void setJsonDescriptor(int fd);
+// Every JSON line also says which scan it is about: {"scan_index":3,"scan":"door.ply",...}.
+void setJsonScan(long long index, const std::string& name);
+// Seconds between JSON lines within a stage (default 0.5; 0: every update, for tests).
+void setJsonInterval(double seconds);
+
 // The chain runner: stage `index` (0-based) of `count` begins; it ends.
 void beginStage(const std::string& name, std::size_t index, std::size_t count);
 void endStage();

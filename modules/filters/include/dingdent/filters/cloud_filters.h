@@ -3,6 +3,7 @@
 // (the input is never modified: see RunContext). Parameters are millimetres.
 #include <Eigen/Core>
 
+#include <functional>
 #include <string>
 
 #include "dingdent/geometry/cloud_fwd.h"
@@ -16,8 +17,10 @@ CloudPtr cropBox(const Cloud& cloud, const Eigen::Vector3f& min, const Eigen::Ve
 CloudPtr passThrough(const Cloud& cloud, const std::string& field, float min, float max, bool negative);
 
 // pcl::StatisticalOutlierRemoval: drops points whose mean distance to their mean_k nearest
-// neighbours is more than stddev_mul standard deviations above the cloud's mean.
-CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev_mul);
+// neighbours is more than stddev_mul standard deviations above the cloud's mean. progress, when
+// given, is called now and then (from any thread) with the fraction of the points judged.
+CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev_mul,
+                                   const std::function<void(double)>& progress = {});
 
 // pcl::RadiusOutlierRemoval: drops points with fewer than min_neighbors within radius.
 CloudPtr radiusOutlierRemoval(const Cloud& cloud, double radius, int min_neighbors);
