@@ -16,6 +16,8 @@
 #include "dingdent/cluster/shard.h"
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
+#include "dingdent/common/stop_signals.h"
+#include "dingdent/common/temporary_output.h"
 #include "dingdent/experiment/experiment_runner.h"
 #include "dingdent/experiment/experiment_spec.h"
 #include "dingdent/experiment/result_table.h"
@@ -28,10 +30,15 @@ namespace dingdent::app {
 namespace {
 namespace fs = std::filesystem;
 
+// Atomically: a table is complete or absent, also when a stop signal arrives meanwhile.
 void writeFile(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw InputError(path.string(), "cannot write");
+  TemporaryOutput temporary(temporaryPathFor(path, true));
+  {
+    std::ofstream out(temporary.path(), std::ios::binary);
+    out << text;
+    if (!out) throw InputError(path.string(), "cannot write");
+  }
+  temporary.commit([&] { fs::rename(temporary.path(), path); });
 }
 
 // OUT_DIR/index.html: a row per run (chain/point/set/scan) linking its report.html.
@@ -91,6 +98,9 @@ int runExperiment(const ExperimentArgs& args) {
   if (!args.shard.empty()) runner.setShard(cluster::parseShard(args.shard));
   if (args.merging) runner.setMergedRuns(args.merged);
   const experiment::ExperimentResult result = runner.run(spec, out);
+  // Stopped (SIGTERM, SIGINT, SIGHUP): the runs cut short would be tabled as failures. The stop
+  // thread ends the process; the runs that finished are resumed by the next call.
+  if (stop::requested()) stop::waitIfStopping();
   if (!args.shard.empty()) return finishShard(args, result, out);
 
   std::string plot_md;

@@ -152,6 +152,55 @@ TEST_F(StopSignals, SigtermStopsABatchAndItsWorkers) {
   EXPECT_NE(readTextFile(dir / "out" / "a.log").find("stopped by SIGTERM"), std::string::npos) << readTextFile(dir / "out" / "a.log");
 }
 
+// An experiment stopped while its workers run: exit 143, the one line, no results table
+// (results.csv, results_scans.csv, results.md would list the stopped runs as failed), and no
+// run left half-written: a run folder is complete (report.json and evaluation.json) or absent.
+TEST_F(StopSignals, SigtermStopsAnExperimentWithoutHalfWrittenResults) {
+  TempDir dir;
+  fs::create_directories(dir / "scans");
+  fs::create_symlink(largeScan(), dir / "scans" / "large.xyz");
+  writeTextFile(dir / "scans" / "large.truth.json",
+                R"({"deformations": [{"type": "dent", "center": [150, 150, 0], "radius_mm": 10, "depth_mm": 1}],
+                    "operator": {"min_size_mm": 5, "max_size_mm": 50}})");
+  writeTextFile(dir / "exp.yaml", R"(
+name: stopped
+chains:
+  - {name: default}
+scan_sets:
+  - {name: large, path: scans}
+sweeps:
+  - {parameter: analysis.octree.cell_fraction, values: [1.0, 0.9, 0.8]}
+)");
+  const fs::path out = dir / "out";
+  const pid_t pid = startDingdent({"-q", "experiment", (dir / "exp.yaml").string(), "--jobs", "1", "--no-plot", "--output",
+                                   out.string()},
+                                  dir.path());
+  ASSERT_GT(pid, 0);
+  // The first worker's temporary run folder, somewhere under out/runs/.
+  bool started = false;
+  for (int i = 0; i < 6000 && !started; ++i) {
+    std::error_code ec;
+    if (fs::exists(out / "runs", ec))
+      for (fs::recursive_directory_iterator it(out / "runs", ec), end; !ec && it != end && !started; it.increment(ec))
+        started = it->path().filename().string().find(".tmp-") != std::string::npos;
+    if (!started) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (started) std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  ::kill(pid, SIGTERM);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(started) << "no worker created its temporary folder: " << readTextFile(dir / "stderr");
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status) << " instead of stopping cleanly";
+  EXPECT_EQ(WEXITSTATUS(status), 143);
+  EXPECT_EQ(readTextFile(dir / "stderr"), "dingdent: stopped by SIGTERM: unfinished output removed\n");
+  for (const char* table : {"results.csv", "results_scans.csv", "results.md"})
+    EXPECT_FALSE(fs::exists(out / table)) << table << " written for a stopped experiment";
+  EXPECT_TRUE(entriesContaining(out, ".tmp-").empty()) << entriesContaining(out, ".tmp-").front();
+  EXPECT_EQ(processesMentioning(out.string()), 0) << "a worker outlived the experiment";
+  for (const auto& e : fs::recursive_directory_iterator(out))
+    if (e.path().filename() == "report.json") EXPECT_TRUE(fs::exists(e.path().parent_path() / "evaluation.json")) << e.path();
+}
+
 // SIGKILL cannot be caught: the temporary folder stays. The next run writing into the same
 // folder removes it because its process is gone, and leaves a live process's alone.
 TEST(StaleTemporaries, ARunRemovesThoseOfProcessesThatAreGone) {
