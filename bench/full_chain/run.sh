@@ -14,6 +14,9 @@
 # MIN_SIZE / MAX_SIZE / VIEWPOINT (defaults: the spec's operator range and scanner position),
 # BASELINE=<another dingdent binary, e.g. an older commit's>: its runs alternate with ours (the
 # load of a shared machine then weighs on both alike) and its columns are printed beside ours.
+# POINTS=<N>: the same scan with target_points N (a denser scan of the same panel: 10000000 gives
+# ~0.16 mm spacing) and N/10000 stray points (1000 at 10 M), made once into
+# WORK as full_chain_<N>.ply. KINDS="nohtml" (default "nohtml html"): only those kinds of runs.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 repo="$(cd "$here/../.." && pwd)"
@@ -33,9 +36,18 @@ nice -n 10 cmake --build "$build" --target dingdent_app -j2 >/dev/null 2>&1 || {
 bin="$build/bin/dingdent"
 grep -q 'CMAKE_BUILD_TYPE:STRING=Release' "$build/CMakeCache.txt" || echo "warning: $build is not a Release build"
 
-scan="${SCAN:-$work/full_chain_1m.ply}"
-if [ ! -f "$scan" ]; then
-  "$bin" synth "$here/scan.yaml" --output "$work" >/dev/null
+if [ -n "${POINTS:-}" ]; then
+  scan="${SCAN:-$work/full_chain_$POINTS.ply}"
+  if [ ! -f "$scan" ]; then
+    sed -e "s/name: full_chain_1m/name: full_chain_$POINTS/" -e "s/target_points: 1000000/target_points: $POINTS/" \
+        -e "s/outliers: {count: 200,/outliers: {count: $((POINTS / 10000)),/" "$here/scan.yaml" >"$work/scan_$POINTS.yaml"
+    "$bin" synth "$work/scan_$POINTS.yaml" --output "$work" >/dev/null
+  fi
+else
+  scan="${SCAN:-$work/full_chain_1m.ply}"
+  if [ ! -f "$scan" ]; then
+    "$bin" synth "$here/scan.yaml" --output "$work" >/dev/null
+  fi
 fi
 
 echo "machine: $(nproc) cores, $(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -1)"
@@ -54,7 +66,7 @@ run_one() {  # label binary kind i
     || { echo "run failed: see $out.stderr" >&2; exit 1; }
   runs+=("$1 $3:$out")
 }
-for kind in nohtml html; do
+for kind in ${KINDS:-nohtml html}; do
   for i in $(seq 1 "$repeat"); do
     [ -n "${BASELINE:-}" ] && run_one baseline "$BASELINE" "$kind" "$i"
     run_one ours "$bin" "$kind" "$i"
