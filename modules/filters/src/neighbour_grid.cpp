@@ -44,12 +44,15 @@ double NeighbourGrid::cellForK(const Cloud& cloud, int k) {
   Eigen::Vector3d e = hi - lo;
   std::sort(e.data(), e.data() + 3);
   const double area = std::max(e[1] * e[2], 1e-12);
-  // The radius of a disc holding k points: the 3 x 3 x 3 cells around a point's cell then
-  // mostly hold its k nearest (larger cells cost more in candidates than they save). A cloud
-  // with no width (points on a line) has no area: then the length holding k/2 points, or each
-  // point would sit alone in a cell far too small and the searches would walk empty rings.
+  // 1.6 x the radius of a disc holding k points: the 3 x 3 x 3 cells around a point's cell
+  // then mostly hold its k nearest. At 1.0 x, the k-th neighbour lies about one cell away and
+  // a point near its cell's face often needs the wider search; the grid's share of the outlier
+  // filter's CPU time, by perf samples on the bench panels: 10 M (thinned to 1.37 M) 2.53 s at
+  // 1.0, 1.35 s at 1.6, 1.83 s at 2.0; 1 M 0.85 s at 1.0, 0.77 s at 1.6. A cloud with no width
+  // (points on a line) has no area: then the length holding k/2 points, or each point would
+  // sit alone in a cell far too small and the searches would walk empty rings.
   const double n = static_cast<double>(cloud.size());
-  return std::max(std::sqrt(std::max(1, k) * area / (M_PI * n)), 0.5 * std::max(1, k) * e[2] / n);
+  return std::max(1.6 * std::sqrt(std::max(1, k) * area / (M_PI * n)), 0.5 * std::max(1, k) * e[2] / n);
 }
 
 NeighbourGrid::NeighbourGrid(const Cloud& cloud, double cell) {
@@ -174,41 +177,45 @@ void NeighbourGrid::nearestK(const float* q, int k, std::vector<std::pair<float,
   std::int64_t c[3];
   for (int a = 0; a < 3; ++a) c[a] = std::min(coord(a, q[a]), dims_[a] - 1);
   const std::int64_t last_ring = std::max({dims_[0], dims_[1], dims_[2]});
-  // Rings cost their cells whether occupied or not: for a point far from the rest (a stray
-  // reflection metres away) walking outward would visit more cells than the whole grid holds.
-  // Past that cost, rank the occupied cells by their distance instead.
-  const double ring_budget = 2.0 * static_cast<double>(cell_key_.size()) + 64.0;
-  double walked = 0.0;
-  for (std::int64_t r = 0;; ++r) {
-    walked += r == 0 ? 1.0 : std::pow(2.0 * r + 1.0, 3) - std::pow(2.0 * r - 1.0, 3);
-    if (walked > ring_budget) {
+  // Cubes of 2r + 1 cells around the query's cell, r doubling, each searched whole, column by
+  // column (one hash probe gives a column's cells in the l range as one run of points). Why not
+  // ring by ring: for a stray point millimetres off a dense scan the k nearest lie tens of rings
+  // out, and rings cost their cells, (2r + 1)^3 probes in all, where the doubling cubes cost
+  // about (2r)^2 (the earlier cubes' points are looked at again: a third more on a surface).
+  // A column run farther than the k-th distance found so far (an upper bound of the true one)
+  // is skipped. Past the cost of the whole grid, the occupied cells are ranked instead.
+  const double column_budget = 2.0 * static_cast<double>(col_first_cell_.size()) + 64.0;
+  float kth = std::numeric_limits<float>::infinity();
+  for (std::int64_t r = 2;; r = std::min(2 * r, last_ring)) {  // 2: callers tried the 3 x 3 x 3 block
+    const double side = 2.0 * static_cast<double>(r) + 1.0;
+    if (side * side > column_budget) {
       nearestKByCells(q, want, out);
       return;
     }
+    out.clear();
+    const std::int64_t l0 = c[2] - r, l1 = c[2] + r;
     for (std::int64_t i = c[0] - r; i <= c[0] + r; ++i)
-      for (std::int64_t j = c[1] - r; j <= c[1] + r; ++j)
-        for (std::int64_t l = c[2] - r; l <= c[2] + r; ++l) {
-          if (std::max({std::abs(i - c[0]), std::abs(j - c[1]), std::abs(l - c[2])}) != r) continue;
-          std::uint32_t s, e;
-          columnRange(i, j, l, l, s, e);
-          if (s == e) continue;
-          if (out.size() == want) {
-            // Skip a cell all of whose points are farther than the current k-th: m2 is at
-            // most their exact d2, and a float d2 is within a few ulps of the exact one.
-            double m2 = 0.0;
-            const std::int64_t idx[3] = {i, j, l};
-            for (int a = 0; a < 3; ++a) {
-              const double lo = origin_[a] + static_cast<double>(idx[a]) * cell_ - slack_, hi = lo + cell_ + 2 * slack_;
-              const double d = q[a] < lo ? lo - q[a] : (q[a] > hi ? q[a] - hi : 0.0);
-              m2 += d * d;
-            }
-            if (m2 * (1.0 - 1e-6) > out.back().first) continue;
-          }
-          for (; s < e; ++s) insertK(out, want, dist2(q, &pos_[3 * std::size_t(s)]), ids_[s]);
+      for (std::int64_t j = c[1] - r; j <= c[1] + r; ++j) {
+        std::uint32_t s, e;
+        columnRange(i, j, l0, l1, s, e);
+        if (s == e) continue;
+        // m2 is at most the exact d2 of every point in the column's cells l0..l1, and a
+        // float d2 is within a few ulps of the exact one.
+        double m2 = 0.0;
+        const std::int64_t lo_idx[3] = {i, j, std::max<std::int64_t>(l0, 0)}, hi_idx[3] = {i, j, std::min(l1, dims_[2] - 1)};
+        for (int a = 0; a < 3; ++a) {
+          const double lo = origin_[a] + static_cast<double>(lo_idx[a]) * cell_ - slack_;
+          const double hi = origin_[a] + static_cast<double>(hi_idx[a] + 1) * cell_ + slack_;
+          const double d = q[a] < lo ? lo - q[a] : (q[a] > hi ? q[a] - hi : 0.0);
+          m2 += d * d;
         }
+        if (m2 * (1.0 - 1e-6) > (out.size() == want ? out.back().first : kth)) continue;
+        for (; s < e; ++s) insertK(out, want, dist2(q, &pos_[3 * std::size_t(s)]), ids_[s]);
+      }
+    if (out.size() == want) kth = out.back().first;
     if (r >= last_ring) return;
     if (out.size() == want) {
-      // Every point not yet seen lies outside the block of rings 0..r.
+      // Every point not yet seen lies outside the cube.
       double bound = std::numeric_limits<double>::infinity();
       for (int a = 0; a < 3; ++a) {
         const double lo = origin_[a] + static_cast<double>(c[a] - r) * cell_ + slack_;
