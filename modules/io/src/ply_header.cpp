@@ -248,6 +248,7 @@ PlyHeader checkPlyFile(const std::string& path, std::uintmax_t file_size) {
         p.name = std::string(words[4]);
       } else if (words.size() == 3) {
         if (!scalarType(words[1], p.value_size, p.value_integer, is_signed)) throw InputError(path, bad);
+        p.value_signed = is_signed;
         p.name = std::string(words[2]);
       } else {
         throw InputError(path, bad);

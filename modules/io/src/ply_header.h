@@ -15,6 +15,7 @@ struct PlyProperty {
   bool is_list = false;
   int value_size = 0;        // bytes of a scalar value, or of each list item
   bool value_integer = false;
+  bool value_signed = false;  // of a scalar
   int count_size = 0;        // bytes of a list's length (lists only)
   bool count_signed = false;
 };
