@@ -12,6 +12,7 @@
 #include <pcl/search/kdtree.h>
 #include <pcl/surface/mls.h>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -50,7 +51,8 @@ CloudPtr passThrough(const Cloud& cloud, const std::string& field, float min, fl
   return out;
 }
 
-CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev_mul) {
+CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev_mul,
+                                   const std::function<void(double)>& progress) {
   auto out = std::make_shared<Cloud>();
   if (cloud.size() <= static_cast<std::size_t>(mean_k)) {
     *out = cloud;  // too few points to judge; PCL would drop everything
@@ -70,7 +72,17 @@ CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev
   const detail::NeighbourGrid grid(cloud, detail::NeighbourGrid::cellForK(cloud, searcher_k));
   std::vector<float> distances(cloud.size(), 0.0f);  // 0 for a non-finite point, as in PCL
   std::vector<unsigned char> valid(cloud.size(), 0);
+  // Progress in steps of 16 Ki points per thread: an atomic add per point would be contended.
+  std::atomic<std::size_t> judged{0};
+  const double total = static_cast<double>(std::max<std::size_t>(grid.size(), 1));
   grid.nearestKDistancesForAll(searcher_k, 0, [&](int i, const std::vector<float>& nn) {
+    if (progress) {
+      thread_local std::size_t since_report = 0;
+      if (++since_report == 16384) {
+        progress(static_cast<double>(judged += since_report) / total);
+        since_report = 0;
+      }
+    }
     if (nn.empty()) return;
     double dist_sum = 0.0;  // ascending, as the tree returns them
     for (std::size_t k = 1; k < nn.size(); ++k) dist_sum += std::sqrt(static_cast<double>(nn[k]));
@@ -115,16 +127,32 @@ CloudPtr voxelGrid(const Cloud& cloud, double leaf_size) {
   // it, so no leaf is cut), until every part fits.
   const auto f = static_cast<float>(leaf_size);
   const double max_leaves = 0.25 * static_cast<double>(std::numeric_limits<std::int32_t>::max());
+  const auto leavesOf = [&](const Cloud& part, pcl::PointNormal& lo, pcl::PointNormal& hi) {
+    pcl::getMinMax3D(part, lo, hi);
+    const Eigen::Vector3d extent = (hi.getVector3fMap() - lo.getVector3fMap()).cast<double>();
+    return (std::floor(extent.x() / leaf_size) + 1) * (std::floor(extent.y() / leaf_size) + 1) *
+           (std::floor(extent.z() / leaf_size) + 1);
+  };
+  const auto filterInto = [&](const Cloud& part, Cloud& result) {
+    pcl::VoxelGrid<pcl::PointNormal> filter;
+    filter.setInputCloud(share(part));
+    filter.setLeafSize(f, f, f);
+    filter.filter(result);
+  };
   std::vector<Cloud> pending;
-  pending.push_back(cloud);
+  {
+    pcl::PointNormal lo, hi;
+    // The usual case, a box that fits: filtered straight from the caller's cloud (a copy of a
+    // 10 M-point scan costs 480 MB and, in page faults, about as long as the filter).
+    if (leavesOf(cloud, lo, hi) <= max_leaves || cloud.size() < 2) filterInto(cloud, *out);
+    else pending.push_back(cloud);
+  }
   while (!pending.empty()) {
     Cloud part = std::move(pending.back());
     pending.pop_back();
     pcl::PointNormal lo, hi;
-    pcl::getMinMax3D(part, lo, hi);
+    const double leaves = leavesOf(part, lo, hi);
     const Eigen::Vector3d extent = (hi.getVector3fMap() - lo.getVector3fMap()).cast<double>();
-    const double leaves = (std::floor(extent.x() / leaf_size) + 1) * (std::floor(extent.y() / leaf_size) + 1) *
-                          (std::floor(extent.z() / leaf_size) + 1);
     int axis = 0;
     extent.maxCoeff(&axis);
     const double lo_a = lo.getVector3fMap()[axis], hi_a = hi.getVector3fMap()[axis];
@@ -144,11 +172,8 @@ CloudPtr voxelGrid(const Cloud& cloud, double leaf_size) {
       if (strays_cut > lo_a && strays_cut < hi_a) cut = strays_cut;
     }
     if (leaves <= max_leaves || part.size() < 2 || !(cut > lo.getVector3fMap()[axis])) {
-      pcl::VoxelGrid<pcl::PointNormal> filter;
-      filter.setInputCloud(share(part));
-      filter.setLeafSize(f, f, f);
       Cloud filtered;
-      filter.filter(filtered);
+      filterInto(part, filtered);
       *out += filtered;
       continue;
     }
