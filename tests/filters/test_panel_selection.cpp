@@ -49,6 +49,17 @@ bool allWithinX(const Cloud& cloud, float lo, float hi) {
   return true;
 }
 
+// The wall points a panel over [0, w] x [0, h] at z = 0 hides from the viewpoint are left out.
+void addVisibleWall(Cloud& cloud, const Cloud& wall, float w, float h, const Eigen::Vector3f& viewpoint) {
+  for (const auto& p : wall) {
+    const Eigen::Vector3f q = p.getVector3fMap();
+    const float t = (0.0f - q.z()) / (viewpoint.z() - q.z());
+    const Eigen::Vector3f hit = q + t * (viewpoint - q);
+    if (hit.x() >= 0 && hit.x() <= w && hit.y() >= 0 && hit.y() <= h) continue;
+    cloud.push_back(p);
+  }
+}
+
 }  // namespace
 
 TEST(PanelSelection, PanelInFrontOfALargerWallIsKept) {
@@ -60,14 +71,7 @@ TEST(PanelSelection, PanelInFrontOfALargerWallIsKept) {
   Cloud wall;
   addSheet(wall, -250, -200, 700, 550, -150, 2.0f, 2);
   const Eigen::Vector3f viewpoint(100, 75, 600);
-  for (const auto& p : wall) {
-    // Hidden when the ray to the viewpoint passes through the panel (z = 0).
-    const Eigen::Vector3f q = p.getVector3fMap();
-    const float t = (0.0f - q.z()) / (viewpoint.z() - q.z());
-    const Eigen::Vector3f hit = q + t * (viewpoint - q);
-    if (hit.x() >= 0 && hit.x() <= 200 && hit.y() >= 0 && hit.y() <= 150) continue;
-    cloud->push_back(p);
-  }
+  addVisibleWall(*cloud, wall, 200, 150, viewpoint);
   const auto r = select(cloud, viewpoint);
   ASSERT_EQ(r.panel->size(), panel_points);
   EXPECT_EQ(r.decided_by, "in front of the largest");
@@ -115,18 +119,6 @@ TEST(PanelSelection, NeighbourAcrossAGapIsLeftOutAndASeedPicksIt) {
   EXPECT_EQ((*seeded.panel)[0].x, (*cloud)[static_cast<std::size_t>(seeded.indices[0])].x);
 }
 
-namespace {
-// The wall points a panel over [0, w] x [0, h] at z = 0 hides from the viewpoint are left out.
-void addVisibleWall(Cloud& cloud, const Cloud& wall, float w, float h, const Eigen::Vector3f& viewpoint) {
-  for (const auto& p : wall) {
-    const Eigen::Vector3f q = p.getVector3fMap();
-    const float t = (0.0f - q.z()) / (viewpoint.z() - q.z());
-    const Eigen::Vector3f hit = q + t * (viewpoint - q);
-    if (hit.x() >= 0 && hit.x() <= w && hit.y() >= 0 && hit.y() <= h) continue;
-    cloud.push_back(p);
-  }
-}
-}  // namespace
 
 TEST(PanelSelection, AWallSeenOnlyOnTwoSidesOfThePanelIsStillBehindIt) {
   // The panel stands before the wall's corner: the wall shows left of it and below it only
