@@ -22,6 +22,7 @@
 #include "option_values.h"
 #include "text_file.h"
 #include "dingdent/common/error.h"
+#include "dingdent/common/parallel.h"
 #include "dingdent/io/scan_reader.h"
 #include "dingdent/pipeline/chain.h"
 #include "dingdent/pipeline/memory_estimate.h"
@@ -114,8 +115,9 @@ BatchSetup setupBatch(const BatchArgs& a, const std::string& input_dir) {
   if (a.units != "mm") common.insert(common.end(), {"--units", a.units});  // mm: each scan's header may state its own
   common.insert(common.end(), {"--max-memory", std::to_string(budget / static_cast<std::uint64_t>(a.jobs))});
   for (const auto& o : a.overrides) common.insert(common.end(), {"--set", o});
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  if (a.jobs > 1) setup.omp_threads = std::to_string(std::max(1u, cores / static_cast<unsigned>(a.jobs)));
+  // The threads of the whole batch (dingdent::threadCount's rule: --threads, OMP_NUM_THREADS,
+  // the cores) shared among its concurrent scans.
+  common.insert(common.end(), {"--threads", std::to_string(std::max(1, threadCount() / a.jobs))});
   return setup;
 }
 
@@ -183,7 +185,6 @@ pid_t startScan(const ScanJob& job, const BatchSetup& setup) {
     ::dup2(fd, 1);
     ::dup2(fd, 2);
   }
-  if (!setup.omp_threads.empty()) ::setenv("OMP_NUM_THREADS", setup.omp_threads.c_str(), 0);
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

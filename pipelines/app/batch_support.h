@@ -30,7 +30,6 @@ struct BatchArgs {
 struct BatchSetup {
   std::filesystem::path input_dir, output_dir;
   std::vector<std::string> run_args;  // `run`'s options after INPUT --output DIR, the same for every scan
-  std::string omp_threads;            // OMP_NUM_THREADS for each scan ("" : inherit)
 };
 BatchSetup setupBatch(const BatchArgs& args, const std::string& input_dir);
 

@@ -29,12 +29,13 @@ namespace {
 namespace fs = std::filesystem;
 
 // What every shard of one batch must share: the options each scan runs with, except the
-// memory budget, which follows each node's RAM.
+// memory budget and the thread count, which follow each node's RAM and cores (neither changes
+// a result).
 std::string batchFingerprint(const BatchSetup& setup) {
   std::string text;
   const auto& args = setup.run_args;
   for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--max-memory") ++i;
+    if (args[i] == "--max-memory" || args[i] == "--threads") ++i;
     else text += args[i] + "\n";
   }
   return text;

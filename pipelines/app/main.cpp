@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
+#include "dingdent/common/parallel.h"
 #include "dingdent/common/printable.h"
 #include "dingdent/common/progress.h"
 #include "dingdent/common/stop_signals.h"
@@ -65,6 +66,12 @@ int main(int argc, char** argv) {
   bool quiet = false, verbose = false;
   app.add_flag("-q,--quiet", quiet, "only errors on stderr")->group("Output");
   app.add_flag("-v,--verbose", verbose, "more detail on stderr")->group("Output");
+  int threads = 0;
+  app.add_option("--threads", threads,
+                 "threads for the parallel loops (default: OMP_NUM_THREADS, else every core this process "
+                 "may use); results do not depend on it")
+      ->check(CLI::Range(1, 4096))
+      ->group("Performance");
 
   app::Action action;
   app::addRunCommand(app, action);
@@ -89,7 +96,9 @@ int main(int argc, char** argv) {
     std::cerr << errorLine(std::string(e.what()) + " (see dingdent --help)") << "\n";
     return 2;
   }
+  setThreadCount(threads);  // 0: not given
   log::setLevel(quiet ? log::Level::Quiet : verbose ? log::Level::Verbose : log::Level::Normal);
+  log::detail("parallel loops on " + std::to_string(threadCount()) + " threads");
   if (::isatty(STDERR_FILENO)) progress::setOutput(progress::Output::Terminal);  // a person is watching
   const int code = runAction(action);
   stop::waitIfStopping();  // a stop signal arrived: its thread ends the process

@@ -12,7 +12,7 @@
 #include "spatial_grid.h"
 
 namespace {
-using dingdent::surface::detail::Parallel;
+using dingdent::ParallelLoops;
 using dingdent::surface::detail::SpatialGrid;
 
 TEST(SpatialGrid, BoxScansHoldEveryPointOfTheBoxOnceInSlotOrder) {
@@ -34,7 +34,7 @@ TEST(SpatialGrid, BoxScansHoldEveryPointOfTheBoxOnceInSlotOrder) {
       }
     for (double cell : {0.3, 1.0, 3.0}) {
       SpatialGrid grid;
-      grid.build(pos, cell, lo, hi, Parallel(1));
+      grid.build(pos, cell, lo, hi, ParallelLoops(1));
       for (std::size_t s = 0; s < pos.size() / 3; ++s) {
         const std::uint32_t id = grid.ids()[s];
         ASSERT_EQ(grid.xs()[s], pos[3 * id]);

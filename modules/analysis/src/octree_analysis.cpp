@@ -79,7 +79,7 @@ private:
   const OctreeAnalysis& a_;
   const geometry::TriangleMesh& mesh_;
   const std::size_t nv_, nt_;
-  const Parallel par_;
+  const ParallelLoops par_;
   OctreeAnalysisResult& result_;
   std::chrono::steady_clock::time_point clock_last_ = std::chrono::steady_clock::now();
   double cpu_last_ = threadCpu();

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "dingdent/analysis/morton.h"
-#include "parallel.h"
+#include "dingdent/common/parallel.h"
 
 namespace dingdent::analysis::detail {
 
@@ -65,7 +65,7 @@ struct LevelWork {
 // Run starts of a non-decreasing group sequence g(0..n-1): starts[r] is the first index of
 // run r, starts.back() == n. Two passes (count, write) over fixed chunks.
 template <class GroupOf>
-void runStarts(std::size_t n, const GroupOf& g, const Parallel& par, std::vector<std::uint32_t>& starts) {
+void runStarts(std::size_t n, const GroupOf& g, const ParallelLoops& par, std::vector<std::uint32_t>& starts) {
   starts.clear();
   if (n == 0) {
     starts.push_back(0);
@@ -92,7 +92,7 @@ void runStarts(std::size_t n, const GroupOf& g, const Parallel& par, std::vector
   });
 }
 
-inline void computeSigma(LevelWork& lw, const Parallel& par) {
+inline void computeSigma(LevelWork& lw, const ParallelLoops& par) {
   const std::size_t n = lw.keys.size();
   lw.sigma.assign(n, 0.0f);
   par.forEach(n, 2048, [&](std::size_t j_index) {

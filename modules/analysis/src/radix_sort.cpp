@@ -9,7 +9,7 @@ namespace dingdent::analysis::detail {
 // only its current chunk, others take the rest; and the chunking never depends on the
 // thread count.
 void radixSortBits(Buffer<std::uint64_t>& a, Buffer<std::uint64_t>& tmp, int lo, int hi,
-                   const Parallel& par) {
+                   const ParallelLoops& par) {
   const std::size_t n = a.size();
   const int bits = hi - lo;
   if (bits <= 0 || n < 2) return;

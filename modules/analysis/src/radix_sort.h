@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "parallel.h"
+#include "dingdent/common/parallel.h"
 
 namespace dingdent::analysis::detail {
 
@@ -63,6 +63,6 @@ using Buffer = std::vector<T, NoInitAllocator<T>>;
 
 // Sorts `a` by bits [lo, hi) of each word, stably; `tmp` is scratch (resized to a.size()).
 void radixSortBits(Buffer<std::uint64_t>& a, Buffer<std::uint64_t>& tmp, int lo, int hi,
-                   const Parallel& par);
+                   const ParallelLoops& par);
 
 }  // namespace dingdent::analysis::detail

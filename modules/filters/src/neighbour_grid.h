@@ -18,43 +18,22 @@
 #include <utility>
 #include <vector>
 
+#include "dingdent/common/parallel.h"
 #include "dingdent/geometry/cloud_fwd.h"
 #include "flann_distance.h"
 
-#ifdef DINGDENT_HAVE_TBB
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-#elif defined(_OPENMP)
-#include <omp.h>
-#endif
-
 namespace dingdent::filters::detail {
 
-// f(i) for i in [0, n), in parallel on `threads` threads (0: all); every i is independent, so
-// results do not depend on the thread count. oneTBB when available (on a busy machine a
-// descheduled thread does not hold the others at a barrier), OpenMP otherwise.
+// f(i) for i in [0, n) on `threads` threads (0: dingdent::threadCount()'s default), in pieces
+// of 2048; every i is independent, so results do not depend on the thread count.
 template <class F>
 void parallelFor(std::int64_t n, int threads, F&& f) {
   constexpr std::int64_t grain = 2048;
-#ifdef DINGDENT_HAVE_TBB
   if (threads == 1 || n < 2 * grain) {
     for (std::int64_t i = 0; i < n; ++i) f(i);
     return;
   }
-  auto body = [&] {
-    tbb::parallel_for(tbb::blocked_range<std::int64_t>(0, n, grain), [&](const tbb::blocked_range<std::int64_t>& r) {
-      for (std::int64_t i = r.begin(); i != r.end(); ++i) f(i);
-    });
-  };
-  if (threads > 1) tbb::task_arena(threads).execute(body);
-  else body();
-#elif defined(_OPENMP)
-#pragma omp parallel for schedule(dynamic, 2048) num_threads(threads > 0 ? threads : omp_get_max_threads()) if (n >= 2 * grain && threads != 1)
-  for (std::int64_t i = 0; i < n; ++i) f(i);
-#else
-  for (std::int64_t i = 0; i < n; ++i) f(i);
-#endif
+  ParallelLoops(threads).forEach(n, grain, f);
 }
 
 class NeighbourGrid {

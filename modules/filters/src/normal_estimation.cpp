@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 
+#include "dingdent/common/parallel.h"
 #include "neighbour_grid.h"
 
 namespace dingdent::filters {
@@ -50,7 +51,7 @@ CloudPtr estimateNormals(const Cloud& cloud, const NormalEstimationSettings& set
       pcl::flipNormalTowardsViewpoint((*input)[static_cast<std::size_t>(i)], vx, vy, vz, out.normal_x, out.normal_y, out.normal_z);
     });
   } else {
-    pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> estimator(settings.threads);
+    pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> estimator(static_cast<unsigned>(threadCount(settings.threads)));
     estimator.setInputCloud(input);
     estimator.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
     estimator.setKSearch(settings.k > 0 ? settings.k : 16);

@@ -18,7 +18,7 @@
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
 #include "dingdent/geometry/pcl_conversion.h"
-#include "parallel.h"
+#include "dingdent/common/parallel.h"
 #include "pivoting_front.h"
 #include "spatial_grid.h"
 
@@ -62,7 +62,7 @@ Points collectPoints(const Cloud& cloud, bool need_normals) {
 }
 
 double spacingOf(const std::vector<float>& pos, const Bounds& bounds, std::size_t max_samples,
-                 const detail::Parallel& par) {
+                 const ParallelLoops& par) {
   const std::size_t n = pos.size() / 3;
   if (n < 2) return 0.0;
   Vec3 ext = bounds.hi - bounds.lo;
@@ -104,7 +104,7 @@ double spacingOf(const std::vector<float>& pos, const Bounds& bounds, std::size_
 
 // Internal order: sorted along the first radius's grid, so neighbours sit close in memory
 // and every slab is a contiguous index range.
-void sortAlongGrid(Points& pts, SpatialGrid& grid, const detail::Parallel& par) {
+void sortAlongGrid(Points& pts, SpatialGrid& grid, const ParallelLoops& par) {
   const std::size_t n = pts.source.size();
   const auto& order = grid.order();
   std::vector<float> pos(3 * n), nrm(3 * n);
@@ -143,7 +143,7 @@ std::vector<std::uint32_t> slabStarts(const SpatialGrid& grid, std::size_t n) {
 }
 
 // Every slab's front seeded and grown in parallel.
-std::vector<Front> growSlabs(const Pass* pass, const std::vector<std::uint32_t>& slab_start, const detail::Parallel& par,
+std::vector<Front> growSlabs(const Pass* pass, const std::vector<std::uint32_t>& slab_start, const ParallelLoops& par,
                              const std::function<void(double)>& slabs_done) {
   const std::size_t slabs = slab_start.size() - 1;
   std::vector<Front> fronts;
@@ -166,7 +166,7 @@ std::vector<Front> growSlabs(const Pass* pass, const std::vector<std::uint32_t>&
 // Stitch: concatenate the slabs' edges and triangles (offsetting their ids) into one front
 // over the whole cloud, and re-pivot the frozen edges.
 void stitchSlabs(std::vector<Front>& fronts, const std::vector<std::uint32_t>& slab_start, std::vector<std::uint32_t>& vfirst,
-                 std::vector<std::uint8_t>& tried, Front& global, const detail::Parallel& par) {
+                 std::vector<std::uint8_t>& tried, Front& global, const ParallelLoops& par) {
   const std::size_t slabs = fronts.size();
   std::vector<std::size_t> eoff(slabs + 1, 0), toff(slabs + 1, 0);
   for (std::size_t s = 0; s < slabs; ++s) {
@@ -207,7 +207,7 @@ void stitchSlabs(std::vector<Front>& fronts, const std::vector<std::uint32_t>& s
 // Larger radii: every open edge pivots again, then unused points may seed. The triangles
 // each radius added go to stats.
 void pivotLargerRadii(const Points& pts, const std::vector<double>& radii, Pass& pass, std::vector<std::uint8_t>& tried,
-                      Front& global, BallPivotingStats& stats, const detail::Parallel& par,
+                      Front& global, BallPivotingStats& stats, const ParallelLoops& par,
                       const std::function<void(double)>& radii_done) {
   for (std::size_t ri = 1; ri < radii.size(); ++ri) {
     if (radii_done) radii_done(static_cast<double>(ri - 1) / static_cast<double>(radii.size() - 1));
@@ -234,7 +234,7 @@ void pivotLargerRadii(const Points& pts, const std::vector<double>& radii, Pass&
 
 double meanPointSpacing(const Cloud& cloud, std::size_t max_samples) {
   const Points pts = collectPoints(cloud, false);
-  return spacingOf(pts.pos, pts.bounds, max_samples, detail::Parallel(0));
+  return spacingOf(pts.pos, pts.bounds, max_samples, ParallelLoops(0));
 }
 
 void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
@@ -244,7 +244,7 @@ void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
   for (double f : factors_)
     if (!(f > 0.0) || !std::isfinite(f)) throw InputError("ball pivoting", "radius factor " + std::to_string(f) + " is not positive");
   if (radii_.empty() && factors_.empty()) throw InputError("ball pivoting", "neither radii nor radius factors were given");
-  const detail::Parallel par(threads_);
+  const ParallelLoops par(static_cast<int>(threads_));
   stats_ = BallPivotingStats{};
   const Cloud& cloud = *cloud_;
   using Clock = std::chrono::steady_clock;

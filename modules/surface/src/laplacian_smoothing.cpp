@@ -10,7 +10,7 @@
 #include "dingdent/common/error.h"
 #include "dingdent/geometry/pcl_conversion.h"
 #include "dingdent/geometry/vertex_adjacency.h"
-#include "parallel.h"
+#include "dingdent/common/parallel.h"
 
 namespace dingdent::surface {
 
@@ -21,7 +21,7 @@ void LaplacianSmoothing::compute(geometry::TriangleMesh& output) {
   if (method_ == Method::Taubin && !(mu_ < -lambda_))
     throw InputError("laplacian smoothing", "Taubin's mu must be negative with |mu| > lambda (e.g. lambda 0.5, mu -0.53)");
   if (!(max_displacement_ >= 0.0)) throw InputError("laplacian smoothing", "max displacement must not be negative");
-  const detail::Parallel par(threads_);
+  const ParallelLoops par(static_cast<int>(threads_));
   const geometry::TriangleMesh& in = *mesh_;
   const std::size_t n = in.vertices.size();
   for (const auto& f : in.triangles)

@@ -17,7 +17,7 @@
 
 #include <Eigen/Core>
 
-#include "parallel.h"
+#include "dingdent/common/parallel.h"
 #include "spatial_grid.h"
 
 namespace dingdent::surface {
@@ -101,7 +101,7 @@ public:
   void setPass(const Pass* pass) { p_ = pass; }
   void setRange(std::uint32_t lo, std::uint32_t hi) { lo_ = lo; hi_ = hi; }
   // Threads for the candidate search of grow(); 1 inside the parallel slabs.
-  void setParallel(const detail::Parallel* par) { par_ = par; }
+  void setParallel(const ParallelLoops* par) { par_ = par; }
   void push(std::uint32_t e) { queue_.push_back(e); }
 
   // Seeds at every untried unused vertex of the range, growing the front after each.
@@ -127,7 +127,7 @@ public:
   // vertex order, a vertex still unused takes its triangle when the three points are still
   // unused, searches again when they are not, and the front grows after each seed. Always this
   // way for the whole-cloud front, whatever the thread count, so the result does not depend on it.
-  void seedAndGrowParallel(const detail::Parallel& par) {
+  void seedAndGrowParallel(const ParallelLoops& par) {
     std::vector<std::uint32_t> todo;
     for (std::uint32_t v = lo_; v < hi_; ++v)
       if (p_->vfirst[v] == kNone && !p_->tried[v]) todo.push_back(v);
@@ -163,7 +163,7 @@ public:
   // (rounds: the edges queued when the round starts). Candidates only get fewer as vertices
   // turn inner, so a precomputed first touch is still the first touch unless that vertex
   // itself turned inner meanwhile; then it is searched again. The result equals grow()'s.
-  void growParallel(const detail::Parallel& par) {
+  void growParallel(const ParallelLoops& par) {
     std::vector<std::uint32_t> round, best;
     while (true) {
       round.clear();
@@ -464,7 +464,7 @@ private:
   std::vector<std::uint32_t> queue_;
   std::size_t head_ = 0;
   std::vector<std::pair<double, std::uint32_t>> nb_;
-  const detail::Parallel* par_ = nullptr;
+  const ParallelLoops* par_ = nullptr;
 };
 
 }  // namespace

@@ -11,7 +11,7 @@
 namespace dingdent::surface::detail {
 
 void SpatialGrid::build(const std::vector<float>& pos, double cell, const Eigen::Vector3d& bb_min,
-                        const Eigen::Vector3d& bb_max, const Parallel& par) {
+                        const Eigen::Vector3d& bb_max, const ParallelLoops& par) {
   const std::size_t n = pos.size() / 3;
   cell_ = cell;
   inv_ = 1.0 / cell;

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "parallel.h"
+#include "dingdent/common/parallel.h"
 
 namespace dingdent::surface::detail {
 
@@ -20,7 +20,7 @@ public:
   // pos: 3 floats per point. bb_min/bb_max: their bounding box. Throws dingdent::InputError
   // when the cell is so small the grid would need more than 2^21 cells along an axis.
   void build(const std::vector<float>& pos, double cell, const Eigen::Vector3d& bb_min,
-             const Eigen::Vector3d& bb_max, const Parallel& par);
+             const Eigen::Vector3d& bb_max, const ParallelLoops& par);
 
   double cell() const { return cell_; }
   int majorAxis() const { return axis_[0]; }

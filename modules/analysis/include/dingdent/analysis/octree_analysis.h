@@ -133,7 +133,7 @@ public:
   void setThresholdBin(int b) { threshold_bin_ = b; }
   void setThresholdPercentile(double p) { threshold_percentile_ = p; }
   void setAutoMethod(std::string name) { auto_method_ = std::move(name); }
-  // 0 = OpenMP's default.
+  // 0 = dingdent::threadCount()'s default (dingdent/common/parallel.h).
   void setNumberOfThreads(int n) { threads_ = n; }
 
   Variant variant() const { return variant_; }

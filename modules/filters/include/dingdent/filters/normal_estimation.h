@@ -10,7 +10,7 @@ namespace dingdent::filters {
 struct NormalEstimationSettings {
   double radius = 0.0;  // mm; used when > 0
   int k = 0;            // neighbours; used when radius == 0
-  int threads = 0;      // 0 = all cores
+  int threads = 0;      // 0 = dingdent::threadCount()'s default (dingdent/common/parallel.h)
 };
 
 // Returns a copy of the cloud with normals. Points whose neighbourhood gives no normal

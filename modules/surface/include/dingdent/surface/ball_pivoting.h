@@ -80,7 +80,8 @@ public:
   void setMaxNormalAngle(double degrees) { max_normal_angle_deg_ = degrees; }
   double getMaxNormalAngle() const { return max_normal_angle_deg_; }
 
-  // Worker threads; 0 = OpenMP's default. The result does not depend on it.
+  // Worker threads; 0 = dingdent::threadCount()'s default (dingdent/common/parallel.h). The
+  // result does not depend on it.
   void setNumberOfThreads(unsigned threads) { threads_ = threads; }
   unsigned getNumberOfThreads() const { return threads_; }
 

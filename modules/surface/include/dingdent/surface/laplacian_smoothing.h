@@ -44,6 +44,7 @@ public:
   // No vertex ends farther than this (mm) from where it started; 0 = no limit.
   void setMaxDisplacement(double mm) { max_displacement_ = mm; }
   double getMaxDisplacement() const { return max_displacement_; }
+  // 0 = dingdent::threadCount()'s default (dingdent/common/parallel.h).
   void setNumberOfThreads(unsigned threads) { threads_ = threads; }
   // The input mesh's vertex adjacency (geometry::buildVertexAdjacency of its triangles), when
   // the caller has it already; otherwise compute() builds it.

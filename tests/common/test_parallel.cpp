@@ -1,0 +1,102 @@
+// dingdent/common/parallel.h: the thread-count rule and loops that keep to it.
+#include <gtest/gtest.h>
+
+#include <sched.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <mutex>
+#include <set>
+#include <thread>
+#include <vector>
+
+#include "dingdent/common/parallel.h"
+
+namespace {
+
+// Restores the process-wide count and OMP_NUM_THREADS after each test.
+class ThreadCountRule : public ::testing::Test {
+protected:
+  void SetUp() override {
+    if (const char* v = std::getenv("OMP_NUM_THREADS")) saved_ = v, had_ = true;
+    ::unsetenv("OMP_NUM_THREADS");
+  }
+  void TearDown() override {
+    dingdent::setThreadCount(0);
+    if (had_) ::setenv("OMP_NUM_THREADS", saved_.c_str(), 1);
+    else ::unsetenv("OMP_NUM_THREADS");
+  }
+  std::string saved_;
+  bool had_ = false;
+};
+
+int affinityCores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  EXPECT_EQ(sched_getaffinity(0, sizeof set, &set), 0);
+  return CPU_COUNT(&set);
+}
+
+// The threads that ran a loop of `pieces` pieces, each slow enough (1 ms) for idle workers to
+// take some; every index is checked to be visited once.
+std::set<std::thread::id> threadsThatRan(const dingdent::ParallelLoops& loops, int pieces) {
+  std::mutex m;
+  std::set<std::thread::id> ids;
+  std::vector<std::atomic<int>> visits(static_cast<std::size_t>(pieces) * 4);
+  loops.forEach(visits.size(), 4, [&](std::size_t i) {
+    visits[i].fetch_add(1);
+    if (i % 4 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    std::lock_guard<std::mutex> lock(m);
+    ids.insert(std::this_thread::get_id());
+  });
+  for (std::size_t i = 0; i < visits.size(); ++i) EXPECT_EQ(visits[i].load(), 1) << "index " << i;
+  return ids;
+}
+
+}  // namespace
+
+TEST_F(ThreadCountRule, RequestedThenProcessWideThenEnvironmentThenCores) {
+  EXPECT_EQ(dingdent::threadCount(), affinityCores()) << "nothing set: the cores this process may use";
+  ::setenv("OMP_NUM_THREADS", "3", 1);
+  EXPECT_EQ(dingdent::threadCount(), 3);
+  ::setenv("OMP_NUM_THREADS", "5,2", 1);
+  EXPECT_EQ(dingdent::threadCount(), 5) << "OpenMP's outermost level: the first of the list";
+  ::setenv("OMP_NUM_THREADS", "zero", 1);
+  EXPECT_EQ(dingdent::threadCount(), affinityCores()) << "not a positive integer: ignored";
+  ::setenv("OMP_NUM_THREADS", "3", 1);
+  dingdent::setThreadCount(7);
+  EXPECT_EQ(dingdent::threadCount(), 7) << "--threads wins over the environment";
+  EXPECT_EQ(dingdent::threadCount(2), 2) << "a class's own count wins over both";
+  EXPECT_EQ(dingdent::ParallelLoops().threads(), 7);
+  EXPECT_EQ(dingdent::ParallelLoops(1).threads(), 1);
+}
+
+TEST_F(ThreadCountRule, OneThreadRunsEverythingOnTheCaller) {
+  dingdent::setThreadCount(1);
+  const dingdent::ParallelLoops loops;
+  const auto ids = threadsThatRan(loops, 64);
+  ASSERT_EQ(ids.size(), 1u);
+  EXPECT_EQ(*ids.begin(), std::this_thread::get_id());
+}
+
+TEST_F(ThreadCountRule, TwoThreadsUseTwoAndNoMore) {
+  const dingdent::ParallelLoops loops(2);
+  ASSERT_EQ(loops.threads(), 2);
+  const auto ids = threadsThatRan(loops, 400);
+  EXPECT_EQ(ids.size(), 2u) << "400 pieces of 1 ms: the second thread takes some, a third never exists";
+}
+
+TEST(ParallelLoops, RangesCoverEachIndexOnceWhateverTheGrain) {
+  const dingdent::ParallelLoops loops(3);
+  for (std::int64_t n : {0, 1, 5, 4096, 10007})
+    for (std::int64_t grain : {0, 1, 7, 5000}) {
+      std::vector<std::atomic<int>> visits(static_cast<std::size_t>(n));
+      loops.forRange(n, grain, [&](std::int64_t b, std::int64_t e) {
+        EXPECT_LT(b, e);
+        for (std::int64_t i = b; i < e; ++i) visits[static_cast<std::size_t>(i)].fetch_add(1);
+      });
+      for (std::int64_t i = 0; i < n; ++i)
+        ASSERT_EQ(visits[static_cast<std::size_t>(i)].load(), 1) << "n " << n << " grain " << grain << " index " << i;
+    }
+}
