@@ -17,4 +17,5 @@ dingdent_module(NAME io SOURCES
   src/text_tokens.cpp
   src/write_support.cpp
   src/xyz_reader.cpp
-  DEPENDS dingdent::geometry dingdent::common PCL)
+  src/yaml_source.cpp
+  DEPENDS dingdent::geometry dingdent::common yaml-cpp PCL)

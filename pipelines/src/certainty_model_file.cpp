@@ -7,13 +7,11 @@
 #include <sstream>
 
 #include "dingdent/common/error.h"
+#include "dingdent/io/yaml_source.h"
 
 namespace dingdent::pipeline {
 namespace {
-std::string at(const std::string& origin, const YAML::Node& node) {
-  const auto mark = node.Mark();
-  return mark.line >= 0 ? origin + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1) : origin;
-}
+std::string at(const std::string& origin, const YAML::Node& node) { return io::yamlPlace(origin, node); }
 
 double finiteNumber(const YAML::Node& node, const char* key, const std::string& origin) {
   const YAML::Node value = node[key];
@@ -48,12 +46,7 @@ void readFeatures(const YAML::Node& list, const std::string& origin, classificat
 }  // namespace
 
 classification::CertaintyModel parseCertaintyModel(const std::string& text, const std::string& origin) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(origin + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1), e.msg);
-  }
+  const YAML::Node root = io::parseYamlText(text, origin);
   if (!root.IsMap()) throw InputError(origin, "is not a certainty model (expected a map with intercept and features)");
   classification::CertaintyModel model;
   try {

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "dingdent/common/error.h"
+#include "dingdent/io/yaml_source.h"
 
 namespace dingdent::pipeline {
 
@@ -21,10 +22,12 @@ std::string SourceMark::str() const {
 
 namespace {
 
+// The node's place, kept with the stage for messages after loading (SourceMark::str() gives
+// io::yamlPlace's text).
 SourceMark markOf(const std::string& file, const YAML::Node& node) {
   SourceMark m;
   m.file = file;
-  if (node.IsDefined() && !node.Mark().is_null()) {
+  if (node.IsDefined() && node.Mark().line >= 0) {
     m.line = node.Mark().line + 1;
     m.column = node.Mark().column + 1;
   }
@@ -208,12 +211,8 @@ Chain parseChain(const YAML::Node& root, const std::string& file, const StageReg
 Chain parseGuarded(const std::string& file, const std::function<YAML::Node()>& load, const StageRegistry& registry) {
   try {
     return parseChain(load(), file, registry);
-  } catch (const YAML::ParserException& e) {
-    SourceMark m{file, e.mark.line + 1, e.mark.column + 1};
-    throw InputError(m.str(), "YAML syntax error: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    SourceMark m{file, e.mark.is_null() ? 0 : e.mark.line + 1, e.mark.is_null() ? 0 : e.mark.column + 1};
-    throw InputError(m.str(), "bad chain: " + e.msg);
+  } catch (const YAML::Exception& e) {  // a value yaml-cpp could not convert (syntax errors are InputErrors)
+    throw InputError(io::yamlPlace(file, e.mark), "bad chain: " + e.msg);
   }
 }
 
@@ -233,7 +232,7 @@ Chain loadChainFile(const std::string& path, const StageRegistry& registry) {
 
 Chain loadChainText(const std::string& text, const std::string& source_name, const StageRegistry& registry) {
   if (text.find('\0') != std::string::npos) throw InputError(source_name, "is not a text file");
-  return parseGuarded(source_name, [&] { return YAML::Load(text); }, registry);
+  return parseGuarded(source_name, [&] { return io::parseYamlText(text, source_name, "YAML syntax error: "); }, registry);
 }
 
 ParamValue convertParam(const ParamSpec& spec, const std::string& text, const std::string& where) {

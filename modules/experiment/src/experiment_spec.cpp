@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "dingdent/common/error.h"
+#include "dingdent/io/yaml_source.h"
 
 namespace dingdent::experiment {
 namespace {
@@ -18,11 +19,7 @@ struct Reader {
   fs::path file;
   fs::path base;
 
-  std::string where(const YAML::Node& node) const {
-    const YAML::Mark m = node.Mark();
-    if (m.line < 0) return file.string();
-    return file.string() + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
-  }
+  std::string where(const YAML::Node& node) const { return io::yamlPlace(file.string(), node); }
   [[noreturn]] void fail(const YAML::Node& node, const std::string& problem) const { throw InputError(where(node), problem); }
 
   void onlyKeys(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& what) const {
@@ -207,12 +204,7 @@ std::string safeName(const std::string& text) {
 
 ExperimentSpec parseExperiment(const std::string& yaml, const fs::path& file) {
   Reader r{file, file.has_parent_path() ? file.parent_path() : fs::path(".")};
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1), e.msg);
-  }
+  const YAML::Node root = io::parseYamlText(yaml, file.string());
   if (!root.IsMap()) throw InputError(file.string(), "an experiment file is a map with chains, scan_sets and sweeps");
   r.onlyKeys(root, {"name", "description", "notes", "chains", "scan_sets", "sweeps", "plot", "tolerance_mm"}, "the experiment");
   ExperimentSpec spec;

@@ -13,6 +13,7 @@
 #include "corpus_sampler.h"
 #include "feature_reader.h"
 #include "dingdent/common/error.h"
+#include "dingdent/io/yaml_source.h"
 #include "dingdent/synth/model_height_field.h"
 
 namespace dingdent::synth {
@@ -585,12 +586,7 @@ DesignFeature featureFromYaml(const YAML::Node& node, const std::string& where) 
 
 std::vector<SceneEntry> parseSceneEntries(const std::string& yaml_text, const std::string& where,
                                           const std::vector<std::string>& splits) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(where, std::string("not valid YAML (") + e.what() + ")");
-  }
+  YAML::Node root = io::parseYamlTextForKeyPaths(yaml_text, where);
   if (!root || !root.IsMap()) throw InputError(where, "expected a YAML map (one scan, defaults + scans, or distributions)");
   root = resolveMergeKeys(root);
   std::vector<SceneEntry> entries;
@@ -631,13 +627,7 @@ std::vector<SceneEntry> parseSceneEntries(const std::string& yaml_text, const st
 }
 
 SceneSpec realiseScene(const SceneEntry& entry) {
-  YAML::Node node;
-  try {
-    node = YAML::Load(entry.yaml);
-  } catch (const YAML::Exception& e) {
-    throw InputError(entry.where, std::string("not valid YAML (") + e.what() + ")");
-  }
-  return readScene(Reader(node, entry.where));
+  return readScene(Reader(io::parseYamlTextForKeyPaths(entry.yaml, entry.where), entry.where));
 }
 
 std::vector<SceneSpec> parseSceneSpecs(const std::string& yaml_text, const std::string& where) {
