@@ -10,23 +10,16 @@
 #include "dingdent/pipeline/chain.h"
 #include "dingdent/pipeline/run_context.h"
 #include "dingdent/pipeline/stage_registry.h"
+#include "stage_runner.h"
 #include "synthetic_panels.h"
 
 namespace dingdent {
 namespace {
 using pipeline::RunContext;
 
+// analysis.octree with its defaults and the given parameters.
 void runStage(RunContext& context, const std::map<std::string, std::string>& set = {}) {
-  const pipeline::StageInfo* info = pipeline::StageRegistry::builtin().find("analysis.octree");
-  ASSERT_NE(info, nullptr);
-  pipeline::Parameters params;
-  for (const auto& spec : info->params) params.set(spec.name, spec.default_value);
-  for (const auto& [key, value] : set) {
-    const pipeline::ParamSpec* spec = info->findParam(key);
-    ASSERT_NE(spec, nullptr) << key;
-    params.set(key, pipeline::convertParam(*spec, value, "test"));
-  }
-  info->create(params)->run(context);
+  test::runStage("analysis.octree", context, set);
 }
 
 RunContext panelContext() {
@@ -34,7 +27,7 @@ RunContext panelContext() {
   spec.size_x = 200;
   spec.size_y = 150;
   spec.noise = 0.01f;
-  spec.bells = {{60, 70, 30, 1.0f}};
+  spec.bumps = {{60, 70, 30, -1.0f}};
   RunContext context;
   context.data.mesh = std::make_shared<geometry::TriangleMesh>(test::makePanel(spec));
   context.min_size_mm = 15;

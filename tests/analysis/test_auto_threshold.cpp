@@ -29,7 +29,7 @@ Coverage coverage(const test::PanelSpec& spec, double min_size, double max_size,
   EXPECT_EQ(r.threshold.mode, analysis::ThresholdMode::Auto);
   const auto& level = *r.level(r.analysis_level);
   const double cell = level.cell_size;
-  std::vector<int> hit(spec.bells.size(), 0);
+  std::vector<int> hit(spec.bumps.size(), 0);
   Coverage c;
   c.features = r.feature_nodes.size();
   c.nodes = level.nodes.size();
@@ -37,8 +37,8 @@ Coverage coverage(const test::PanelSpec& spec, double min_size, double max_size,
     const auto k = level.nodes[j].cell();
     const double x = r.origin.x() + (k.x + 0.5) * cell, y = r.origin.y() + (k.y + 0.5) * cell;
     bool near = false;
-    for (std::size_t b = 0; b < spec.bells.size(); ++b) {
-      const double d = std::hypot(x - spec.bells[b].x, y - spec.bells[b].y), R = 0.5 * spec.bells[b].diameter;
+    for (std::size_t b = 0; b < spec.bumps.size(); ++b) {
+      const double d = std::hypot(x - spec.bumps[b].cx, y - spec.bumps[b].cy), R = 0.5 * spec.bumps[b].diameter;
       if (d <= R) hit[b] = 1;
       if (d <= R + cell) near = true;
     }
@@ -55,7 +55,7 @@ TEST(AutoThreshold, CoversTheDentsOfAFlatNoisyPanelAndNothingFarFromThem) {
   spec.size_x = 300;
   spec.size_y = 200;
   spec.noise = 0.01f;
-  spec.bells = {{80, 70, 30, 1.0f}, {220, 130, 25, -0.8f}};
+  spec.bumps = {{80, 70, 30, -1.0f}, {220, 130, 25, 0.8f}};
   for (auto metric : {analysis::Metric::S, analysis::Metric::Sigma}) {
     const Coverage c = coverage(spec, 15, 40, metric);
     EXPECT_EQ(c.covered, 2) << analysis::metricName(metric);
@@ -69,7 +69,7 @@ TEST(AutoThreshold, CoversTheDentsOfACurvedPanel) {
   spec.size_y = 200;
   spec.noise = 0.01f;
   spec.curvature_radius = 800;
-  spec.bells = {{100, 100, 30, 1.0f}, {220, 60, 20, 0.6f}};
+  spec.bumps = {{100, 100, 30, -1.0f}, {220, 60, 20, -0.6f}};
   const Coverage c = coverage(spec, 15, 40, analysis::Metric::S);
   EXPECT_EQ(c.covered, 2);
   EXPECT_LE(c.far, 0.02 * c.nodes);  // the noise tail above median + 2.5 MAD; measured 12 of 748
@@ -80,7 +80,7 @@ TEST(AutoThreshold, NoisierPanelStillCoversTheDentsWithFewStrayNodes) {
   spec.size_x = 400;
   spec.size_y = 300;
   spec.noise = 0.02f;
-  spec.bells = {{80, 80, 20, 0.5f}, {250, 200, 40, 1.0f}, {320, 90, 30, -0.7f}, {150, 220, 15, 0.3f}};
+  spec.bumps = {{80, 80, 20, -0.5f}, {250, 200, 40, -1.0f}, {320, 90, 30, 0.7f}, {150, 220, 15, -0.3f}};
   const Coverage c = coverage(spec, 12, 50, analysis::Metric::S);
   EXPECT_EQ(c.covered, 4);
   EXPECT_LE(c.far, 0.02 * c.nodes);

@@ -245,7 +245,7 @@ TEST(OctreeAnalysis, LargeMeshMatchesBruteForceCountsAndWeights) {
   spec.size_y = 375;
   spec.noise = 0.05f;
   spec.curvature_radius = 300;
-  spec.bells = {{100, 100, 40, 2.0f}};
+  spec.bumps = {{100, 100, 40, -2.0f}};
   auto mesh = share(test::makePanel(spec));
   ASSERT_GT(mesh->triangleCount(), 290000u);
   for (int threads : {1, 2})
@@ -285,7 +285,7 @@ TEST(OctreeAnalysis, PerTriangleAndPerVertexSFollowTheLevelLNodes) {
   test::PanelSpec spec;
   spec.size_x = spec.size_y = 60;
   spec.noise = 0.05f;
-  spec.bells = {{30, 30, 20, 1.0f}};
+  spec.bumps = {{30, 30, 20, -1.0f}};
   auto mesh = share(test::makePanel(spec));
   for (Variant v : kAllVariants) {
     const auto r = run(mesh, v, 4);
@@ -359,7 +359,7 @@ TEST(OctreeAnalysis, ResultsDoNotDependOnTheThreadCount) {
   spec.size_y = 200;
   spec.noise = 0.05f;
   spec.curvature_radius = 500;
-  spec.bells = {{60, 60, 25, 1.0f}, {150, 100, 15, -0.8f}};
+  spec.bumps = {{60, 60, 25, -1.0f}, {150, 100, 15, 0.8f}};
   auto mesh = share(test::makePanel(spec));  // 80k triangles: the parallel paths run
   ASSERT_GT(mesh->triangleCount(), 1u << 16);
   for (Variant v : kAllVariants) {
@@ -394,7 +394,7 @@ TEST(OctreeAnalysis, ThresholdModesSelectTheNodesTheySay) {
   test::PanelSpec spec;
   spec.size_x = spec.size_y = 100;
   spec.noise = 0.03f;
-  spec.bells = {{50, 50, 30, 1.0f}};
+  spec.bumps = {{50, 50, 30, -1.0f}};
   auto mesh = share(test::makePanel(spec));
   auto analyse = [&](analysis::ThresholdMode mode, double value, int bin, double pct) {
     OctreeAnalysis a;

@@ -4,15 +4,10 @@
 #include <random>
 #include <vector>
 
+#include "bump.h"
 #include "test_support.h"
 
 namespace dingdent::test {
-
-struct Bump {
-  float cx, cy;      // centre, mm
-  float diameter;    // mm
-  float height;      // mm: > 0 ding (toward +z, the outside), < 0 dent
-};
 
 // n x n vertices at spacing h over z = 0, wound to face +z, displaced by the bumps and by
 // Gaussian noise of sigma; vertex normals left empty.
@@ -22,10 +17,7 @@ inline geometry::TriangleMesh makeDeformedGrid(int n, float h, const std::vector
   std::mt19937 rng(seed);
   std::normal_distribution<float> noise(0.0f, sigma > 0 ? sigma : 1.0f);
   for (auto& v : mesh.vertices) {
-    for (const auto& b : bumps) {
-      const float r = std::hypot(v.x() - b.cx, v.y() - b.cy);
-      if (r < 0.5f * b.diameter) v.z() += b.height * 0.5f * (1.0f + std::cos(2.0f * static_cast<float>(M_PI) * r / b.diameter));
-    }
+    for (const auto& b : bumps) v.z() += bumpHeightAt(b, std::hypot(v.x() - b.cx, v.y() - b.cy));
     if (sigma > 0) v.z() += noise(rng);
   }
   return mesh;

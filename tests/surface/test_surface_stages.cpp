@@ -13,26 +13,14 @@
 #include "dingdent/pipeline/chain.h"
 #include "dingdent/pipeline/stage_registry.h"
 #include "dingdent/pipeline/run_context.h"
+#include "stage_runner.h"
 #include "surface_test_clouds.h"
 
 namespace dingdent {
 namespace {
 using pipeline::RunContext;
 
-// Runs one stage with its declared defaults, the given parameters converted as the chain
-// loader converts YAML values.
-void runStage(const std::string& type, RunContext& context, const std::map<std::string, std::string>& set = {}) {
-  const pipeline::StageInfo* info = pipeline::StageRegistry::builtin().find(type);
-  ASSERT_NE(info, nullptr) << type << " is not registered";
-  pipeline::Parameters params;
-  for (const auto& spec : info->params) params.set(spec.name, spec.default_value);
-  for (const auto& [key, value] : set) {
-    const pipeline::ParamSpec* spec = info->findParam(key);
-    ASSERT_NE(spec, nullptr) << key;
-    params.set(key, pipeline::convertParam(*spec, value, "test"));
-  }
-  info->create(params)->run(context);
-}
+using test::runStage;
 
 RunContext gridContext(int n, double h) {
   RunContext context;

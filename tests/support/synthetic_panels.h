@@ -1,6 +1,7 @@
 #pragma once
 // Synthetic panels for the analysis tests: a regular grid over a flat or gently curved
-// surface, smooth cosine-bell dents of known position and size, Gaussian noise along z.
+// surface, cosine bumps (bump.h: height > 0 a ding, < 0 a dent) of known position and size,
+// Gaussian noise along z.
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -8,22 +9,18 @@
 #include <random>
 #include <vector>
 
+#include "bump.h"
 #include "dingdent/geometry/triangle_mesh.h"
+#include "test_support.h"
 
 namespace dingdent::test {
-
-struct Bell {
-  float x, y;      // centre, mm
-  float diameter;  // mm
-  float depth;     // mm, > 0: dent (into -z), < 0: ding
-};
 
 struct PanelSpec {
   float size_x = 200.0f, size_y = 200.0f;  // mm
   float spacing = 1.0f;                    // grid spacing, mm
   float curvature_radius = 0.0f;           // 0: flat; else a cylinder bent along x
   float noise = 0.0f;                      // sd along z, mm
-  std::vector<Bell> bells;
+  std::vector<Bump> bumps;
   // A character line: a smooth step of this height (mm) across x = crease_x, width crease_width.
   float crease_height = 0.0f, crease_x = 0.0f, crease_width = 4.0f;
   // Uneven density: grid columns at x = size_x * (u + (warp - 1) u^2) / warp (u uniform),
@@ -32,7 +29,7 @@ struct PanelSpec {
   unsigned seed = 1;
 };
 
-inline float bellHeight(const PanelSpec& spec, float x, float y) {
+inline float panelHeight(const PanelSpec& spec, float x, float y) {
   float z = 0.0f;
   if (spec.curvature_radius > 0.0f) {
     const float dx = x - 0.5f * spec.size_x;
@@ -41,10 +38,7 @@ inline float bellHeight(const PanelSpec& spec, float x, float y) {
   }
   if (spec.crease_height != 0.0f)
     z += spec.crease_height * 0.5f * (1.0f + std::tanh((x - spec.crease_x) / (0.5f * spec.crease_width)));
-  for (const Bell& b : spec.bells) {
-    const float r = std::hypot(x - b.x, y - b.y), R = 0.5f * b.diameter;
-    if (r < R) z -= b.depth * 0.5f * (1.0f + std::cos(3.14159265f * r / R));
-  }
+  for (const Bump& b : spec.bumps) z += bumpHeightAt(b, std::hypot(x - b.cx, y - b.cy));
   return z;
 }
 
@@ -60,16 +54,11 @@ inline geometry::TriangleMesh makePanel(const PanelSpec& spec) {
       const float u = static_cast<float>(i) / static_cast<float>(nx - 1);
       const float x = spec.warp == 1.0f ? i * spec.spacing : spec.size_x * (u + (spec.warp - 1.0f) * u * u) / spec.warp;
       const float y = j * spec.spacing;
-      float z = bellHeight(spec, x, y);
+      float z = panelHeight(spec, x, y);
       if (spec.noise > 0.0f) z += noise(rng);
       mesh.vertices.emplace_back(x, y, z);
     }
-  for (int j = 0; j + 1 < ny; ++j)
-    for (int i = 0; i + 1 < nx; ++i) {
-      const int a = j * nx + i, b = a + 1, c = a + nx, d = c + 1;
-      mesh.triangles.emplace_back(a, b, d);
-      mesh.triangles.emplace_back(a, d, c);
-    }
+  addGridTriangles(mesh, nx, ny);
   return mesh;
 }
 
