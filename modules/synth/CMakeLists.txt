@@ -1,4 +1,4 @@
-dingdent_module(NAME synth SOURCES src/random.cpp src/deformation.cpp src/design_feature.cpp src/panel_surface.cpp src/range_grid.cpp src/scanner_model.cpp src/exact_sampler.cpp src/scene_generator.cpp src/scene_spec_loader.cpp src/npz_model.cpp src/model_height_field.cpp src/corpus_sampler.cpp src/real_scan_injection.cpp DEPENDS dingdent::common dingdent::geometry dingdent::io dingdent::evaluation yaml-cpp nlohmann_json::nlohmann_json PCL)
+dingdent_module(NAME synth SOURCES src/random.cpp src/deformation.cpp src/design_feature.cpp src/panel_surface.cpp src/range_grid.cpp src/scanner_model.cpp src/exact_sampler.cpp src/scene_generator.cpp src/scene_spec_loader.cpp src/npz_model.cpp src/model_height_field.cpp src/corpus_sampler.cpp src/corpus_knobs.cpp src/corpus_surfaces.cpp src/real_scan_injection.cpp DEPENDS dingdent::common dingdent::geometry dingdent::io dingdent::evaluation yaml-cpp nlohmann_json::nlohmann_json PCL)
 # Model files named in scan specs (panel.model.file) resolve against $DINGDENT_DATA_DIR, else
 # the checkout's ../shared/data (this build's absolute path, never written into the repository).
 find_package(ZLIB REQUIRED)

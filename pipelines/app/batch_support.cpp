@@ -22,6 +22,7 @@
 #include "option_values.h"
 #include "text_file.h"
 #include "dingdent/common/error.h"
+#include "dingdent/common/format.h"
 #include "dingdent/common/parallel.h"
 #include "dingdent/io/scan_reader.h"
 #include "dingdent/pipeline/chain.h"
@@ -62,15 +63,8 @@ std::string lastError(const fs::path& log) {
   return found;
 }
 
-std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += (c == '\n' || c == '\r') ? ' ' : c;
-  }
-  return out + "\"";
-}
+// A summary.csv cell: one line per scan, so an error's line breaks become spaces.
+std::string csvField(const std::string& s) { return csvCell(s, CsvNewlines::AsSpaces); }
 
 std::string describeStatus(int status) {
   if (WIFSIGNALED(status)) {

@@ -14,12 +14,8 @@
 namespace dingdent::experiment {
 namespace {
 
-std::string fixed(double v, int digits) {
-  if (!std::isfinite(v)) return "";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
-  return buffer;
-}
+// Missing values (NaN) as empty cells.
+std::string fixed(double v, int digits) { return fixedOrEmpty(v, digits); }
 std::string shortest(double v) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.6g", v);
