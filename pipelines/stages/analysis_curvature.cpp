@@ -6,7 +6,6 @@
 
 #include "dingdent/analysis/curvature_detector.h"
 #include "dingdent/common/error.h"
-#include "dingdent/geometry/mesh_topology.h"
 #include "dingdent/segmentation/segment_set.h"
 #include "dingdent/segmentation/vertex_clusters.h"
 #include "stage_support.h"
@@ -17,20 +16,19 @@ struct CurvatureStage {
   Parameters p;
   explicit CurvatureStage(const Parameters& params) : p(params) {}
   void run(RunContext& context) {
-    const double edge = geometry::meanEdgeLength(requireMesh(context, "analysis.curvature", "to analyse"));
+    const VertexClustering clustering = vertexClustering(context, p, "analysis.curvature");
+    const double edge = clustering.mean_edge_mm, min_points = clustering.min_points;
     const double radius = p.isAuto("radius") ? std::max(0.5 * context.min_size_mm, 2.5 * edge) : p.getDouble("radius");
-    const double min_points = p.isAuto("min_cluster_size") ? autoMinClusterSize(context, edge) : p.getDouble("min_cluster_size");
     analysis::CurvatureDetector detector;
     detector.setInputMesh(context.data.mesh);
     detector.setRadius(radius);
     detector.setThresholdSigmas(p.getDouble("k"));
     std::vector<std::uint32_t> flagged;
     detector.compute(flagged);
-    const double tolerance = p.isAuto("cluster_tolerance") ? 2.0 * edge : p.getDouble("cluster_tolerance");
-    const auto clusters =
-        segmentation::clusterVertices(*context.data.mesh, flagged, tolerance, static_cast<std::size_t>(min_points));
+    const auto clusters = segmentation::clusterVertices(*context.data.mesh, flagged, clustering.tolerance_mm,
+                                                        static_cast<std::size_t>(min_points));
     auto segments = std::make_shared<segmentation::SegmentSet>(
-        segmentation::segmentsFromClusters(*context.data.mesh, clusters, static_cast<int>(p.getInt("ring_steps"))));
+        segmentation::segmentsFromClusters(*context.data.mesh, clusters, clustering.ring_steps));
     const auto& s = detector.stats();
     auto& report = context.stageReport();
     report["radius_mm"] = s.radius_mm;
@@ -46,17 +44,15 @@ struct CurvatureStage {
 }  // namespace
 
 void registerAnalysisCurvature(StageRegistry& registry) {
+  std::vector<ParamSpec> params = {
+      ParamSpec::realAuto("radius", "neighbourhood radius, mm; auto: --min-size / 2, at least 2.5 mean mesh edges", 0.001, 1e6),
+      ParamSpec::real("k", 4.0, "robust sigmas above the median surface variation", 0, 1000)};
+  for (auto& c : clusteringParams()) params.push_back(std::move(c));
   registry.add(makeStageInfo<CurvatureStage>(
       "analysis.curvature",
       "Baseline: PCL's surface variation (NormalEstimation curvature) per mesh vertex at the operator's scale, vertices "
       "above median + k x 1.4826 MAD flagged, Euclidean clusters of them as segments (for classification.*).",
-      {ParamSpec::realAuto("radius", "neighbourhood radius, mm; auto: --min-size / 2, at least 2.5 mean mesh edges", 0.001, 1e6),
-       ParamSpec::real("k", 4.0, "robust sigmas above the median surface variation", 0, 1000),
-       ParamSpec::realAuto("cluster_tolerance", "Euclidean clustering distance, mm; auto: 2 mean mesh edges", 0.001, 1e6),
-       ParamSpec::realAuto("min_cluster_size",
-                           "fewest flagged vertices in a segment; auto: a tenth of the vertices in a --min-size disc, at least 5",
-                           1, 1e9),
-       ParamSpec::integer("ring_steps", 3, "mesh-edge steps outside a segment that give its surrounding points", 1, 100)},
+      std::move(params),
       bits(DataKind::Mesh), bits(DataKind::Segments), false));
 }
 

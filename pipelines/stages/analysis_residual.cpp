@@ -6,7 +6,6 @@
 
 #include "dingdent/analysis/residual_detector.h"
 #include "dingdent/common/error.h"
-#include "dingdent/geometry/mesh_topology.h"
 #include "dingdent/segmentation/segment_set.h"
 #include "dingdent/segmentation/vertex_clusters.h"
 #include "stage_support.h"
@@ -17,9 +16,10 @@ struct ResidualStage {
   Parameters p;
   explicit ResidualStage(const Parameters& params) : p(params) {}
   void run(RunContext& context) {
-    const double edge = geometry::meanEdgeLength(requireMesh(context, "analysis.residual", "to analyse"));
-    const double radius = p.isAuto("fit_radius") ? autoResidualFitRadius(context, edge) : p.getDouble("fit_radius");
-    const double min_points = p.isAuto("min_cluster_size") ? autoMinClusterSize(context, edge) : p.getDouble("min_cluster_size");
+    const VertexClustering clustering = vertexClustering(context, p, "analysis.residual");
+    const double min_points = clustering.min_points;
+    const double radius =
+        p.isAuto("fit_radius") ? autoResidualFitRadius(context, clustering.mean_edge_mm) : p.getDouble("fit_radius");
     analysis::ResidualDetector detector;
     detector.setInputMesh(context.data.mesh);
     detector.setFitRadius(radius);
@@ -32,11 +32,10 @@ struct ResidualStage {
     auto deviation = std::make_shared<std::vector<float>>(detector.residuals().begin(), detector.residuals().end());
     context.data.vertex_deviation = deviation;
     context.data.deviation_of = context.data.mesh;
-    const double tolerance = p.isAuto("cluster_tolerance") ? 2.0 * edge : p.getDouble("cluster_tolerance");
-    const auto clusters = segmentation::clusterVertexSets(*context.data.mesh, {above, below}, tolerance,
+    const auto clusters = segmentation::clusterVertexSets(*context.data.mesh, {above, below}, clustering.tolerance_mm,
                                                           static_cast<std::size_t>(min_points));
     auto segments = std::make_shared<segmentation::SegmentSet>(segmentation::segmentsFromClusters(
-        *context.data.mesh, clusters, static_cast<int>(p.getInt("ring_steps")), context.vertexAdjacency().get()));
+        *context.data.mesh, clusters, clustering.ring_steps, context.vertexAdjacency().get()));
     const auto& s = detector.stats();
     auto& report = context.stageReport();
     report["fit_radius_mm"] = s.fit_radius_mm;
@@ -62,30 +61,27 @@ struct ResidualStage {
 }  // namespace
 
 void registerAnalysisResidual(StageRegistry& registry) {
+  std::vector<ParamSpec> params = {
+      ParamSpec::realAuto("fit_radius", "radius of the reference fit, mm; auto: --max-size (twice the largest radius), at "
+                                        "least 10 mean mesh edges", 0.001, 1e6),
+      ParamSpec::real("k", 4.0, "threshold in robust noise sigmas (1.4826 MAD of the residuals)", 0, 1000),
+      ParamSpec::real("fine_scale", 0.0,
+                      "a second reference over this fraction of fit_radius, used where the large one scatters more than "
+                      "twice as much (it does not follow the panel there: a design line, a recess); 0: none (the default: 0.5 found more on the corpus's train split but reported a real door's design line)", 0, 1),
+      ParamSpec::choice("noise", "local", {"local", "global"},
+                        "whose noise sigma a vertex is judged by: its own fit neighbourhood's (local; kept between a quarter "
+                        "of the whole mesh's and the whole mesh's) or the whole mesh's (global)"),
+      ParamSpec::real("min_depth", 0.0, "flag only residuals at least this large as well, mm", 0, 1e6)};
+  for (auto& c : clusteringParams()) params.push_back(std::move(c));
+  params.push_back(ParamSpec::boolean("add", false,
+                                      "add these segments to those found before (segmentation.blobs) instead of replacing them: the "
+                                      "default chain's second detector, for dents too shallow to spread the normals"));
   registry.add(makeStageInfo<ResidualStage>(
       "analysis.residual",
       "Baseline (Doring et al. 2004, surface-defect maps): each vertex's distance from a local quadric fitted robustly over "
       "a radius larger than the largest deformation; vertices beyond k robust noise sigmas flagged, Euclidean clusters "
       "per sign as segments (for classification.*).",
-      {ParamSpec::realAuto("fit_radius", "radius of the reference fit, mm; auto: --max-size (twice the largest radius), at "
-                                         "least 10 mean mesh edges", 0.001, 1e6),
-       ParamSpec::real("k", 4.0, "threshold in robust noise sigmas (1.4826 MAD of the residuals)", 0, 1000),
-       ParamSpec::real("fine_scale", 0.0,
-                       "a second reference over this fraction of fit_radius, used where the large one scatters more than "
-                       "twice as much (it does not follow the panel there: a design line, a recess); 0: none (the default: 0.5 found more on the corpus's train split but reported a real door's design line)", 0, 1),
-       ParamSpec::choice("noise", "local", {"local", "global"},
-                         "whose noise sigma a vertex is judged by: its own fit neighbourhood's (local; kept between a quarter "
-                         "of the whole mesh's and the whole mesh's) or the whole mesh's (global)"),
-       ParamSpec::real("min_depth", 0.0, "flag only residuals at least this large as well, mm", 0, 1e6),
-       ParamSpec::realAuto("cluster_tolerance", "Euclidean clustering distance, mm; auto: 2 mean mesh edges", 0.001, 1e6),
-       ParamSpec::realAuto("min_cluster_size",
-                           "fewest flagged vertices in a segment; auto: a tenth of the vertices in a --min-size disc, at least 5",
-                           1, 1e9),
-       ParamSpec::integer("ring_steps", 3, "mesh-edge steps outside a segment that give its surrounding points", 1, 100),
-       ParamSpec::boolean("add", false,
-                          "add these segments to those found before (segmentation.blobs) instead of replacing them: the "
-                          "default chain's second detector, for dents too shallow to spread the normals")},
-      bits(DataKind::Mesh), bits(DataKind::Segments), false));
+      std::move(params), bits(DataKind::Mesh), bits(DataKind::Segments), false));
 }
 
 }  // namespace dingdent::pipeline::stages

@@ -11,6 +11,7 @@
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
 #include "dingdent/filters/panel_crown.h"
+#include "dingdent/geometry/mesh_topology.h"
 #include "dingdent/pipeline/outside.h"
 
 namespace dingdent::pipeline::stages {
@@ -50,6 +51,23 @@ void setSegments(RunContext& context, std::shared_ptr<const segmentation::Segmen
 double autoMinClusterSize(const RunContext& context, double mean_edge_mm) {
   const double disc_vertices = M_PI * 0.25 * context.min_size_mm * context.min_size_mm / (mean_edge_mm * mean_edge_mm);
   return std::max(5.0, std::round(0.1 * disc_vertices));
+}
+
+std::vector<ParamSpec> clusteringParams() {
+  return {ParamSpec::realAuto("cluster_tolerance", "Euclidean clustering distance, mm; auto: 2 mean mesh edges", 0.001, 1e6),
+          ParamSpec::realAuto("min_cluster_size",
+                              "fewest flagged vertices in a segment; auto: a tenth of the vertices in a --min-size disc, at least 5",
+                              1, 1e9),
+          ParamSpec::integer("ring_steps", 3, "mesh-edge steps outside a segment that give its surrounding points", 1, 100)};
+}
+
+VertexClustering vertexClustering(const RunContext& context, const Parameters& p, const char* stage) {
+  VertexClustering c;
+  c.mean_edge_mm = geometry::meanEdgeLength(requireMesh(context, stage, "to analyse"));
+  c.tolerance_mm = p.isAuto("cluster_tolerance") ? 2.0 * c.mean_edge_mm : p.getDouble("cluster_tolerance");
+  c.min_points = p.isAuto("min_cluster_size") ? autoMinClusterSize(context, c.mean_edge_mm) : p.getDouble("min_cluster_size");
+  c.ring_steps = static_cast<int>(p.getInt("ring_steps"));
+  return c;
 }
 
 double autoResidualFitRadius(const RunContext& context, double mean_edge_mm) {

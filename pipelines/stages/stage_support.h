@@ -66,6 +66,19 @@ void setSegments(RunContext& context, std::shared_ptr<const segmentation::Segmen
 // --min-size disc holds at the mesh's mean edge length, at least 5.
 double autoMinClusterSize(const RunContext& context, double mean_edge_mm);
 
+// How a per-vertex detector (analysis.curvature, analysis.residual) clusters its flagged
+// vertices into segments: the parameters both declare (clusteringParams(), last among theirs
+// but for what follows them) and their values, auto ones derived from the mesh's mean edge.
+struct VertexClustering {
+  double mean_edge_mm = 0.0;
+  double tolerance_mm = 0.0;   // cluster_tolerance; auto: 2 mean mesh edges
+  double min_points = 0.0;     // min_cluster_size; auto: autoMinClusterSize
+  int ring_steps = 3;
+};
+std::vector<ParamSpec> clusteringParams();
+// Requires the context's mesh (InputError "there is no mesh to analyse" from `stage`).
+VertexClustering vertexClustering(const RunContext& context, const Parameters& p, const char* stage);
+
 // analysis.residual's reference radius when fit_radius is auto (and the deviation writers.ply
 // fits when the chain had no residual stage): --max-size, at least 10 mean mesh edges.
 double autoResidualFitRadius(const RunContext& context, double mean_edge_mm);

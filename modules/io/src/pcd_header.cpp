@@ -99,14 +99,11 @@ bool readHeaderLine(const std::string& path, const std::vector<std::string_view>
 // The header's lines up to and including DATA, rejecting what PCL's parser would read
 // otherwise than we do. Returns the offset of the data (the byte after the DATA line).
 std::size_t readHeaderLines(const std::string& path, const std::string& head, PcdHeader& h, HeaderLines& seen) {
-  std::size_t pos = 0;
-  std::size_t line_no = 0;
-  while (pos < head.size()) {
-    std::size_t end = head.find('\n', pos);
-    if (end == std::string::npos) break;  // an unfinished header line
-    const std::string_view line(head.data() + pos, end - pos);
-    pos = end + 1;
-    ++line_no;
+  TextLines lines(head);
+  std::string_view line;
+  while (lines.next(line)) {
+    if (!lines.complete()) break;  // an unfinished header line
+    const std::size_t line_no = lines.number();
     if (std::find(line.begin(), line.end(), '\0') != line.end())
       throw InputError(path, "not a PCD file (binary bytes in the header, line " + std::to_string(line_no) + ")");
     const auto words = splitWords(line);
@@ -121,18 +118,15 @@ std::size_t readHeaderLines(const std::string& path, const std::string& head, Pc
     if (readHeaderLine(path, words, line_no, h, seen)) break;
   }
   if (!seen.have_data) throw InputError(path, "not a PCD file (no complete header ending in a DATA line)");
-  return pos;
+  return lines.offset();
 }
 
 // PCL's header parser does not stop at DATA: it reads on, skipping empty, comment and VERSION
 // lines, and takes any line starting with a header keyword as more header (a FIELDS line in
 // binary data made it read out of bounds: found by fuzzing, tests/fuzz/regressions/pcd/).
 void rejectMoreHeaderAfterData(const std::string& path, const std::string& head, std::size_t pos) {
-  for (std::size_t p = pos; p < head.size();) {
-    std::size_t e = head.find('\n', p);
-    if (e == std::string::npos) e = head.size();
-    const std::string_view next(head.data() + p, e - p);
-    p = e + 1;
+  TextLines lines(head, pos);
+  for (std::string_view next; lines.next(next);) {
     const std::size_t t = next.find_first_not_of(" \t\r\v\f");
     const std::string_view token = t == std::string_view::npos ? std::string_view() : next.substr(t);
     if (next.empty() || token.substr(0, 1) == "#" || token.substr(0, 7) == "VERSION") continue;
@@ -190,13 +184,9 @@ void checkAsciiData(const std::string& path, const PcdHeader& h) {
   if (!looksLikeText(all.substr(h.data_offset)))
     throw InputError(path, "ASCII PCD data contains binary bytes");
   std::uint64_t lines = 0;
-  std::size_t p = h.data_offset;
-  while (p < all.size()) {
-    std::size_t e = all.find('\n', p);
-    if (e == std::string::npos) e = all.size();
-    if (all.find_first_not_of(" \t\r", p) < e) ++lines;
-    p = e + 1;
-  }
+  TextLines data(all, h.data_offset);
+  for (std::string_view line; data.next(line);)
+    if (line.find_first_not_of(" \t\r") != std::string_view::npos) ++lines;
   if (lines < h.points)
     throw InputError(path, "truncated ASCII PCD: the header declares " + std::to_string(h.points) + " points but the data has " +
                                std::to_string(lines) + " lines");

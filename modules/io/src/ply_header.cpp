@@ -139,15 +139,14 @@ void walkBinary(const std::string& path, std::uintmax_t file_size, const PlyHead
 void walkAscii(const std::string& path, const PlyHeader& h) {
   const std::string all = readFileBytes(path);
   if (!looksLikeText(all.substr(h.data_offset))) throw InputError(path, "ASCII PLY data contains binary bytes");
-  std::size_t pos = h.data_offset;
-  std::size_t line_no = static_cast<std::size_t>(std::count(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(h.data_offset), '\n'));
+  const std::size_t header_lines =
+      static_cast<std::size_t>(std::count(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(h.data_offset), '\n'));
+  TextLines data(all, h.data_offset);
+  std::size_t line_no = header_lines;
   auto nextLine = [&](std::vector<std::string_view>& words) {
-    while (pos < all.size()) {
-      std::size_t end = all.find('\n', pos);
-      if (end == std::string::npos) end = all.size();
-      ++line_no;
-      words = splitWords(std::string_view(all.data() + pos, end - pos));
-      pos = end + 1;
+    for (std::string_view line; data.next(line);) {
+      line_no = header_lines + data.number();
+      words = splitWords(line);
       if (!words.empty()) return true;
     }
     return false;
@@ -208,15 +207,12 @@ PlyHeader checkPlyFile(const std::string& path, std::uintmax_t file_size) {
   if (head.compare(0, 3, "ply") != 0 || head.size() < 4 || !(head[3] == '\n' || head[3] == '\r'))
     throw InputError(path, "not a PLY file (it does not start with 'ply')");
   PlyHeader h;
-  std::size_t pos = 0;
   bool ended = false;
-  std::size_t line_no = 0;
-  while (pos < head.size()) {
-    const std::size_t end = head.find('\n', pos);
-    if (end == std::string::npos) break;
-    const std::string_view line(head.data() + pos, end - pos);
-    pos = end + 1;
-    ++line_no;
+  TextLines lines(head);
+  std::string_view line;
+  while (lines.next(line)) {
+    if (!lines.complete()) break;  // an unfinished header line
+    const std::size_t line_no = lines.number();
     if (std::find(line.begin(), line.end(), '\0') != line.end())
       throw InputError(path, "malformed PLY header (binary bytes in line " + std::to_string(line_no) + ")");
     const auto words = splitWords(line);
@@ -262,7 +258,7 @@ PlyHeader checkPlyFile(const std::string& path, std::uintmax_t file_size) {
   }
   if (!ended) throw InputError(path, "malformed PLY header (no end_header line)");
   if (h.format.empty()) throw InputError(path, "malformed PLY header (no format line)");
-  h.data_offset = pos;
+  h.data_offset = lines.offset();
   const PlyElement* vertex = h.find("vertex");
   if (!vertex) throw InputError(path, "PLY file has no vertex element");
   for (const char* c : {"x", "y", "z"}) {

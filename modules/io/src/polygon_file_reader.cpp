@@ -37,14 +37,12 @@ void checkObjText(const std::string& path) {
   int form = -1;  // bit 1: texture references, bit 2: normal references
   bool normals_follow_vertices = true;  // no face pairs vertex i with a normal other than i
   std::size_t form_line = 0;
-  std::size_t pos = 0, line_no = 0;
+  TextLines lines(all);
+  std::string_view line;
   static const char* const kKindName[3] = {"vertex", "texture coordinate", "normal"};
-  while (pos < all.size()) {
-    std::size_t end = all.find('\n', pos);
-    if (end == std::string::npos) end = all.size();
-    const auto words = splitWords(std::string_view(all.data() + pos, end - pos));
-    pos = end + 1;
-    ++line_no;
+  while (lines.next(line)) {
+    const std::size_t line_no = lines.number();
+    const auto words = splitWords(line);
     if (words.empty()) continue;
     const std::string where = path + ":" + std::to_string(line_no);
     if (words[0] == "v" || words[0] == "vn") {
@@ -116,13 +114,12 @@ void checkObjText(const std::string& path) {
 // ASCII STL: every "vertex" line holds three numbers (VTK's parser would take a bad token
 // for something else without saying so), and the vertices come in threes.
 void checkAsciiStlVertices(const std::string& path, const std::string& all) {
-  std::size_t pos = 0, line_no = 0, vertices = 0;
-  while (pos < all.size()) {
-    std::size_t end = all.find('\n', pos);
-    if (end == std::string::npos) end = all.size();
-    const auto words = splitWords(std::string_view(all.data() + pos, end - pos));
-    pos = end + 1;
-    ++line_no;
+  std::size_t vertices = 0;
+  TextLines lines(all);
+  std::string_view line;
+  while (lines.next(line)) {
+    const std::size_t line_no = lines.number();
+    const auto words = splitWords(line);
     if (words.empty() || words[0] != "vertex") continue;
     const std::string where = path + ":" + std::to_string(line_no);
     if (words.size() != 4) throw InputError(where, "a vertex line needs 3 numbers");

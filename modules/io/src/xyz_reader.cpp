@@ -25,15 +25,11 @@ RawScan readXyz(const std::string& path, std::uintmax_t) {
   raw.format = "xyz";
   int columns = 0;  // 3 or 6 once the first point line is seen
   std::size_t first_line = 0;
-  std::size_t pos = all.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // a UTF-8 byte order mark
-  std::size_t line_no = 0;
+  detail::TextLines lines(all, all.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0);  // after a UTF-8 byte order mark
+  std::string_view line;
   std::string_view tokens[7];
-  while (pos < all.size()) {
-    std::size_t end = all.find('\n', pos);
-    if (end == std::string::npos) end = all.size();
-    std::string_view line(all.data() + pos, end - pos);
-    pos = end + 1;
-    ++line_no;
+  while (lines.next(line)) {
+    const std::size_t line_no = lines.number();
     const std::size_t hash = line.find('#');
     if (hash != std::string_view::npos) line = line.substr(0, hash);
     int count = 0;
