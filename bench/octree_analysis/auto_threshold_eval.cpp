@@ -32,7 +32,7 @@ std::vector<Scenario> scenarios() {
     s.size_y = 300;
     s.spacing = 1.0f;
     s.noise = 0.02f;
-    s.bells = {{80, 80, 20, 0.5f}, {250, 200, 40, 1.0f}, {320, 90, 30, -0.7f}, {150, 220, 15, 0.3f}};
+    s.bumps = {{80, 80, 20, -0.5f}, {250, 200, 40, -1.0f}, {320, 90, 30, 0.7f}, {150, 220, 15, -0.3f}};
     return s;
   };
   {
@@ -85,7 +85,7 @@ Score score(const analysis::OctreeAnalysisResult& r, const test::PanelSpec& spec
   Score sc;
   const auto& level = *r.level(r.analysis_level);
   const double cell = level.cell_size;
-  std::vector<int> hit(spec.bells.size(), 0);
+  std::vector<int> hit(spec.bumps.size(), 0);
   for (const auto& n : level.nodes) {
     if (!(n.weight > 0)) continue;
     ++sc.nodes;
@@ -95,8 +95,8 @@ Score score(const analysis::OctreeAnalysisResult& r, const test::PanelSpec& spec
     const auto c = n.cell();
     const double x = r.origin.x() + (c.x + 0.5) * cell, y = r.origin.y() + (c.y + 0.5) * cell;
     bool near = false;
-    for (std::size_t b = 0; b < spec.bells.size(); ++b) {
-      const double d = std::hypot(x - spec.bells[b].x, y - spec.bells[b].y), R = 0.5 * spec.bells[b].diameter;
+    for (std::size_t b = 0; b < spec.bumps.size(); ++b) {
+      const double d = std::hypot(x - spec.bumps[b].cx, y - spec.bumps[b].cy), R = 0.5 * spec.bumps[b].diameter;
       if (d <= R) hit[b] = 1;
       if (d <= R + 0.75 * cell) near = true;
     }
@@ -104,7 +104,7 @@ Score score(const analysis::OctreeAnalysisResult& r, const test::PanelSpec& spec
     if (!near) ++sc.far;
   }
   for (int h : hit) sc.detected += h;
-  sc.total = static_cast<int>(spec.bells.size());
+  sc.total = static_cast<int>(spec.bumps.size());
   return sc;
 }
 

@@ -158,7 +158,7 @@ int weightingMode(bool noisy_fine) {
   spec.size_x = spec.size_y = 256;
   spec.spacing = 2.0f;
   spec.noise = 0.02f;
-  spec.bells = {{64, 64, 24, 1.0f}, {64, 190, 16, 0.6f}, {190, 64, 24, 1.0f}, {190, 190, 16, 0.6f}};
+  spec.bumps = {{64, 64, 24, -1.0f}, {64, 190, 16, -0.6f}, {190, 64, 24, -1.0f}, {190, 190, 16, -0.6f}};
   geometry::TriangleMesh m = test::makePanel(spec);
   for (int round = 0; round < 2; ++round) {
     const std::size_t n = m.triangleCount();
@@ -175,8 +175,8 @@ int weightingMode(bool noisy_fine) {
   }
   auto mesh = std::make_shared<const geometry::TriangleMesh>(std::move(m));
   Truth t;
-  for (const auto& b : spec.bells) {
-    t.centers.emplace_back(b.x, b.y, 0.0);
+  for (const auto& b : spec.bumps) {
+    t.centers.emplace_back(b.cx, b.cy, 0.0);
     t.radii.push_back(0.5 * b.diameter);
   }
   std::printf("%zu triangles (right half 16x denser)\n\n", mesh->triangleCount());

@@ -11,7 +11,7 @@
 
 #include "bump.h"
 #include "dingdent/geometry/triangle_mesh.h"
-#include "test_support.h"
+#include "grid_triangles.h"
 
 namespace dingdent::test {
 

@@ -100,14 +100,4 @@ geometry::TriangleMesh makeGridMesh(int n, float h) {
   return mesh;
 }
 
-void addGridTriangles(geometry::TriangleMesh& mesh, int nx, int ny) {
-  mesh.triangles.reserve(mesh.triangles.size() + 2 * static_cast<std::size_t>(std::max(0, nx - 1)) * std::max(0, ny - 1));
-  for (int j = 0; j + 1 < ny; ++j)
-    for (int i = 0; i + 1 < nx; ++i) {
-      const int a = j * nx + i, b = a + 1, c = a + nx, d = c + 1;
-      mesh.triangles.emplace_back(a, b, d);
-      mesh.triangles.emplace_back(a, d, c);
-    }
-}
-
 }  // namespace dingdent::test

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dingdent/geometry/triangle_mesh.h"
+#include "grid_triangles.h"
 
 namespace dingdent::test {
 
@@ -58,8 +59,5 @@ std::string readTextFile(const std::filesystem::path& path);
 // A regular grid of n x n vertices with spacing h in the z = 0 plane, 2 (n-1)^2 triangles
 // wound counter-clockwise seen from +z.
 geometry::TriangleMesh makeGridMesh(int n, float h);
-// The triangles of a grid of nx x ny vertices numbered row by row (vertex j nx + i at column
-// i, row j): two per cell, counter-clockwise seen from +z when rows run along +y.
-void addGridTriangles(geometry::TriangleMesh& mesh, int nx, int ny);
 
 }  // namespace dingdent::test
