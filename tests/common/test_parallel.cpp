@@ -13,6 +13,10 @@
 
 #include "dingdent/common/parallel.h"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace {
 
 // Restores the process-wide count and OMP_NUM_THREADS after each test.
@@ -70,6 +74,9 @@ TEST_F(ThreadCountRule, RequestedThenProcessWideThenEnvironmentThenCores) {
   EXPECT_EQ(dingdent::threadCount(2), 2) << "a class's own count wins over both";
   EXPECT_EQ(dingdent::ParallelLoops().threads(), 7);
   EXPECT_EQ(dingdent::ParallelLoops(1).threads(), 1);
+#ifdef _OPENMP
+  EXPECT_EQ(omp_get_max_threads(), 7) << "plain OpenMP regions keep to --threads too";
+#endif
 }
 
 TEST_F(ThreadCountRule, OneThreadRunsEverythingOnTheCaller) {

@@ -11,7 +11,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
-#elif defined(_OPENMP)
+#endif
+#if defined(_OPENMP)
 #include <omp.h>
 #endif
 
@@ -44,7 +45,14 @@ int availableCores() {
 
 }  // namespace
 
-void setThreadCount(int threads) { g_threads.store(std::max(0, threads)); }
+void setThreadCount(int threads) {
+  g_threads.store(std::max(0, threads));
+  // The few plain OpenMP regions (vertex adjacency, the residual fits, the classifier) and
+  // PCL's *OMP classes built without a count take OpenMP's default: the same count then.
+#if defined(_OPENMP)
+  if (threads > 0) omp_set_num_threads(threads);
+#endif
+}
 
 int threadCount(int requested) {
   if (requested > 0) return requested;

@@ -19,6 +19,8 @@
 namespace dingdent {
 
 // The process-wide count (rule 2); 0 clears it. Call before starting work, from one thread.
+// A positive count is also OpenMP's default from then on (omp_set_num_threads), so plain
+// OpenMP regions keep to the rule as well.
 void setThreadCount(int threads);
 // The count a loop asked for `requested` threads (<= 0: the default) runs on; at least 1.
 int threadCount(int requested = 0);
