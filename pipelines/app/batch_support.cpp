@@ -23,6 +23,8 @@
 #include "option_values.h"
 #include "text_file.h"
 #include "dingdent/common/error.h"
+#include "dingdent/common/format.h"
+#include "dingdent/common/parallel.h"
 #include "dingdent/io/scan_reader.h"
 #include "dingdent/pipeline/chain.h"
 #include "dingdent/pipeline/memory_estimate.h"
@@ -62,15 +64,8 @@ std::string lastError(const fs::path& log) {
   return found;
 }
 
-std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += (c == '\n' || c == '\r') ? ' ' : c;
-  }
-  return out + "\"";
-}
+// A summary.csv cell: one line per scan, so an error's line breaks become spaces.
+std::string csvField(const std::string& s) { return csvCell(s, CsvNewlines::AsSpaces); }
 
 std::string describeStatus(int status) {
   if (WIFSIGNALED(status)) {
@@ -116,8 +111,9 @@ BatchSetup setupBatch(const BatchArgs& a, const std::string& input_dir) {
   if (a.units != "mm") common.insert(common.end(), {"--units", a.units});  // mm: each scan's header may state its own
   common.insert(common.end(), {"--max-memory", std::to_string(budget / static_cast<std::uint64_t>(a.jobs))});
   for (const auto& o : a.overrides) common.insert(common.end(), {"--set", o});
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  if (a.jobs > 1) setup.omp_threads = std::to_string(std::max(1u, cores / static_cast<unsigned>(a.jobs)));
+  // The threads of the whole batch (dingdent::threadCount's rule: --threads, OMP_NUM_THREADS,
+  // the cores) shared among its concurrent scans.
+  common.insert(common.end(), {"--threads", std::to_string(std::max(1, threadCount() / a.jobs))});
   return setup;
 }
 
@@ -192,7 +188,6 @@ pid_t startScan(const ScanJob& job, const BatchSetup& setup) {
     ::dup2(fd, 1);
     ::dup2(fd, 2);
   }
-  if (!setup.omp_threads.empty()) ::setenv("OMP_NUM_THREADS", setup.omp_threads.c_str(), 0);
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

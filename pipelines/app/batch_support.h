@@ -31,7 +31,6 @@ struct BatchArgs {
 struct BatchSetup {
   std::filesystem::path input_dir, output_dir;
   std::vector<std::string> run_args;  // `run`'s options after INPUT --output DIR, the same for every scan
-  std::string omp_threads;            // OMP_NUM_THREADS for each scan ("" : inherit)
   // --progress json: each scan's process writes its progress lines, with its index and name,
   // to the batch's stderr (fd 3 in the child), and a finished scan is a JSON line too.
   bool progress_json = false;

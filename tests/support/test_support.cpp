@@ -96,12 +96,7 @@ geometry::TriangleMesh makeGridMesh(int n, float h) {
   geometry::TriangleMesh mesh;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) mesh.vertices.emplace_back(i * h, j * h, 0.0f);
-  for (int j = 0; j + 1 < n; ++j)
-    for (int i = 0; i + 1 < n; ++i) {
-      const int a = j * n + i, b = a + 1, c = a + n, d = c + 1;
-      mesh.triangles.emplace_back(a, b, d);
-      mesh.triangles.emplace_back(a, d, c);
-    }
+  addGridTriangles(mesh, n, n);
   return mesh;
 }
 

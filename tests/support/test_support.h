@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dingdent/geometry/triangle_mesh.h"
+#include "grid_triangles.h"
 
 namespace dingdent::test {
 
