@@ -60,18 +60,30 @@ void addVisibleWall(Cloud& cloud, const Cloud& wall, float w, float h, const Eig
   }
 }
 
+// A 200 x 150 mm panel at z = 0 (1 mm spacing) and the part of a wall 150 mm behind it over
+// [wx, wx + ww] x [wy, wy + wh] that the viewpoint (100, 75, 600) sees around the panel.
+CloudPtr panelBeforeWall(float wx, float wy, float ww, float wh, float wall_step, unsigned seed) {
+  auto cloud = std::make_shared<Cloud>();
+  addSheet(*cloud, 0, 0, 200, 150, 0, 1.0f, seed);
+  Cloud wall;
+  addSheet(wall, wx, wy, ww, wh, -150, wall_step, seed + 1);
+  addVisibleWall(*cloud, wall, 200, 150, Eigen::Vector3f(100, 75, 600));
+  return cloud;
+}
+std::size_t panelSheetPoints() {
+  Cloud sheet;
+  addSheet(sheet, 0, 0, 200, 150, 0, 1.0f, 1);
+  return sheet.size();
+}
+
 }  // namespace
 
 TEST(PanelSelection, PanelInFrontOfALargerWallIsKept) {
   // The wall is 150 mm behind and larger than the panel in points and in solid angle; the
   // panel hides the part of it behind it, as a scanner sees it.
-  auto cloud = std::make_shared<Cloud>();
-  addSheet(*cloud, 0, 0, 200, 150, 0, 1.0f, 1);
-  const std::size_t panel_points = cloud->size();
-  Cloud wall;
-  addSheet(wall, -250, -200, 700, 550, -150, 2.0f, 2);
+  const auto cloud = panelBeforeWall(-250, -200, 700, 550, 2.0f, 1);
+  const std::size_t panel_points = panelSheetPoints();
   const Eigen::Vector3f viewpoint(100, 75, 600);
-  addVisibleWall(*cloud, wall, 200, 150, viewpoint);
   const auto r = select(cloud, viewpoint);
   ASSERT_EQ(r.panel->size(), panel_points);
   EXPECT_EQ(r.decided_by, "in front of the largest");
@@ -123,13 +135,9 @@ TEST(PanelSelection, NeighbourAcrossAGapIsLeftOutAndASeedPicksIt) {
 TEST(PanelSelection, AWallSeenOnlyOnTwoSidesOfThePanelIsStillBehindIt) {
   // The panel stands before the wall's corner: the wall shows left of it and below it only
   // (the scan's frame clips the rest), yet it is 150 mm behind: the background.
-  auto cloud = std::make_shared<Cloud>();
-  addSheet(*cloud, 0, 0, 200, 150, 0, 1.0f, 21);
-  const std::size_t panel_points = cloud->size();
-  Cloud wall;
-  addSheet(wall, -300, -250, 450, 350, -150, 1.5f, 22);
+  const auto cloud = panelBeforeWall(-300, -250, 450, 350, 1.5f, 21);
+  const std::size_t panel_points = panelSheetPoints();
   const Eigen::Vector3f viewpoint(100, 75, 600);
-  addVisibleWall(*cloud, wall, 200, 150, viewpoint);
   const auto r = select(cloud, viewpoint);
   EXPECT_EQ(r.decided_by, "in front of the largest");
   EXPECT_EQ(r.kept.points, panel_points);
