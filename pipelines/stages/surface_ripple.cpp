@@ -19,13 +19,13 @@ namespace {
 // residuals it was fitted to are measured along the reference's normal).
 geometry::TriangleMesh::Ptr withoutWave(const geometry::TriangleMesh& mesh, const analysis::PlaneWave& wave) {
   auto out = std::make_shared<geometry::TriangleMesh>(mesh);
-  geometry::TriangleMesh normals = mesh;
-  geometry::computeVertexNormalsFromFaces(normals);
+  geometry::computeVertexNormalsFromFaces(*out);  // the normals the vertices move along
   for (std::size_t v = 0; v < out->vertices.size(); ++v) {
     const double height = wave.at(mesh.vertices[v].cast<double>()) - wave.c;
-    out->vertices[v] -= (normals.vertex_normals[v].cast<double>() * height).cast<float>();
+    out->vertices[v] -= (out->vertex_normals[v].cast<double>() * height).cast<float>();
   }
-  if (!mesh.vertex_normals.empty()) geometry::computeVertexNormalsFromFaces(*out);
+  if (mesh.vertex_normals.empty()) out->vertex_normals.clear();
+  else geometry::computeVertexNormalsFromFaces(*out);  // the moved surface's own
   return out;
 }
 

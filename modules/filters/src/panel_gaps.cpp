@@ -64,29 +64,34 @@ bool GapMeter::fartherThan(const Cloud& other, double distance_mm) const {
 std::optional<GapView> GapMeter::measure(const Cloud& other, const Eigen::Vector3f& viewpoint, double spacing,
                                          double max_width_mm) const {
   // The other surface's points by their distance to this one, the nearest kRimPoints kept.
-  std::vector<std::pair<float, int>> near;  // (squared distance, index in other)
+  struct Near {
+    float d2;
+    int other, surface;  // the point of `other` and its nearest point on this surface
+    bool operator<(const Near& n) const { return d2 < n.d2 || (d2 == n.d2 && other < n.other); }
+  };
+  std::vector<Near> near;
   const auto margin = static_cast<float>(max_width_mm);
   for (std::size_t i = 0; i < other.size(); ++i)
     if (finite(other[i]) && index_->nearBox(other[i], margin)) {
-      const float d2 = index_->nearest(other[i]).first;
-      if (d2 <= margin * margin) near.emplace_back(d2, static_cast<int>(i));
+      const auto [d2, j] = index_->nearest(other[i]);
+      if (d2 <= margin * margin) near.push_back({d2, static_cast<int>(i), j});
     }
   if (near.empty()) return std::nullopt;
   const std::size_t keep = std::min(near.size(), kRimPoints);
   std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(keep), near.end());
   near.resize(keep);
   GapView gap;
-  gap.width_mm = std::sqrt(static_cast<double>(near.front().first));
+  gap.width_mm = std::sqrt(static_cast<double>(near.front().d2));
   const double rim_depth = gap.width_mm + kRimDepthSpacings * spacing;
-  while (!near.empty() && std::sqrt(static_cast<double>(near.back().first)) > rim_depth) near.pop_back();
+  while (!near.empty() && std::sqrt(static_cast<double>(near.back().d2)) > rim_depth) near.pop_back();
 
   // The direction along the rim: the rim points' principal axis.
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& n : near) mean += other[static_cast<std::size_t>(n.second)].getVector3fMap().cast<double>();
+  for (const auto& n : near) mean += other[static_cast<std::size_t>(n.other)].getVector3fMap().cast<double>();
   mean /= static_cast<double>(near.size());
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
   for (const auto& n : near) {
-    const Eigen::Vector3d d = other[static_cast<std::size_t>(n.second)].getVector3fMap().cast<double>() - mean;
+    const Eigen::Vector3d d = other[static_cast<std::size_t>(n.other)].getVector3fMap().cast<double>() - mean;
     scatter += d * d.transpose();
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> axes(scatter / static_cast<double>(near.size()));
@@ -98,11 +103,9 @@ std::optional<GapView> GapMeter::measure(const Cloud& other, const Eigen::Vector
   // the chord to the nearest point of this surface and the rim direction.
   std::vector<double> incidence;
   for (const auto& n : near) {
-    const auto& o = other[static_cast<std::size_t>(n.second)];
-    const int nearest = index_->nearest(o).second;
-    if (nearest < 0) continue;
-    const Eigen::Vector3d a = o.getVector3fMap().cast<double>();
-    const Eigen::Vector3d b = (*surface_)[static_cast<std::size_t>(nearest)].getVector3fMap().cast<double>();
+    if (n.surface < 0) continue;
+    const Eigen::Vector3d a = other[static_cast<std::size_t>(n.other)].getVector3fMap().cast<double>();
+    const Eigen::Vector3d b = (*surface_)[static_cast<std::size_t>(n.surface)].getVector3fMap().cast<double>();
     const Eigen::Vector3d normal = (a - b).cross(along);
     const Eigen::Vector3d ray = 0.5 * (a + b) - viewpoint.cast<double>();
     if (!(normal.norm() > 1e-9 * (a - b).norm()) || !(ray.norm() > 0.0)) continue;
