@@ -31,8 +31,8 @@ add_library(dingdent_pipeline STATIC
 add_library(dingdent::pipeline ALIAS dingdent_pipeline)
 target_include_directories(dingdent_pipeline PUBLIC include PRIVATE stages)
 target_link_libraries(dingdent_pipeline
-  PUBLIC dingdent::geometry dingdent::common dingdent::report nlohmann_json::nlohmann_json
-  PRIVATE dingdent::io dingdent::filters yaml-cpp dingdent_pcl dingdent_warnings)
+  PUBLIC dingdent::geometry dingdent::common dingdent::report dingdent::filters nlohmann_json::nlohmann_json
+  PRIVATE dingdent::io yaml-cpp dingdent_pcl dingdent_warnings)
 foreach(extra surface analysis segmentation classification synth evaluation)
   if(TARGET dingdent_${extra})
     target_link_libraries(dingdent_pipeline PUBLIC dingdent_${extra})

@@ -17,6 +17,7 @@
 #include "dingdent/common/log.h"
 #include "dingdent/common/temporary_output.h"
 #include "dingdent/filters/normal_estimation.h"
+#include "dingdent/filters/point_spacing.h"
 #include "dingdent/geometry/mesh_topology.h"
 #include "dingdent/io/scan_reader.h"
 #include "dingdent/io/scan_writer.h"
@@ -74,7 +75,7 @@ int runReconstruct(const ReconstructArgs& args) {
       log::warn(os.str());
     }
     filters::NormalEstimationSettings settings;
-    settings.radius = args.normal_radius_factor * surface::meanPointSpacing(*cloud);
+    settings.radius = args.normal_radius_factor * filters::meanPointSpacing(*cloud, filters::kSurfaceSpacing);
     if (!(settings.radius > 0.0)) throw InputError(args.input, "fewer than two distinct points: nothing to mesh");
     std::size_t dropped = 0;
     cloud = filters::estimateNormals(*cloud, settings, viewpoint, &dropped);

@@ -29,13 +29,16 @@ DataSet ChainData::available() const {
   return set;
 }
 
-double RunContext::pointSpacing() {
+double RunContext::pointSpacing(const filters::PointSpacingSettings& settings) {
   if (!data.cloud) return 0.0;
-  if (!spacing_ || spacing_of_.lock() != data.cloud) {
-    spacing_ = filters::meanPointSpacing(*data.cloud);
-    spacing_of_ = data.cloud;
+  if (spacings_of_.lock() != data.cloud) {
+    spacings_.clear();
+    spacings_of_ = data.cloud;
   }
-  return *spacing_;
+  for (const auto& s : spacings_)
+    if (s.settings.sample == settings.sample && s.settings.neighbour == settings.neighbour) return s.mm;
+  spacings_.push_back({settings, filters::meanPointSpacing(*data.cloud, settings)});
+  return spacings_.back().mm;
 }
 
 std::shared_ptr<const geometry::VertexAdjacency> RunContext::vertexAdjacency() {

@@ -21,8 +21,12 @@ struct BallPivotingStage {
       throw InputError("surface.ball_pivoting", "the cloud has no normals: put filters.normals before this stage");
     surface::BallPivoting bpa;
     bpa.setInputCloud(context.data.cloud);
-    if (!p.isAuto("radii")) bpa.setRadii(p.getDoubleList("radii"));
-    else bpa.setRadiusFactors(p.getDoubleList("radius_factors"));
+    if (!p.isAuto("radii")) {
+      bpa.setRadii(p.getDoubleList("radii"));
+    } else {
+      bpa.setRadiusFactors(p.getDoubleList("radius_factors"));
+      bpa.setMeanSpacing(context.pointSpacing(filters::kSurfaceSpacing));
+    }
     bpa.setMaxNormalAngle(p.getDouble("max_normal_angle"));
     bpa.setProgressCallback([&context](double fraction) { context.reportProgress(fraction); });
     auto mesh = std::make_shared<geometry::TriangleMesh>();

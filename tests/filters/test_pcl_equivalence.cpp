@@ -239,6 +239,65 @@ TEST(PclEquivalence, MeanPointSpacingEqualsTheKdTreesOnAwkwardClouds) {
   EXPECT_EQ(filters::meanPointSpacing(*with_nan), 0.0) << "one finite point";
 }
 
+// NearestDistinct (the surface module's radii): the mean over the same strided sample of the
+// distance to the nearest point at another position, in double, every point compared.
+double bruteForceDistinctSpacing(const Cloud& cloud, std::size_t sample) {
+  const std::size_t stride = std::max<std::size_t>(1, cloud.size() / std::max<std::size_t>(1, sample));
+  auto finite = [](const pcl::PointNormal& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); };
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < cloud.size(); i += stride) {
+    if (!finite(cloud[i])) continue;
+    const Eigen::Vector3d p(cloud[i].x, cloud[i].y, cloud[i].z);
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& o : cloud) {
+      if (!finite(o)) continue;
+      const double d2 = (Eigen::Vector3d(o.x, o.y, o.z) - p).squaredNorm();
+      if (d2 > 0.0 && d2 < best) best = d2;
+    }
+    if (best < std::numeric_limits<double>::infinity()) {
+      sum += std::sqrt(best);
+      ++n;
+    }
+  }
+  return n ? sum / static_cast<double>(n) : 0.0;
+}
+
+TEST(PclEquivalence, NearestDistinctSpacingIsTheBruteForceMean) {
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  auto doubled = test::makeNoisyPlane(60, 0.5f, 0.02f);  // every point twice
+  const std::size_t half = doubled->size();
+  for (std::size_t i = 0; i < half; ++i) doubled->push_back((*doubled)[i]);
+  auto strays = awkwardScan(9);
+  pcl::PointNormal far{};
+  far.x = 1.0e5f;
+  strays->push_back(far);  // nothing within 100 m: its own distance counts
+  far.y = -1.0e6f;
+  strays->push_back(far);
+  (*strays)[300].x = std::numeric_limits<float>::quiet_NaN();
+  auto duplicates = std::make_shared<Cloud>(3, 1);  // three points at one place: no spacing
+  auto line = std::make_shared<Cloud>();
+  for (int i = 0; i < 3000; ++i) {
+    pcl::PointNormal p{};
+    p.x = 0.3f * float(i) + 0.01f * u(rng);
+    line->push_back(p);
+  }
+  const filters::PointSpacingSettings settings{0, filters::SpacingNeighbour::NearestDistinct};
+  for (const auto& [name, cloud] : std::vector<std::pair<std::string, CloudPtr>>{
+           {"a doubled plane", doubled}, {"strays and a NaN", strays}, {"three duplicates", duplicates}, {"a line", line}})
+    for (std::size_t sample : {std::size_t(1), std::size_t(150), std::size_t(3000)}) {
+      filters::PointSpacingSettings s = settings;
+      s.sample = sample;
+      EXPECT_EQ(filters::meanPointSpacing(*cloud, s), bruteForceDistinctSpacing(*cloud, sample)) << name << ", sample " << sample;
+    }
+  EXPECT_EQ(filters::meanPointSpacing(*duplicates, settings), 0.0);
+  // The two measures differ on duplicates only: the k-d tree's second nearest of a doubled
+  // point is its twin.
+  EXPECT_EQ(filters::meanPointSpacing(*doubled, 3000), 0.0);
+  EXPECT_GT(filters::meanPointSpacing(*doubled, {3000, filters::SpacingNeighbour::NearestDistinct}), 0.4);
+}
+
 TEST(PclEquivalence, MeanPointSpacingIsTheKdTreeNearestNeighbourMean) {
   const auto cloud = awkwardScan(5);
   auto xyz = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();

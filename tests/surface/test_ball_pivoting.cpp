@@ -15,6 +15,7 @@
 #include <limits>
 
 #include "dingdent/common/error.h"
+#include "dingdent/filters/point_spacing.h"
 #include "dingdent/geometry/mesh_topology.h"
 #include "dingdent/surface/ball_pivoting.h"
 #include "surface_test_clouds.h"
@@ -148,7 +149,7 @@ TEST(BallPivoting, LargerRadiusFillsWhatTheSmallerLeft) {
 
 TEST(BallPivoting, RadiusFactorsScaleTheMeasuredSpacing) {
   const auto cloud = test::makeGridCloud(30, 0.5);
-  EXPECT_NEAR(surface::meanPointSpacing(*cloud), 0.5, 1e-6);
+  EXPECT_NEAR(filters::meanPointSpacing(*cloud, filters::kSurfaceSpacing), 0.5, 1e-6);
   BallPivoting bpa;
   bpa.setInputCloud(cloud);
   bpa.setRadiusFactors({2.0, 1.0});
@@ -158,6 +159,29 @@ TEST(BallPivoting, RadiusFactorsScaleTheMeasuredSpacing) {
   EXPECT_NEAR(bpa.stats().radii[0], 0.5, 1e-6);
   EXPECT_NEAR(bpa.stats().radii[1], 1.0, 1e-6);
   EXPECT_EQ(m.triangles.size(), 2u * 29u * 29u);
+  EXPECT_EQ(bpa.stats().mean_spacing, filters::meanPointSpacing(*cloud, filters::kSurfaceSpacing))
+      << "measured with the surface module's settings when none was given";
+}
+
+// A chain hands over the spacing its context measured: the factors multiply that, and
+// nothing is measured again.
+TEST(BallPivoting, RadiusFactorsScaleAGivenSpacing) {
+  const auto cloud = test::makeGridCloud(30, 0.5);
+  BallPivoting bpa;
+  bpa.setInputCloud(cloud);
+  bpa.setRadiusFactors({3.0, 6.0});
+  bpa.setMeanSpacing(0.25);
+  TriangleMesh m;
+  bpa.reconstruct(m);
+  ASSERT_EQ(bpa.stats().radii.size(), 2u);
+  EXPECT_EQ(bpa.stats().mean_spacing, 0.25);
+  EXPECT_EQ(bpa.stats().radii[0], 0.75);
+  EXPECT_EQ(bpa.stats().radii[1], 1.5);
+  EXPECT_EQ(m.triangles.size(), 2u * 29u * 29u);
+  bpa.setRadii({0.4});
+  bpa.reconstruct(m);
+  EXPECT_EQ(bpa.stats().mean_spacing, 0.0) << "explicit radii: no spacing used";
+  EXPECT_EQ(bpa.stats().radii, std::vector<double>{0.4});
 }
 
 TEST(BallPivoting, PolygonMeshOutputMatches) {

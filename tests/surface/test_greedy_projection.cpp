@@ -6,7 +6,7 @@
 
 #include "dingdent/common/error.h"
 #include "dingdent/geometry/mesh_topology.h"
-#include "dingdent/surface/ball_pivoting.h"
+#include "dingdent/filters/point_spacing.h"
 #include "dingdent/surface/greedy_projection.h"
 #include "surface_test_clouds.h"
 
@@ -20,7 +20,7 @@ TEST(GreedyProjection, CoversACurvedPanelWithOrientedTriangles) {
   geometry::TriangleMesh mesh;
   gp3.reconstruct(mesh);
   const auto t = geometry::analyzeTopology(mesh);
-  EXPECT_NEAR(gp3.usedSearchRadius(), 3.0 * surface::meanPointSpacing(*cloud), 1e-9);
+  EXPECT_NEAR(gp3.usedSearchRadius(), 3.0 * filters::meanPointSpacing(*cloud, filters::kSurfaceSpacing), 1e-9);
   EXPECT_GT(t.area, 0.9 * 60.0 * 40.0);
   EXPECT_LT(t.area, 1.01 * 60.0 * 40.0);
   EXPECT_DOUBLE_EQ(geometry::orientationAgreement(mesh), 1.0);

@@ -13,6 +13,7 @@
 #include <optional>
 #include <vector>
 
+#include "dingdent/common/parallel.h"
 #include "bulk_range.h"
 #include "flann_distance.h"
 
@@ -130,15 +131,13 @@ void fillColumns(const Cloud& cloud, std::size_t valid, ColumnGrid& g) {
   }
 }
 
-// The second smallest float squared distance from q to the grid's points (FLANN's d2[1]: q
-// itself is the first), searched ring by ring of columns around q's until no unseen column
-// can hold anything closer. `seen`: how many points were compared (below 2: no answer).
-float secondNearestD2(const ColumnGrid& g, const float q[3], std::size_t& seen) {
+// The ring search both measures share: the grid's points in rings of columns around q's, each
+// handed to `visit`, until `done(bound2)` says no unseen column can hold anything closer
+// (bound2: a lower bound on the squared distance to every point outside the rings so far).
+template <class Visit, class Done>
+void searchRings(const ColumnGrid& g, const float q[3], const Visit& visit, const Done& done) {
   const std::int64_t c0 = g.coordOf(q[g.a0], g.a0, g.n0), c1 = g.coordOf(q[g.a1], g.a1, g.n1);
   const std::int64_t last_ring = std::max(g.n0, g.n1);
-  // The two smallest d2 so far, best[0] <= best[1].
-  float best[2] = {std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity()};
-  seen = 0;
   for (std::int64_t r = 0;; ++r) {
     for (std::int64_t u = c0 - r; u <= c0 + r; ++u) {
       if (u < 0 || u >= g.n0) continue;
@@ -146,50 +145,77 @@ float secondNearestD2(const ColumnGrid& g, const float q[3], std::size_t& seen) 
       for (std::int64_t w = c1 - r; w <= c1 + r; w += (edge_row || r == 0) ? 1 : 2 * r) {
         if (w < 0 || w >= g.n1) continue;
         const std::size_t c = static_cast<std::size_t>(u * g.n1 + w);
-        for (std::uint32_t s = g.start[c]; s < g.start[c + 1]; ++s) {
-          const float d2 = flannDist2(q, &g.pos[3 * std::size_t(s)]);
-          ++seen;
-          if (d2 < best[1]) {
-            if (d2 < best[0]) {
-              best[1] = best[0];
-              best[0] = d2;
-            } else {
-              best[1] = d2;
-            }
-          }
-        }
+        for (std::uint32_t s = g.start[c]; s < g.start[c + 1]; ++s) visit(&g.pos[3 * std::size_t(s)]);
       }
     }
     if (r >= last_ring) break;
-    if (seen >= 2) {
-      // Every point outside rings 0..r is at least this far from q across the columns.
-      const double lo0 = g.lo[g.a0] + static_cast<double>(c0 - r) * g.cell - g.slack;
-      const double hi0 = g.lo[g.a0] + static_cast<double>(c0 + r + 1) * g.cell + g.slack;
-      const double lo1 = g.lo[g.a1] + static_cast<double>(c1 - r) * g.cell - g.slack;
-      const double hi1 = g.lo[g.a1] + static_cast<double>(c1 + r + 1) * g.cell + g.slack;
-      double bound = std::numeric_limits<double>::infinity();
-      if (c0 - r > 0) bound = std::min(bound, double(q[g.a0]) - lo0);
-      if (c0 + r + 1 < g.n0) bound = std::min(bound, hi0 - double(q[g.a0]));
-      if (c1 - r > 0) bound = std::min(bound, double(q[g.a1]) - lo1);
-      if (c1 + r + 1 < g.n1) bound = std::min(bound, hi1 - double(q[g.a1]));
-      // A float d2 is within a few ulps of the exact squared distance.
-      if (bound > 0.0 && bound * bound * (1.0 - 1e-6) > double(best[1])) break;
-    }
+    // Every point outside rings 0..r is at least this far from q across the columns.
+    const double lo0 = g.lo[g.a0] + static_cast<double>(c0 - r) * g.cell - g.slack;
+    const double hi0 = g.lo[g.a0] + static_cast<double>(c0 + r + 1) * g.cell + g.slack;
+    const double lo1 = g.lo[g.a1] + static_cast<double>(c1 - r) * g.cell - g.slack;
+    const double hi1 = g.lo[g.a1] + static_cast<double>(c1 + r + 1) * g.cell + g.slack;
+    double bound = std::numeric_limits<double>::infinity();
+    if (c0 - r > 0) bound = std::min(bound, double(q[g.a0]) - lo0);
+    if (c0 + r + 1 < g.n0) bound = std::min(bound, hi0 - double(q[g.a0]));
+    if (c1 - r > 0) bound = std::min(bound, double(q[g.a1]) - lo1);
+    if (c1 + r + 1 < g.n1) bound = std::min(bound, hi1 - double(q[g.a1]));
+    // A float d2 is within a few ulps of the exact squared distance.
+    if (bound > 0.0 && done(bound * bound * (1.0 - 1e-6))) break;
   }
-  return best[1];
+}
+
+// The second smallest float squared distance from q to the grid's points (FLANN's d2[1]: q
+// itself is the first, a duplicate of q the second at 0). False when there are not two.
+bool kdTreeSecondD2(const ColumnGrid& g, const float q[3], double& d2_out) {
+  // The two smallest d2 so far, best[0] <= best[1].
+  float best[2] = {std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity()};
+  std::size_t seen = 0;
+  searchRings(
+      g, q,
+      [&](const float* p) {
+        const float d2 = flannDist2(q, p);
+        ++seen;
+        if (d2 < best[1]) {
+          if (d2 < best[0]) {
+            best[1] = best[0];
+            best[0] = d2;
+          } else {
+            best[1] = d2;
+          }
+        }
+      },
+      [&](double bound2) { return seen >= 2 && bound2 > double(best[1]); });
+  d2_out = static_cast<double>(best[1]);
+  return seen >= 2;
+}
+
+// The smallest non-zero squared distance from q to the grid's points, in double (the nearest
+// point at another position). False when every point sits at q.
+bool nearestDistinctD2(const ColumnGrid& g, const float q[3], double& d2_out) {
+  const Eigen::Vector3d p(q[0], q[1], q[2]);
+  double best = std::numeric_limits<double>::infinity();
+  searchRings(
+      g, q,
+      [&](const float* o) {
+        const double d2 = (Eigen::Vector3d(o[0], o[1], o[2]) - p).squaredNorm();
+        if (d2 > 0.0 && d2 < best) best = d2;
+      },
+      [&](double bound2) { return bound2 > best; });
+  d2_out = best;
+  return best < std::numeric_limits<double>::infinity();
 }
 
 }  // namespace
 
-// What pcl::KdTreeFLANN's 2 nearest of each sampled point gave (the point itself, then its
-// nearest neighbour: FLANN's d2[1]), bit for bit, without a tree over every point: the points
-// are counted into columns of a 2D grid across the two largest sides of their bounding box
-// (one counting sort), and each sampled point's two smallest float squared distances (itself,
-// 0, and its nearest neighbour, or 0 twice for a duplicate: FLANN's d2[1]) are found ring by
-// ring of columns until no unseen column can hold anything closer. Summed in sample order.
-// Non-finite points are left out and not sampled (the tree was handed them as if valid, and
-// asserted on such a query).
-double meanPointSpacing(const Cloud& cloud, std::size_t sample) {
+// KdTreeSecond: what pcl::KdTreeFLANN's 2 nearest of each sampled point gave (the point
+// itself, then its nearest neighbour: FLANN's d2[1]), bit for bit, without a tree over every
+// point; NearestDistinct: the nearest point elsewhere, in double, as the surface module measured
+// its radii. Both search the same grid: the points are counted into columns of a 2D grid across
+// the two largest sides of their bounding box (one counting sort), and each sampled point's
+// neighbour is searched ring by ring of columns until no unseen column can hold anything
+// closer. Summed in sample order. Non-finite points are left out and not sampled (the tree was
+// handed them as if valid, and asserted on such a query).
+double meanPointSpacing(const Cloud& cloud, const PointSpacingSettings& settings) {
   const std::size_t size = cloud.size();
   if (size < 2) return 0.0;
   ColumnGrid g;
@@ -199,19 +225,24 @@ double meanPointSpacing(const Cloud& cloud, std::size_t sample) {
   chooseColumns(g, valid);
   fillColumns(cloud, valid, g);
 
-  const std::size_t stride = strideFor(size, sample);
+  const bool distinct = settings.neighbour == SpacingNeighbour::NearestDistinct;
+  const std::size_t stride = strideFor(size, settings.sample);
+  const std::size_t samples = (size + stride - 1) / stride;
+  std::vector<double> spacing(samples, -1.0);  // -1: not finite, or no neighbour
+  ParallelLoops(0).forEach(samples, 512, [&](std::size_t s) {
+    const std::size_t i = s * stride;
+    if (g.col_of[i] == kLeftOut) return;
+    const float q[3] = {cloud[i].x, cloud[i].y, cloud[i].z};
+    double d2 = 0.0;
+    if (distinct ? nearestDistinctD2(g, q, d2) : kdTreeSecondD2(g, q, d2)) spacing[s] = std::sqrt(d2);
+  });
   double sum = 0.0;
   std::size_t n = 0;
-  for (std::size_t i = 0; i < size; i += stride) {
-    if (g.col_of[i] == kLeftOut) continue;
-    const float q[3] = {cloud[i].x, cloud[i].y, cloud[i].z};
-    std::size_t seen = 0;
-    const float d2 = secondNearestD2(g, q, seen);
-    if (seen >= 2) {
-      sum += std::sqrt(static_cast<double>(d2));
+  for (const double d : spacing)
+    if (d >= 0.0) {
+      sum += d;
       ++n;
     }
-  }
   return n ? sum / static_cast<double>(n) : 0.0;
 }
 

@@ -19,6 +19,7 @@
 #include "dingdent/common/log.h"
 #include "dingdent/geometry/pcl_conversion.h"
 #include "dingdent/common/parallel.h"
+#include "dingdent/filters/point_spacing.h"
 #include "pivoting_front.h"
 #include "spatial_grid.h"
 
@@ -59,47 +60,6 @@ Points collectPoints(const Cloud& cloud, bool need_normals) {
     pts.bounds.add(&pts.pos[pts.pos.size() - 3]);
   }
   return pts;
-}
-
-double spacingOf(const std::vector<float>& pos, const Bounds& bounds, std::size_t max_samples,
-                 const ParallelLoops& par) {
-  const std::size_t n = pos.size() / 3;
-  if (n < 2) return 0.0;
-  Vec3 ext = bounds.hi - bounds.lo;
-  std::array<double, 3> e = {ext[0], ext[1], ext[2]};
-  std::sort(e.begin(), e.end(), std::greater<double>());
-  if (!(e[0] > 0.0)) return 0.0;
-  const double area = e[0] * std::max(e[1], e[0] * 1e-3);
-  const double cell = 2.0 * std::sqrt(area / double(n));
-  SpatialGrid grid;
-  grid.build(pos, cell, bounds.lo, bounds.hi, par);
-  const std::size_t stride = std::max<std::size_t>(1, n / std::max<std::size_t>(1, max_samples));
-  const std::size_t samples = (n + stride - 1) / stride;
-  std::vector<double> nearest(samples, -1.0);
-  par.forEach(static_cast<std::int64_t>(samples), 512, [&](std::int64_t s) {
-    const std::size_t i = static_cast<std::size_t>(s) * stride;
-    const Vec3 p = load(&pos[3 * i]);
-    for (int ring = 1; ring <= 4; ++ring) {
-      const double reach = ring * cell;
-      double best = std::numeric_limits<double>::infinity();
-      grid.forEachInBox(p - Vec3::Constant(reach), p + Vec3::Constant(reach), [&](std::uint32_t id, const float* q) {
-        const double d2 = (load(q) - p).squaredNorm();
-        if (d2 > 0.0 && d2 < best) best = d2;
-      });
-      if (best <= reach * reach) {
-        nearest[s] = std::sqrt(best);
-        break;
-      }
-    }
-  });
-  double sum = 0.0;
-  std::size_t count = 0;
-  for (double d : nearest)
-    if (d >= 0.0) {
-      sum += d;
-      ++count;
-    }
-  return count ? sum / double(count) : 0.0;
 }
 
 // Internal order: sorted along the first radius's grid, so neighbours sit close in memory
@@ -232,11 +192,6 @@ void pivotLargerRadii(const Points& pts, const std::vector<double>& radii, Pass&
 
 }  // namespace
 
-double meanPointSpacing(const Cloud& cloud, std::size_t max_samples) {
-  const Points pts = collectPoints(cloud, false);
-  return spacingOf(pts.pos, pts.bounds, max_samples, ParallelLoops(0));
-}
-
 void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
   if (!cloud_) throw InputError("ball pivoting", "no input cloud was set");
   for (double r : radii_)
@@ -264,7 +219,7 @@ void BallPivoting::reconstruct(geometry::TriangleMesh& mesh) {
 
   std::vector<double> radii = radii_;
   if (radii.empty()) {
-    stats_.mean_spacing = spacingOf(pts.pos, pts.bounds, 50000, par);
+    stats_.mean_spacing = mean_spacing_ > 0.0 ? mean_spacing_ : filters::meanPointSpacing(cloud, filters::kSurfaceSpacing);
     for (double f : factors_) radii.push_back(f * stats_.mean_spacing);
   }
   std::sort(radii.begin(), radii.end());

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "dingdent/common/error.h"
-#include "dingdent/surface/ball_pivoting.h"
+#include "dingdent/filters/point_spacing.h"
 
 namespace dingdent::surface {
 
@@ -41,7 +41,7 @@ void GreedyProjection::reconstruct(geometry::TriangleMesh& mesh) {
     mesh.vertices.emplace_back(p.x, p.y, p.z);
     mesh.vertex_normals.emplace_back(p.normal_x, p.normal_y, p.normal_z);
   }
-  used_radius_ = search_radius_ > 0.0 ? search_radius_ : search_radius_factor_ * meanPointSpacing(*valid);
+  used_radius_ = search_radius_ > 0.0 ? search_radius_ : search_radius_factor_ * filters::meanPointSpacing(*valid, filters::kSurfaceSpacing);
   if (valid->size() < 3 || !(used_radius_ > 0.0)) return;
 
   auto tree = std::make_shared<pcl::search::KdTree<pcl::PointNormal>>();

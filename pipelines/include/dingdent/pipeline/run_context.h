@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "dingdent/filters/point_spacing.h"
 #include "dingdent/geometry/cloud_fwd.h"
 #include "dingdent/geometry/triangle_mesh.h"
 #include "dingdent/pipeline/data_kind.h"
@@ -74,9 +75,11 @@ struct RunContext {
   std::filesystem::path output_dir;  // where writers put files (a temporary folder during a run)
   std::vector<std::string> written_files;  // relative to output_dir
 
-  // Mean distance from a point to its nearest neighbour, measured on the current cloud
-  // the first time it is asked for and whenever the cloud has changed since.
-  double pointSpacing();
+  // Mean distance from a point to its nearest neighbour (filters::meanPointSpacing with
+  // `settings`: the filters' measure by default, filters::kSurfaceSpacing for the surface
+  // stages' radii), measured on the current cloud the first time it is asked for with these
+  // settings and whenever the cloud has changed since.
+  double pointSpacing(const filters::PointSpacingSettings& settings = {});
 
   // The vertex adjacency of the current mesh (geometry::buildVertexAdjacency), built the
   // first time it is asked for and whenever the triangles have changed since; null without a
@@ -95,8 +98,12 @@ struct RunContext {
   nlohmann::json current_stage_report = nlohmann::json::object();
 
 private:
-  std::optional<double> spacing_;
-  std::weak_ptr<const Cloud> spacing_of_;  // the cloud the cached spacing belongs to
+  struct MeasuredSpacing {
+    filters::PointSpacingSettings settings;
+    double mm = 0.0;
+  };
+  std::vector<MeasuredSpacing> spacings_;  // of spacings_of_, one per settings asked for
+  std::weak_ptr<const Cloud> spacings_of_;
 };
 
 }  // namespace dingdent::pipeline

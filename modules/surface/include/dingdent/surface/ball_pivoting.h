@@ -40,14 +40,9 @@ struct PolygonMesh;
 
 namespace dingdent::surface {
 
-// Mean distance from a point to its nearest distinct neighbour (mm), measured on at most
-// `max_samples` points picked with a fixed stride (deterministic). Non-finite points are
-// ignored; 0 when fewer than two distinct finite points exist.
-double meanPointSpacing(const Cloud& cloud, std::size_t max_samples = 50000);
-
 struct BallPivotingStats {
   std::vector<double> radii;          // mm, as used, increasing
-  double mean_spacing = 0.0;          // mm; measured only when radius factors were used
+  double mean_spacing = 0.0;          // mm; given or measured, only when radius factors were used
   std::size_t slabs = 0;              // slabs of the first pass
   std::size_t seeds = 0;              // seed triangles found over all passes
   std::vector<std::size_t> triangles_per_radius;  // triangles added by each pass
@@ -71,9 +66,14 @@ public:
   // Explicit ball radii in mm (sorted here). A non-empty list takes precedence over factors.
   void setRadii(std::vector<double> radii_mm) { radii_ = std::move(radii_mm); }
   const std::vector<double>& getRadii() const { return radii_; }
-  // Radii as factors of the measured mean point spacing (used when no explicit radii are set).
+  // Radii as factors of the mean point spacing (used when no explicit radii are set).
   void setRadiusFactors(std::vector<double> factors) { factors_ = std::move(factors); radii_.clear(); }
   const std::vector<double>& getRadiusFactors() const { return factors_; }
+  // The mean point spacing the factors multiply (mm), when it was measured already (a chain's
+  // RunContext::pointSpacing(filters::kSurfaceSpacing)); 0: reconstruct() measures it,
+  // filters::meanPointSpacing(cloud, filters::kSurfaceSpacing).
+  void setMeanSpacing(double mm) { mean_spacing_ = mm; }
+  double getMeanSpacing() const { return mean_spacing_; }
 
   // A triangle is accepted only when its normal makes less than this angle (degrees) with each
   // of its three point normals. 90 is Bernardini's "compatible" (positive dot product).
@@ -101,6 +101,7 @@ private:
   CloudConstPtr cloud_;
   std::vector<double> radii_;
   std::vector<double> factors_{1.5, 3.0};
+  double mean_spacing_ = 0.0;
   double max_normal_angle_deg_ = 90.0;
   unsigned threads_ = 0;
   std::function<void(double)> progress_;
