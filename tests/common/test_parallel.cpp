@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <mutex>
+#include <random>
 #include <set>
 #include <thread>
 #include <vector>
@@ -106,4 +107,48 @@ TEST(ParallelLoops, RangesCoverEachIndexOnceWhateverTheGrain) {
       for (std::int64_t i = 0; i < n; ++i)
         ASSERT_EQ(visits[static_cast<std::size_t>(i)].load(), 1) << "n " << n << " grain " << grain << " index " << i;
     }
+}
+
+// A sort's comparisons, by thread: the sort keeps to the loops' count (a TBB parallel_sort in
+// the default arena would use every core, whatever --threads said).
+std::set<std::thread::id> threadsThatSorted(const dingdent::ParallelLoops& loops, std::vector<std::uint64_t>& v) {
+  std::mutex m;
+  std::set<std::thread::id> ids;
+  std::atomic<std::size_t> calls{0};
+  loops.sort(v.begin(), v.end(), [&](std::uint64_t a, std::uint64_t b) {
+    if (++calls % 64 == 0) {  // often enough to see every thread, rarely enough to stay a sort
+      std::lock_guard<std::mutex> lock(m);
+      ids.insert(std::this_thread::get_id());
+    }
+    return a < b;
+  });
+  return ids;
+}
+
+TEST_F(ThreadCountRule, SortsKeepToTheThreadCount) {
+  std::mt19937_64 rng(5);
+  std::vector<std::uint64_t> data(300000);
+  for (auto& x : data) x = rng() % 50000;  // with ties
+  std::vector<std::uint64_t> expected = data;
+  std::sort(expected.begin(), expected.end());
+
+  dingdent::setThreadCount(1);
+  std::vector<std::uint64_t> v = data;
+  auto ids = threadsThatSorted(dingdent::ParallelLoops(), v);
+  EXPECT_EQ(v, expected);
+  ASSERT_EQ(ids.size(), 1u) << "--threads 1: the caller sorts alone";
+  EXPECT_EQ(*ids.begin(), std::this_thread::get_id());
+
+  for (int threads : {2, 3, 8}) {
+    v = data;
+    ids = threadsThatSorted(dingdent::ParallelLoops(threads), v);
+    EXPECT_EQ(v, expected) << threads << " threads";
+    EXPECT_LE(ids.size(), static_cast<std::size_t>(threads));
+  }
+  for (std::size_t n : {0u, 1u, 5u, 8191u, 8192u, 40001u}) {
+    std::vector<std::uint64_t> small(data.begin(), data.begin() + n), sorted = small;
+    std::sort(sorted.begin(), sorted.end());
+    dingdent::ParallelLoops(3).sort(small.begin(), small.end());
+    EXPECT_EQ(small, sorted) << n << " items";
+  }
 }

@@ -3,7 +3,3 @@ dingdent_test(NAME filters SOURCES test_filters.cpp test_normals.cpp test_pcl_eq
               LIBS dingdent::filters dingdent::pipeline dingdent_pcl)
 # test_neighbour_grid.cpp tests the module's internal grid (modules/filters/src/neighbour_grid.h).
 target_include_directories(test_filters PRIVATE ${PROJECT_SOURCE_DIR}/modules/filters/src)
-if(TARGET TBB::tbb)
-  target_link_libraries(test_filters PRIVATE TBB::tbb)
-  target_compile_definitions(test_filters PRIVATE DINGDENT_HAVE_TBB)
-endif()

@@ -7,9 +7,7 @@
 #include <cmath>
 #include <limits>
 
-#ifdef DINGDENT_HAVE_TBB
-#include <tbb/parallel_sort.h>
-#endif
+#include "dingdent/common/parallel.h"
 
 namespace dingdent::filters::detail {
 namespace {
@@ -77,11 +75,7 @@ NeighbourGrid::NeighbourGrid(const Cloud& cloud, double cell) {
     if (!finite(p)) continue;
     keyed.emplace_back(makeKey(coord(0, p.x), coord(1, p.y), coord(2, p.z)), static_cast<std::uint32_t>(i));
   }
-#ifdef DINGDENT_HAVE_TBB
-  tbb::parallel_sort(keyed.begin(), keyed.end());
-#else
-  std::sort(keyed.begin(), keyed.end());
-#endif
+  ParallelLoops().sort(keyed.begin(), keyed.end());  // (key, index) pairs are unique: one order
   const std::size_t n = keyed.size();
   pos_.resize(3 * n);
   ids_.resize(n);

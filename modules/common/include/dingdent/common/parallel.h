@@ -12,9 +12,12 @@
 // With oneTBB a loop runs on at most as many threads as there are cores, whatever the count.
 // Every loop run through here must write disjoint outputs, so that results never depend on
 // the thread count or on how a range is split.
+#include <algorithm>
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <type_traits>
+#include <vector>
 
 namespace dingdent {
 
@@ -60,6 +63,29 @@ public:
       for (I i = b; i < e; ++i) f(i);
     });
   }
+
+  // std::sort(first, last, less) on at most threads() threads (equal elements end in no
+  // particular order, as with std::sort): the range is cut into one piece per thread, the
+  // pieces are sorted at once and merged pairwise. Below 2 x kSortPiece items, or on one
+  // thread, one std::sort on the calling thread.
+  template <class It, class Less = std::less<>>
+  void sort(It first, It last, Less less = Less()) const {
+    const std::size_t n = static_cast<std::size_t>(last - first);
+    const std::size_t pieces = std::min(static_cast<std::size_t>(threads_), n / kSortPiece);
+    if (pieces <= 1) {
+      std::sort(first, last, less);
+      return;
+    }
+    std::vector<std::ptrdiff_t> at(pieces + 1);
+    for (std::size_t k = 0; k <= pieces; ++k) at[k] = static_cast<std::ptrdiff_t>(n * k / pieces);
+    forEach(pieces, 1, [&](std::size_t k) { std::sort(first + at[k], first + at[k + 1], less); });
+    for (std::size_t width = 1; width < pieces; width *= 2)
+      forEach((pieces + 2 * width - 1) / (2 * width), 1, [&](std::size_t m) {
+        const std::size_t lo = 2 * m * width, mid = std::min(pieces, lo + width), hi = std::min(pieces, lo + 2 * width);
+        if (mid < hi) std::inplace_merge(first + at[lo], first + at[mid], first + at[hi], less);
+      });
+  }
+  static constexpr std::size_t kSortPiece = 4096;
 
 private:
   // A non-owning reference to a range body: one indirect call per piece, no allocation.
