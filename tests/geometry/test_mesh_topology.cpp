@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "dingdent/geometry/mesh_topology.h"
+#include "dingdent/geometry/pcl_conversion.h"
 
 namespace dingdent {
 namespace {
@@ -56,6 +57,26 @@ TEST(MeshTopology, CountsMatchAPlainEdgeMapOnRandomSoups) {
     EXPECT_EQ(topo.degenerate_triangles, degenerate);
     EXPECT_EQ(topo.area, area);
   }
+}
+
+// A roof of two triangles of different areas, and a vertex no triangle uses.
+TEST(MeshTopology, VertexNormalSumsAreAreaWeightedAndWoundOutward) {
+  geometry::TriangleMesh mesh;
+  mesh.vertices = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {2, 2, 1}, {9, 9, 9}};
+  mesh.triangles = {{0, 1, 2}, {1, 3, 2}};
+  const Eigen::Vector3f a = mesh.faceNormalScaled(0), b = mesh.faceNormalScaled(1);
+  ASSERT_EQ(a, Eigen::Vector3f(0, 0, 4)) << "counter-clockwise from +z: +z, twice the area long";
+  const auto sums = geometry::vertexNormalSums(mesh);
+  ASSERT_EQ(sums.size(), 5u);
+  EXPECT_EQ(sums[0], a);
+  EXPECT_EQ(sums[1], a + b);
+  EXPECT_EQ(sums[2], a + b);
+  EXPECT_EQ(sums[3], b);
+  EXPECT_EQ(sums[4], Eigen::Vector3f::Zero());
+  // computeVertexNormalsFromFaces is the same sum made unit length.
+  geometry::computeVertexNormalsFromFaces(mesh);
+  for (std::size_t v = 0; v < 4; ++v) EXPECT_EQ(mesh.vertex_normals[v], sums[v] / sums[v].norm()) << "vertex " << v;
+  EXPECT_EQ(mesh.vertex_normals[4], Eigen::Vector3f::Zero());
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 
 #include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
+#include "dingdent/geometry/mesh_topology.h"
 #include "octree_work.h"
 #include "radix_sort.h"
 
@@ -203,14 +204,10 @@ void OctreeRun::elements() {
   if (points) {
     // Area-weighted average of the incident face normals; serial, so the sums are the same
     // for every thread count.
-    vertex_normals_.assign(nv, Eigen::Vector3f::Zero());
-    for (std::size_t t = 0; t < nt; ++t) {
-      const Eigen::Vector3i& f = mesh.triangles[t];
+    for (const Eigen::Vector3i& f : mesh.triangles)
       if (f.minCoeff() < 0 || static_cast<std::size_t>(f.maxCoeff()) >= nv)
         throw InputError(kWhere, "a triangle refers to a vertex that does not exist");
-      const Eigen::Vector3f n = mesh.faceNormalScaled(t);
-      for (int a = 0; a < 3; ++a) vertex_normals_[static_cast<std::size_t>(f[a])] += n;
-    }
+    vertex_normals_ = geometry::vertexNormalSums(mesh);
   }
   int idx_bits = 1;
   while ((std::uint64_t{1} << idx_bits) < ne) ++idx_bits;

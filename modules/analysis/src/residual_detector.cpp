@@ -80,16 +80,6 @@ bool fitQuadric(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3
   return true;
 }
 
-// Outward vertex normals from the winding (the sum of the incident unnormalised face normals).
-std::vector<Eigen::Vector3d> outwardVertexNormals(const geometry::TriangleMesh& mesh) {
-  std::vector<Eigen::Vector3d> normal(mesh.vertices.size(), Eigen::Vector3d::Zero());
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const Eigen::Vector3d fn = mesh.faceNormalScaled(t).cast<double>();
-    for (int k = 0; k < 3; ++k) normal[static_cast<std::size_t>(mesh.triangles[t][k])] += fn;
-  }
-  return normal;
-}
-
 // The fits search a subsample: one vertex per cube sized so that a fit disc holds about
 // max_fit_points of them. Searching all vertices and thinning each answer cost a radius
 // search of ~8 000 points per fit at 1 mm spacing (three quarters of the stage's time).
@@ -125,7 +115,7 @@ std::vector<std::vector<std::uint32_t>> fitCells(const geometry::TriangleMesh& m
 
 // Every vertex measured against the quadric of its cell (a quarter of the radius), fitted over
 // the radius around the cell's centre.
-ResidualDetector::ScaleFit ResidualDetector::fitAtRadius(const std::vector<Eigen::Vector3d>& normal, double radius) const {
+ResidualDetector::ScaleFit ResidualDetector::fitAtRadius(const std::vector<Eigen::Vector3f>& normal, double radius) const {
   const geometry::TriangleMesh& mesh = *mesh_;
   const std::size_t nv = mesh.vertices.size();
   const double mean_edge = geometry::meanEdgeLength(mesh);
@@ -159,7 +149,7 @@ ResidualDetector::ScaleFit ResidualDetector::fitAtRadius(const std::vector<Eigen
     for (std::size_t k = 0; k < found.size(); k += stride) {
       const std::size_t v = sample[static_cast<std::size_t>(found[k])];
       points.push_back(mesh.vertices[v].cast<double>());
-      outward += normal[v];
+      outward += normal[v].cast<double>();
     }
     LocalQuadric fit;
     if (!fitQuadric(points, outward, fit)) continue;
@@ -176,7 +166,8 @@ ResidualDetector::ScaleFit ResidualDetector::fitAtRadius(const std::vector<Eigen
 void ResidualDetector::compute(std::vector<std::uint32_t>& above, std::vector<std::uint32_t>& below) {
   if (!mesh_ || mesh_->vertices.empty()) throw InputError("analysis.residual", "needs a non-empty mesh");
   if (!(fit_radius_mm_ > 0.0)) throw InputError("analysis.residual", "fit radius must be positive");
-  const std::vector<Eigen::Vector3d> normal = outwardVertexNormals(*mesh_);
+  // Outward from the winding: each vertex's sum of its triangles' unnormalised face normals.
+  const std::vector<Eigen::Vector3f> normal = geometry::vertexNormalSums(*mesh_);
   ScaleFit coarse = fitAtRadius(normal, fit_radius_mm_);
   std::size_t fits = coarse.fits, fine_vertices = 0;
   if (fine_scale_ > 0.0 && fine_scale_ < 1.0) {

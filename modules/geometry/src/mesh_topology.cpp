@@ -7,6 +7,15 @@
 
 namespace dingdent::geometry {
 
+std::vector<Eigen::Vector3f> vertexNormalSums(const TriangleMesh& mesh) {
+  std::vector<Eigen::Vector3f> sum(mesh.vertices.size(), Eigen::Vector3f::Zero());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Eigen::Vector3f n = mesh.faceNormalScaled(t);
+    for (int k = 0; k < 3; ++k) sum[static_cast<std::size_t>(mesh.triangles[t][k])] += n;
+  }
+  return sum;
+}
+
 MeshTopology analyzeTopology(const TriangleMesh& mesh) {
   MeshTopology topo;
   topo.triangles = mesh.triangles.size();

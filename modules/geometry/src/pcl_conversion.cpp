@@ -9,6 +9,8 @@
 #include <string>
 #include <type_traits>
 
+#include "dingdent/geometry/mesh_topology.h"
+
 namespace dingdent::geometry {
 namespace {
 bool hasField(const pcl::PCLPointCloud2& blob, const std::string& name) {
@@ -96,11 +98,7 @@ CloudPtr cloudFromMeshVertices(const TriangleMesh& mesh) {
 }
 
 void computeVertexNormalsFromFaces(TriangleMesh& mesh) {
-  mesh.vertex_normals.assign(mesh.vertices.size(), Eigen::Vector3f::Zero());
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const Eigen::Vector3f n = mesh.faceNormalScaled(t);  // length = 2 area: area weighting for free
-    for (int k = 0; k < 3; ++k) mesh.vertex_normals[mesh.triangles[t][k]] += n;
-  }
+  mesh.vertex_normals = vertexNormalSums(mesh);  // each face's is 2 area long: area weighting for free
   for (auto& n : mesh.vertex_normals) {
     const float len = n.norm();
     if (len > 0.0f) n /= len;

@@ -64,7 +64,7 @@ private:
     std::vector<double> residual, sigma;  // per vertex; NaN where no fit reached
     std::size_t fits = 0;
   };
-  ScaleFit fitAtRadius(const std::vector<Eigen::Vector3d>& normal, double radius) const;
+  ScaleFit fitAtRadius(const std::vector<Eigen::Vector3f>& normal, double radius) const;
   std::size_t preferFineWhereCoarseMisfits(ScaleFit& coarse, const ScaleFit& fine) const;
   void flagVertices(std::vector<std::uint32_t>& above, std::vector<std::uint32_t>& below);
   geometry::TriangleMesh::ConstPtr mesh_;

@@ -27,6 +27,13 @@ double totalArea(const TriangleMesh& mesh);
 // The mean edge length (sqrt(2 x the mean triangle area)), 1 for an empty mesh.
 double meanEdgeLength(const TriangleMesh& mesh);
 
+// Each vertex's sum of its triangles' unnormalised face normals (faceNormalScaled: twice the
+// area long), summed in float in triangle order: the area-weighted normal of the surface
+// around it, on the side the winding says is outside; zero for a vertex no triangle uses.
+// The one sum behind computeVertexNormalsFromFaces (pcl_conversion.h), the octree's point
+// variant and the residual detector's orientation. Triangles must index existing vertices.
+std::vector<Eigen::Vector3f> vertexNormalSums(const TriangleMesh& mesh);
+
 // Fraction of triangles whose face normal agrees (positive dot product) with the mean of
 // their vertices' normals; 1.0 when the mesh has no vertex normals to compare against.
 double orientationAgreement(const TriangleMesh& mesh);
