@@ -15,7 +15,6 @@ namespace dingdent::experiment {
 namespace {
 
 // Missing values (NaN) as empty cells.
-std::string fixed(double v, int digits) { return fixedOrEmpty(v, digits); }
 std::string shortest(double v) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.6g", v);
@@ -34,7 +33,7 @@ std::string scoreCells(const evaluation::EvaluationMetrics& m, bool csv) {
   o << m.true_positives << sep << m.falsePositives() << sep << m.falseNegatives() << sep << formatRatio(m.recall(), csv) << sep
     << formatRatio(m.precision(), csv) << sep << formatRatio(m.f1(), csv) << sep << formatRatio(m.typeAccuracy(), csv) << sep;
   const double loc = m.meanLocalizationError();
-  o << (std::isfinite(loc) ? fixed(loc, 3) : (csv ? "" : "-"));
+  o << (std::isfinite(loc) ? fixedOrEmpty(loc, 3) : (csv ? "" : "-"));
   return o.str();
 }
 // "0.950 [0.83, 0.99]": a ratio with its 95% Wilson interval (score_statistics.h), for tables
@@ -42,7 +41,7 @@ std::string scoreCells(const evaluation::EvaluationMetrics& m, bool csv) {
 std::string ratioWithInterval(std::size_t successes, std::size_t trials) {
   if (trials == 0) return "-";
   const evaluation::Interval i = evaluation::wilsonInterval(successes, trials);
-  return evaluation::formatRatio(static_cast<double>(successes) / trials) + " [" + fixed(i.low, 2) + ", " + fixed(i.high, 2) + "]";
+  return evaluation::formatRatio(static_cast<double>(successes) / trials) + " [" + fixedOrEmpty(i.low, 2) + ", " + fixedOrEmpty(i.high, 2) + "]";
 }
 
 // In-scope truths, recall, precision and type accuracy over the target scope; in markdown,
@@ -64,7 +63,7 @@ std::string targetCells(const evaluation::TargetScopeMetrics& t, bool csv) {
 }
 std::string certaintyList(const std::vector<double>& c) {
   std::string out;
-  for (double v : c) out += (out.empty() ? "" : " ") + (std::isfinite(v) ? fixed(v, 3) : std::string("-"));
+  for (double v : c) out += (out.empty() ? "" : " ") + (std::isfinite(v) ? fixedOrEmpty(v, 3) : std::string("-"));
   return out;
 }
 }  // namespace
@@ -124,7 +123,7 @@ std::string summaryCsv(const ExperimentResult& result) {
     o << csvCell(r.chain) << "," << csvCell(r.scan_set) << "," << csvCell(r.point) << "," << (r.x ? shortest(*r.x) : "");
     for (const std::string& v : r.parameter_values) o << "," << csvCell(v);
     o << "," << r.scans << "," << r.failed << "," << r.metrics.truths << "," << r.metrics.detections << "," << r.rejected << ","
-      << scoreCells(r.metrics, true) << "," << fixed(r.seconds, 2) << "," << targetCells(r.target, true) << "\n";
+      << scoreCells(r.metrics, true) << "," << fixedOrEmpty(r.seconds, 2) << "," << targetCells(r.target, true) << "\n";
   }
   return o.str();
 }
@@ -144,7 +143,7 @@ std::string scanCsv(const ExperimentResult& result) {
       << out.metrics.truths << ",";
     if (ok)
       o << out.metrics.detections << "," << out.rejected << "," << scoreCells(out.metrics, true) << ","
-        << csvCell(certaintyList(out.certainties)) << "," << fixed(out.seconds, 2) << ",";
+        << csvCell(certaintyList(out.certainties)) << "," << fixedOrEmpty(out.seconds, 2) << ",";
     else
       o << ",,,,,,,,,,,,,";
     o << csvCell(out.error) << "," << out.target.metrics.truths << ",";
