@@ -26,6 +26,7 @@ SegmentMeasurement measuredDent(double scale) {
   m.weighted_certainty = 0.95;
   m.steepness = 1.2;
   m.footprint_points = 140;
+  m.area_mm2 = 250.0 * scale * scale;
   return m;
 }
 
@@ -44,6 +45,28 @@ TEST(CertaintyEvidence, TheSameDentInMetresOrAtTenfoldSpacingReadsTheSame) {
   EXPECT_LT((mm - scaled).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_NEAR(mm(static_cast<Eigen::Index>(indexOf("depth_to_noise"))), std::log(20.0), 1e-9);
   EXPECT_NEAR(mm(static_cast<Eigen::Index>(indexOf("samples_across"))), std::log(40.0), 1e-9);
+  EXPECT_NEAR(mm(static_cast<Eigen::Index>(indexOf("area_to_min_disc"))), std::log(250.0 / (M_PI / 16.0 * 100.0)), 1e-9);
+}
+
+TEST(CertaintyEvidence, AFewSamplesSpreadOverTheSmallestWidthAreNotABowl) {
+  // The resampling pattern of a dense scan (the 10 M-point bench panel, --min-size 5): four
+  // vertices 0.03 mm deep spread over 5 mm, against a 12 mm dent's 140 samples 0.4 mm deep.
+  // Its area standing out of the noise is less than the smallest bell's half-depth footprint;
+  // the dent's is more. The built-in model rejects the pattern and reports the dent.
+  SegmentMeasurement pattern = measuredDent(1.0);
+  pattern.depth_mm = 0.03;
+  pattern.noise_mm = 0.004;
+  pattern.surface_noise_mm = 0.007;
+  pattern.width_mm = 5.0;
+  pattern.height_mm = 4.0;
+  pattern.footprint_points = 4;
+  pattern.area_mm2 = 0.9;
+  const Eigen::VectorXd dent = classification::measureEvidence(measuredDent(1.0), 0.5, 5.0);
+  const Eigen::VectorXd blob = classification::measureEvidence(pattern, 0.5, 5.0);
+  const auto area = static_cast<Eigen::Index>(indexOf("area_to_min_disc"));
+  EXPECT_NEAR(blob(area), std::log(0.9 / (M_PI / 16.0 * 25.0)), 1e-9);
+  EXPECT_LT(blob(area), 0.0) << "less than the half-depth footprint of the smallest bell asked for";
+  EXPECT_GT(dent(area), 0.0);
 }
 
 TEST(CertaintyEvidence, ZeroNoiseAndZeroDepthStayFinite) {

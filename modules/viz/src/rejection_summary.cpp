@@ -23,6 +23,7 @@ std::string evidenceKind(const std::string& feature) {
       {"dominance", "certainty too low"},
       {"steepness", "recesses or steps of the design"},
       {"depth_to_height", "pockets of the design"},
+      {"area_to_min_disc", "a few samples, not a bowl"},
   };
   for (const auto& [name, kind] : kinds)
     if (feature == name) return kind;

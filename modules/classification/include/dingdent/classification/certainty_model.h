@@ -17,6 +17,9 @@
 //   footprint_coverage log((1 + samples above half its depth) / (1 + those a disc of half its
 //                      width holds at the spacing)): how much of its upper half was sampled
 //   is_ding            1 for a ding, 0 for a dent (stray points make dings, holes dents)
+//   area_to_min_disc   log(area standing out of the noise band / pi min_size^2 / 16, the
+//                      half-depth footprint of the smallest bell asked for): a few vertices
+//                      spread over a few mm (a resampling pattern on a dense scan) are not a bowl
 // and the probability is a logistic function of them,
 //   p = 1 / (1 + exp(-(b + sum_i w_i (x_i - mean_i) / scale_i))),
 // fitted (certainty_fit.h) on labelled scans: the corpus's train split for the built-in
