@@ -49,17 +49,13 @@ TEST(CertaintyEvidence, TheSameDentInMetresOrAtTenfoldSpacingReadsTheSame) {
 }
 
 TEST(CertaintyEvidence, AFewSamplesSpreadOverTheSmallestWidthAreNotABowl) {
-  // The resampling pattern of a dense scan (the 10 M-point bench panel, --min-size 5): four
-  // vertices 0.03 mm deep spread over 5 mm, against a 12 mm dent's 140 samples 0.4 mm deep.
-  // Its area standing out of the noise is less than the smallest bell's half-depth footprint;
-  // the dent's is more. The built-in model rejects the pattern and reports the dent.
+  // A resampling pattern of a dense scan (as on the 10 M-point bench panel, --min-size 5): a
+  // few vertices spread over 5 mm with 0.9 mm^2 standing out of the noise, against a 20 mm
+  // dent's 250 mm^2. The pattern's area is less than the half-depth footprint of the smallest
+  // bell asked for, the dent's more. (tests/pipeline: the built-in model rejects the pattern.)
   SegmentMeasurement pattern = measuredDent(1.0);
-  pattern.depth_mm = 0.03;
-  pattern.noise_mm = 0.004;
-  pattern.surface_noise_mm = 0.007;
   pattern.width_mm = 5.0;
   pattern.height_mm = 4.0;
-  pattern.footprint_points = 4;
   pattern.area_mm2 = 0.9;
   const Eigen::VectorXd dent = classification::measureEvidence(measuredDent(1.0), 0.5, 5.0);
   const Eigen::VectorXd blob = classification::measureEvidence(pattern, 0.5, 5.0);

@@ -59,6 +59,8 @@ TEST(RejectionSummary, NamesTheKindOfEachReasonTheBoundsWrite) {
             "on the scan's border");
   EXPECT_EQ(viz::rejectionKind("probability 0.10 that it is real, below 0.50 (weakest evidence: depth_to_noise 0.30)"),
             "below the noise");
+  EXPECT_EQ(viz::rejectionKind("probability 0.47 that it is real, below 0.50 (weakest evidence: area_to_min_disc 1.72)"),
+            "a few samples, not a bowl");
   EXPECT_EQ(viz::rejectionKind("the same deformation as #3"), "duplicates of a kept one");
   EXPECT_EQ(viz::rejectionKind("something new: 3 mm"), "something new");
 }
