@@ -36,7 +36,7 @@ double RunContext::pointSpacing(const filters::PointSpacingSettings& settings) {
     spacings_of_ = data.cloud;
   }
   for (const auto& s : spacings_)
-    if (s.settings.sample == settings.sample && s.settings.neighbour == settings.neighbour) return s.mm;
+    if (s.settings == settings) return s.mm;
   spacings_.push_back({settings, filters::meanPointSpacing(*data.cloud, settings)});
   return spacings_.back().mm;
 }

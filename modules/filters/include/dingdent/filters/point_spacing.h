@@ -18,6 +18,7 @@ enum class SpacingNeighbour {
 struct PointSpacingSettings {
   std::size_t sample = 20000;  // at most this many points are measured (evenly strided)
   SpacingNeighbour neighbour = SpacingNeighbour::KdTreeSecond;
+  bool operator==(const PointSpacingSettings& o) const { return sample == o.sample && neighbour == o.neighbour; }
 };
 
 // The surface module's measure (ball pivoting, greedy projection, `dingdent reconstruct`).
