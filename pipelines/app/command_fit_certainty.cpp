@@ -96,6 +96,7 @@ int runFit(const FitArgs& args) {
   const Eigen::MatrixXd rows = evidence.matrix();
   classification::CertaintyFitSettings settings;
   settings.ridge = args.ridge;
+  settings.directions = classification::evidenceDirections();
   classification::CertaintyFitResult fit;
   try {
     fit = classification::fitCertaintyModel(rows, evidence.labels, evidence.features, settings);

@@ -37,9 +37,10 @@ struct StatisticalOutlier {
                 " mm is below " + std::to_string(thin_below) + " x the leaf " + std::to_string(leaf) + " mm: judged on " +
                 std::to_string(thinned->size()) + " leaf centroids of " + std::to_string(in.size()) + " points");
     }
-    auto out = filters::statisticalOutlierRemoval(*judged, mean_k, stddev, [&](double fraction) {
-      context.reportProgress(judging_from + (1.0 - judging_from) * fraction);
-    });
+    const double local_ratio = p.getDouble("local_ratio");
+    auto out = filters::statisticalOutlierRemoval(
+        *judged, mean_k, stddev, [&](double fraction) { context.reportProgress(judging_from + (1.0 - judging_from) * fraction); },
+        local_ratio);
     context.stageReport()["removed"] = judged->size() - out->size();
     setCloud(context, out, context.data.has_normals);
   }
@@ -54,6 +55,10 @@ void registerFiltersStatisticalOutlier(StageRegistry& registry) {
       "is judged (and passed on) as the centroids of that leaf grid (pcl::VoxelGrid).",
       {ParamSpec::integer("mean_k", 16, "neighbours per point", 1, 1000),
        ParamSpec::real("stddev", 3.0, "standard deviations above the mean distance that make an outlier", 0.01, 100),
+       ParamSpec::real("local_ratio", 1.5,
+                       "keep a point so judged when that mean distance is at most this multiple of the median of its "
+                       "neighbours' own: a sparsely sampled patch of the surface, not a stray point (0: PCL's test alone)",
+                       0, 100),
        ParamSpec::real("thin_below", 0.5,
                        "when the mean point spacing is below this fraction of thin_leaf, judge the centroids of a "
                        "thin_leaf voxel grid instead of the points (0: never)",

@@ -101,6 +101,46 @@ TEST(CertaintyFit, RecoversAKnownLogisticLawAndIsCalibratedOnItsRows) {
   EXPECT_NEAR(mean_p, rate, 1e-6);
 }
 
+TEST(CertaintyFit, AWeightIsKeptOnTheSideItsMeaningGives) {
+  // Two readings of one quantity (b = a + a little noise), the label following 2a - b: left
+  // free, b takes a negative weight that a cancels, which says "more of b, less likely real".
+  std::mt19937 rng(5);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const int n = 3000;
+  Eigen::MatrixXd rows(n, 2);
+  std::vector<int> labels(n);
+  for (int i = 0; i < n; ++i) {
+    rows(i, 0) = normal(rng);
+    rows(i, 1) = rows(i, 0) + 0.3 * normal(rng);
+    const double z = 2.0 * rows(i, 0) - rows(i, 1);
+    labels[static_cast<std::size_t>(i)] = std::uniform_real_distribution<double>(0, 1)(rng) < 1.0 / (1.0 + std::exp(-z));
+  }
+  classification::CertaintyFitSettings settings;
+  const auto free = classification::fitCertaintyModel(rows, labels, {"a", "b"}, settings);
+  ASSERT_LT(free.model.weights(1), -0.1) << "the case the directions are for";
+  settings.directions = {+1, +1};
+  const auto kept = classification::fitCertaintyModel(rows, labels, {"a", "b"}, settings);
+  EXPECT_EQ(kept.model.weights(1), 0.0) << "held at 0, not pushed past it";
+  EXPECT_GT(kept.model.weights(0), 0.1);
+  EXPECT_GE(kept.log_loss, free.log_loss) << "a constrained optimum cannot fit better";
+  settings.directions = {+1, 0};
+  EXPECT_LT(classification::fitCertaintyModel(rows, labels, {"a", "b"}, settings).model.weights(1), -0.1) << "0: free";
+}
+
+TEST(CertaintyModel, EveryQuantityHasADirectionAndTheStatedOnesPointTheirWay) {
+  const auto& names = classification::evidenceNames();
+  const auto& directions = classification::evidenceDirections();
+  ASSERT_EQ(directions.size(), names.size());
+  const auto direction = [&](const char* name) {
+    return directions[static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin())];
+  };
+  EXPECT_EQ(direction("depth_to_noise"), +1);
+  EXPECT_EQ(direction("surround_coverage"), +1);
+  EXPECT_EQ(direction("area_to_min_disc"), +1);
+  EXPECT_EQ(direction("continuation"), -1);
+  EXPECT_EQ(direction("width_to_min_size"), 0);
+}
+
 TEST(CertaintyFit, RefusesRowsWithOneClassOrNone) {
   Eigen::MatrixXd rows = Eigen::MatrixXd::Random(10, 2);
   EXPECT_THROW(classification::fitCertaintyModel(rows, std::vector<int>(10, 1), {"a", "b"}), std::invalid_argument);

@@ -123,6 +123,55 @@ TEST(DeformationClassifier, UndamagedSurfaceInsideASegmentPullsOnlyThePointCount
   EXPECT_NEAR(ms[0].width_mm, 10.0, 2.0) << "the dent's diameter, not the segment's";
 }
 
+namespace {
+// A hand-made segment: the triangles whose centroid lies within `inside` of (cx, cy), its ring
+// the vertices of those between `inside` and `ring`.
+std::shared_ptr<segmentation::SegmentSet> discSegment(const geometry::TriangleMesh& mesh, float cx, float cy, float inside,
+                                                      float ring) {
+  segmentation::Segment seg;
+  seg.id = 1;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Eigen::Vector3f c = mesh.centroid(t);
+    const float r = std::hypot(c.x() - cx, c.y() - cy);
+    if (r < inside) seg.triangles.push_back(static_cast<std::uint32_t>(t));
+    auto& to = r < inside ? seg.vertices : seg.boundary_vertices;
+    for (int k = 0; k < 3 && r < ring; ++k) to.push_back(static_cast<std::uint32_t>(mesh.triangles[t][k]));
+  }
+  for (auto* v : {&seg.vertices, &seg.boundary_vertices}) {
+    std::sort(v->begin(), v->end());
+    v->erase(std::unique(v->begin(), v->end()), v->end());
+  }
+  auto set = std::make_shared<segmentation::SegmentSet>();
+  set->segments.push_back(seg);
+  return set;
+}
+}  // namespace
+
+TEST(DeformationClassifier, ADesignLineContinuesOnBothSidesOfItsPieceAnIsolatedDentDoesNot) {
+  // A V-groove 1 mm deep and 4 mm wide along x at y = 40 (a crease), and a dent as deep and 16
+  // mm across elsewhere; a segment holding a piece of the groove is measured like any other.
+  auto mesh = std::make_shared<geometry::TriangleMesh>(test::makeDeformedGrid(161, 0.5f, {{25, 15, 16, -1.0f}}, 0.02f));
+  for (auto& v : mesh->vertices) v.z() -= std::max(0.0f, 1.0f - std::abs(v.y() - 40.0f) / 2.0f);
+  DeformationClassifier classifier;
+  classifier.setInputMesh(mesh);
+  classifier.setMaxWidth(45.0);  // as classification.weighted sets it for --max-size 30
+  classifier.setSegments(discSegment(*mesh, 50, 40, 8, 12));
+  std::vector<SegmentMeasurement> line;
+  classifier.compute(line);
+  ASSERT_FALSE(line.empty());
+  EXPECT_TRUE(line[0].problem.empty()) << line[0].problem;
+  EXPECT_EQ(line[0].weighted_type, report::DeformationType::Dent);
+  EXPECT_GT(line[0].continuation, 0.7) << "the groove goes on beyond both sides of the piece";
+
+  classifier.setSegments(discSegment(*mesh, 25, 15, 10, 14));
+  std::vector<SegmentMeasurement> dent;
+  classifier.compute(dent);
+  ASSERT_FALSE(dent.empty());
+  EXPECT_TRUE(dent[0].problem.empty()) << dent[0].problem;
+  EXPECT_NEAR(dent[0].depth_mm, 1.0, 0.15);
+  EXPECT_LT(dent[0].continuation, 0.2) << "the noise's extremes over the depth";
+}
+
 TEST(DeformationClassifier, ASegmentOnTheScansBorderHasSurfaceOnOneSideOnly) {
   // A dent cut by the edge of the scan: half of it, and half of its surroundings, are missing.
   auto mesh = std::make_shared<geometry::TriangleMesh>(test::makeDeformedGrid(121, 0.5f, {{2, 30, 20, -1.0f}, {35, 30, 20, -1.0f}}, 0.01f));

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include <tuple>
 
@@ -41,6 +42,48 @@ TEST(StatisticalOutlier, DropsInjectedOutliersAndKeepsInliers) {
   EXPECT_GE(kept_inliers, static_cast<std::size_t>(0.99 * inliers));
   EXPECT_LE(kept_outliers, 5u) << "most injected outliers must go";
   EXPECT_EQ(cloud->size(), inliers + 100) << "the input is never modified";
+}
+
+// A 100 x 100 mm plane at 0.5 mm with a 15 mm disc where the scanner kept a third of the points
+// (a dark or glossy spot), and 8 stray points 3-20 mm off it.
+struct SparsePatchScan {
+  CloudPtr cloud = std::make_shared<Cloud>();
+  std::size_t patch_points = 0;
+  static bool inPatch(const pcl::PointNormal& p) { return std::hypot(p.x - 50.0f, p.y - 50.0f) < 15.0f; }
+  SparsePatchScan() {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> jitter(-0.1f, 0.1f), keep(0.0f, 1.0f);
+    for (int j = 0; j < 200; ++j)
+      for (int i = 0; i < 200; ++i) {
+        pcl::PointNormal p;
+        p.x = 0.5f * i + jitter(rng);
+        p.y = 0.5f * j + jitter(rng);
+        p.z = 0.0f;
+        if (inPatch(p) && keep(rng) > 0.33f) continue;
+        patch_points += inPatch(p) ? 1 : 0;
+        cloud->push_back(p);
+      }
+    addOutliers(*cloud, 8, 100.0f, 5);
+  }
+  std::size_t keptInPatch(const Cloud& out) const {
+    return static_cast<std::size_t>(std::count_if(out.begin(), out.end(), [](const auto& p) { return !isOutlier(p) && inPatch(p); }));
+  }
+  static std::size_t keptOutliers(const Cloud& out) {
+    return static_cast<std::size_t>(std::count_if(out.begin(), out.end(), isOutlier));
+  }
+};
+
+TEST(StatisticalOutlier, PclsGlobalTestDropsASparselySampledPatch) {
+  const SparsePatchScan scan;
+  const auto out = filters::statisticalOutlierRemoval(*scan.cloud, 16, 3.0);
+  EXPECT_LT(scan.keptInPatch(*out), scan.patch_points / 2) << "the behaviour local_ratio mends";
+}
+
+TEST(StatisticalOutlier, ALocalRatioKeepsTheSparsePatchAndDropsTheStrays) {
+  const SparsePatchScan scan;
+  const auto out = filters::statisticalOutlierRemoval(*scan.cloud, 16, 3.0, {}, 1.5);
+  EXPECT_GE(scan.keptInPatch(*out), scan.patch_points * 98 / 100);
+  EXPECT_EQ(SparsePatchScan::keptOutliers(*out), 0u);
 }
 
 TEST(StatisticalOutlier, LeavesTinyCloudsAlone) {

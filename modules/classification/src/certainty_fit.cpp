@@ -36,6 +36,31 @@ double meanLogLoss(const Eigen::VectorXd& z, const std::vector<int>& labels) {
   }
   return loss / static_cast<double>(z.size());
 }
+// Newton's method (IRLS) from beta on the ridge-penalised log-likelihood, the `held` weights
+// kept at 0. Returns the iterations taken.
+int newton(const Eigen::MatrixXd& design, const Eigen::VectorXd& y, const Eigen::VectorXd& ridge, const std::vector<char>& held,
+           const CertaintyFitSettings& settings, Eigen::VectorXd& beta) {
+  const Eigen::Index k = design.cols();
+  int iterations = 1;
+  for (; iterations <= settings.max_iterations; ++iterations) {
+    const Eigen::VectorXd p = (design * beta).unaryExpr([](double z) { return logistic(z); });
+    const Eigen::VectorXd w = (p.array() * (1.0 - p.array())).max(1e-12).matrix();
+    Eigen::VectorXd gradient = design.transpose() * (y - p) - ridge.cwiseProduct(beta);
+    Eigen::MatrixXd hessian = design.transpose() * w.asDiagonal() * design;
+    hessian.diagonal() += ridge;
+    for (Eigen::Index c = 0; c < k; ++c) {
+      if (!held[static_cast<std::size_t>(c)]) continue;
+      hessian.row(c).setZero();
+      hessian.col(c).setZero();
+      hessian(c, c) = 1.0;
+      gradient(c) = 0.0;
+    }
+    const Eigen::VectorXd step = hessian.ldlt().solve(gradient);
+    beta += step;
+    if (step.cwiseAbs().maxCoeff() < settings.tolerance) break;
+  }
+  return std::min(iterations, settings.max_iterations);
+}
 }  // namespace
 
 CertaintyFitResult fitCertaintyModel(const Eigen::MatrixXd& rows, const std::vector<int>& labels,
@@ -55,18 +80,21 @@ CertaintyFitResult fitCertaintyModel(const Eigen::MatrixXd& rows, const std::vec
   Eigen::VectorXd ridge = Eigen::VectorXd::Constant(k, settings.ridge);
   ridge(0) = 0.0;
 
+  std::vector<char> held(static_cast<std::size_t>(k), 0);  // weights held at 0 (their direction)
   Eigen::VectorXd beta = Eigen::VectorXd::Zero(k);
-  for (result.iterations = 1; result.iterations <= settings.max_iterations; ++result.iterations) {
-    const Eigen::VectorXd p = (design * beta).unaryExpr([](double z) { return logistic(z); });
-    const Eigen::VectorXd w = (p.array() * (1.0 - p.array())).max(1e-12).matrix();
-    const Eigen::VectorXd gradient = design.transpose() * (y - p) - ridge.cwiseProduct(beta);
-    Eigen::MatrixXd hessian = design.transpose() * w.asDiagonal() * design;
-    hessian.diagonal() += ridge;
-    const Eigen::VectorXd step = hessian.ldlt().solve(gradient);
-    beta += step;
-    if (step.cwiseAbs().maxCoeff() < settings.tolerance) break;
+  for (;;) {
+    result.iterations = newton(design, y, ridge, held, settings, beta);
+    bool moved = false;
+    for (Eigen::Index c = 1; c < k; ++c) {
+      const auto d = static_cast<std::size_t>(c - 1);
+      const int direction = d < settings.directions.size() ? settings.directions[d] : 0;
+      if (direction == 0 || held[static_cast<std::size_t>(c)] || beta(c) * direction >= 0.0) continue;
+      held[static_cast<std::size_t>(c)] = 1;
+      beta(c) = 0.0;
+      moved = true;
+    }
+    if (!moved) break;
   }
-  result.iterations = std::min(result.iterations, settings.max_iterations);
   model.intercept = beta(0);
   model.weights = beta.tail(k - 1);
   result.log_loss = meanLogLoss(design * beta, labels);

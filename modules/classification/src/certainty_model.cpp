@@ -25,8 +25,14 @@ const std::vector<std::string>& evidenceNames() {
   static const std::vector<std::string> names = {
       "depth_to_noise", "depth_to_scatter", "samples_across",  "width_to_min_size", "footprint_fill",   "compactness",
       "surround_coverage", "dominance",     "steepness",       "depth_to_height",   "footprint_coverage", "is_ding",
-      "area_to_min_disc"};
+      "area_to_min_disc", "continuation"};
   return names;
+}
+
+const std::vector<int>& evidenceDirections() {
+  // In evidenceNames() order.
+  static const std::vector<int> directions = {+1, +1, 0, 0, 0, 0, +1, +1, 0, 0, +1, 0, +1, -1};
+  return directions;
 }
 
 Eigen::VectorXd measureEvidence(const SegmentMeasurement& m, double spacing_mm, double min_size_mm) {
@@ -36,7 +42,7 @@ Eigen::VectorXd measureEvidence(const SegmentMeasurement& m, double spacing_mm, 
       logRatio(m.width_mm, min_size_mm), m.footprint_fill, m.width_mm > 0.0 ? m.height_mm / m.width_mm : 0.0,
       m.surround_coverage, 2.0 * m.weighted_certainty - 1.0, logRatio(m.steepness, 1.0), logRatio(m.depth_mm, narrower),
       footprintCoverage(m, spacing_mm), m.weighted_type == report::DeformationType::Ding ? 1.0 : 0.0,
-      logRatio(m.area_mm2, M_PI / 16.0 * min_size_mm * min_size_mm);
+      logRatio(m.area_mm2, M_PI / 16.0 * min_size_mm * min_size_mm), m.continuation;
   return x;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <iterator>
 #include <limits>
 #include <tuple>
@@ -388,6 +389,37 @@ SegmentMeasurement nothingStandsOut(const LocalSurface& s, const RingPass& pass,
   return base;
 }
 
+// SegmentMeasurement::continuation of a region of sign `up` and depth `depth` centred at c, from
+// the smoothed heights hs of the annulus around it. A sector's height is its third highest: a
+// line crossing it is a thin strip of its vertices (a quantile would miss it), and one or two
+// stray vertices do not make one. A sector holding fewer than 3 vertices (the scan's border,
+// a hole) cannot show a line: its pair counts nothing.
+double continuationAround(const LocalSurface& a, const std::vector<double>& hs, const std::vector<std::uint8_t>& annulus,
+                          const Eigen::Vector3d& c, const PlaneFit& plane, bool up, double depth) {
+  constexpr int kSectors = 12;
+  const Eigen::Vector3d u = plane.normal.unitOrthogonal(), w = plane.normal.cross(u);
+  std::vector<std::vector<double>> sector(kSectors);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!annulus[i]) continue;
+    const Eigen::Vector3d d = a.p[i] - c;
+    const double angle = std::atan2(d.dot(w), d.dot(u)) + M_PI;
+    sector[std::min(kSectors - 1, static_cast<int>(angle / (2.0 * M_PI) * kSectors))].push_back(up ? hs[i] : -hs[i]);
+  }
+  std::vector<double> high(kSectors, std::numeric_limits<double>::quiet_NaN());
+  for (int k = 0; k < kSectors; ++k) {
+    std::vector<double>& v = sector[static_cast<std::size_t>(k)];
+    if (v.size() < 3) continue;
+    std::nth_element(v.begin(), v.begin() + 2, v.end(), std::greater<double>());
+    high[static_cast<std::size_t>(k)] = v[2];
+  }
+  double largest = 0.0;
+  for (int k = 0; k < kSectors / 2; ++k) {
+    const double a1 = high[static_cast<std::size_t>(k)], a2 = high[static_cast<std::size_t>(k + kSectors / 2)];
+    if (!std::isnan(a1) && !std::isnan(a2)) largest = std::max(largest, std::min(a1, a2));
+  }
+  return depth > 0.0 ? std::min(largest / depth, 2.0) : 0.0;
+}
+
 // One measurement of a seed (m: as last measured, of sign `up`) against the surface just
 // around it: a reference fitted to an annulus beyond its rim, so a character line or the
 // panel's roll elsewhere in a large segment does not bend it, the noise and the coverage read
@@ -452,6 +484,7 @@ bool remeasureAroundRim(const geometry::TriangleMesh& mesh, const geometry::Vert
     return false;
   }
   describeRegion(a, *same, h2, hs2, disk, band2, again);
+  again.continuation = continuationAround(a, hs2, annulus, c, local.plane, up, again.depth_mm);
   const bool grew = again.width_mm > 1.2 * m.width_mm;
   m = again;
   return grew;

@@ -2,6 +2,7 @@
 
 #include <pcl/common/common.h>
 #include <pcl/common/io.h>
+#include <pcl/common/point_tests.h>
 #include <pcl/filters/crop_box.h>
 #include <pcl/filters/passthrough.h>
 #include <pcl/filters/radius_outlier_removal.h>
@@ -12,6 +13,7 @@
 #include <pcl/search/kdtree.h>
 #include <pcl/surface/mls.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -51,20 +53,80 @@ CloudPtr passThrough(const Cloud& cloud, const std::string& field, float min, fl
   return out;
 }
 
+namespace {
+// The mean distance from point i to its mean_k nearest neighbours (the first of the k + 1 is i).
+double meanNeighbourDistance(const detail::NeighbourGrid& grid, const Cloud& cloud, std::size_t i, int mean_k,
+                             std::vector<std::pair<float, int>>& nn) {
+  grid.nearestK(cloud[i].data, mean_k + 1, nn);
+  double sum = 0.0;
+  for (std::size_t k = 1; k < nn.size(); ++k) sum += std::sqrt(static_cast<double>(nn[k].first));
+  return nn.size() > 1 ? sum / static_cast<double>(nn.size() - 1) : 0.0;
+}
+
+// Of the points the global test drops, those lying no farther from their neighbours than
+// local_ratio x the median of the neighbours' own mean distances: a patch the scanner sampled
+// sparsely (a dark or glossy spot, a grazing strip: 0.3 of the points kept puts them 1.8x as
+// far apart) is surface, while a stray point or a mixed pixel millimetres off it lies farther
+// from its neighbours than they lie from theirs. `distance`: the mean distance per point when
+// known (else computed here).
+std::vector<int> locallyConsistent(const Cloud& cloud, const std::vector<int>& dropped, int mean_k, double local_ratio,
+                                   const std::vector<float>* distance) {
+  std::vector<int> rescued;
+  if (dropped.empty() || !(local_ratio > 0.0)) return rescued;
+  const detail::NeighbourGrid grid(cloud, detail::NeighbourGrid::cellForK(cloud, mean_k + 1));
+  std::vector<std::pair<float, int>> nn, nn2;
+  std::vector<double> around;
+  for (int i : dropped) {
+    const auto at = static_cast<std::size_t>(i);
+    if (!pcl::isFinite(cloud[at])) continue;
+    const double own = distance ? (*distance)[at] : meanNeighbourDistance(grid, cloud, at, mean_k, nn);
+    grid.nearestK(cloud[at].data, mean_k + 1, nn);
+    around.clear();
+    for (std::size_t k = 1; k < nn.size(); ++k) {
+      const auto j = static_cast<std::size_t>(nn[k].second);
+      around.push_back(distance ? (*distance)[j] : meanNeighbourDistance(grid, cloud, j, mean_k, nn2));
+    }
+    if (around.empty()) continue;
+    auto mid = around.begin() + static_cast<long>(around.size() / 2);
+    std::nth_element(around.begin(), mid, around.end());
+    if (own <= local_ratio * *mid) rescued.push_back(i);
+  }
+  return rescued;
+}
+
+// The cloud without `dropped` (ascending) but with `rescued` (ascending, a subset of it).
+CloudPtr withoutDropped(const Cloud& cloud, const std::vector<int>& dropped, const std::vector<int>& rescued) {
+  std::vector<unsigned char> drop(cloud.size(), 0);
+  for (int i : dropped) drop[static_cast<std::size_t>(i)] = 1;
+  for (int i : rescued) drop[static_cast<std::size_t>(i)] = 0;
+  pcl::Indices kept;
+  kept.reserve(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (!drop[i]) kept.push_back(static_cast<int>(i));
+  auto out = std::make_shared<Cloud>();
+  pcl::copyPointCloud(cloud, kept, *out);
+  return out;
+}
+}  // namespace
+
 CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev_mul,
-                                   const std::function<void(double)>& progress) {
+                                   const std::function<void(double)>& progress, double local_ratio) {
   auto out = std::make_shared<Cloud>();
   if (cloud.size() <= static_cast<std::size_t>(mean_k)) {
     *out = cloud;  // too few points to judge; PCL would drop everything
     return out;
   }
   if (cloud.isOrganized()) {  // PCL searches an organized cloud differently (OrganizedNeighbor)
-    pcl::StatisticalOutlierRemoval<pcl::PointNormal> filter;
+    pcl::StatisticalOutlierRemoval<pcl::PointNormal> filter(true);
     filter.setInputCloud(share(cloud));
     filter.setMeanK(mean_k);
     filter.setStddevMulThresh(stddev_mul);
     filter.filter(*out);
-    return out;
+    if (!(local_ratio > 0.0)) return out;
+    std::vector<int> dropped(filter.getRemovedIndices()->begin(), filter.getRemovedIndices()->end());
+    std::sort(dropped.begin(), dropped.end());
+    const std::vector<int> rescued = locallyConsistent(cloud, dropped, mean_k, local_ratio, nullptr);
+    return rescued.empty() ? out : withoutDropped(cloud, dropped, rescued);
   }
   // pcl::StatisticalOutlierRemoval's arithmetic, step for step (so the same points go), with
   // its k-d tree's k searches done on a grid in parallel: the same distances, sooner.
@@ -100,12 +162,10 @@ CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev
   const double mean = sum / static_cast<double>(valid_distances);
   const double variance = (sq_sum - sum * sum / static_cast<double>(valid_distances)) / (static_cast<double>(valid_distances) - 1);
   const double threshold = mean + stddev_mul * std::sqrt(variance);
-  pcl::Indices kept;
-  kept.reserve(cloud.size());
+  std::vector<int> dropped;
   for (std::size_t i = 0; i < cloud.size(); ++i)
-    if (!(distances[i] > threshold)) kept.push_back(static_cast<int>(i));
-  pcl::copyPointCloud(cloud, kept, *out);
-  return out;
+    if (distances[i] > threshold) dropped.push_back(static_cast<int>(i));
+  return withoutDropped(cloud, dropped, locallyConsistent(cloud, dropped, mean_k, local_ratio, &distances));
 }
 
 CloudPtr radiusOutlierRemoval(const Cloud& cloud, double radius, int min_neighbors) {

@@ -15,6 +15,13 @@ namespace dingdent::classification {
 
 struct CertaintyFitSettings {
   double ridge = 1.0;          // L2 weight on the standardised weights (not on the intercept)
+  // Per feature +1 / -1: its weight is kept >= 0 / <= 0 (0 or empty: free). Two quantities
+  // that say nearly the same (depth over the smoothed and over the unsmoothed noise) can
+  // otherwise take weights of opposite signs that cancel on the scans fitted on and not on
+  // others (a dense scan's resampling pattern, shallow for its noise, then read as real). A
+  // weight that leaves its side is held at 0 and the rest refitted (an active set), until none
+  // does.
+  std::vector<int> directions;
   int max_iterations = 50;
   double tolerance = 1e-9;     // stop when the largest Newton step is below this
 };

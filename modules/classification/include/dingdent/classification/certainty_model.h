@@ -20,6 +20,9 @@
 //   area_to_min_disc   log(area standing out of the noise band / pi min_size^2 / 16, the
 //                      half-depth footprint of the smallest bell asked for): a few vertices
 //                      spread over a few mm (a resampling pattern on a dense scan) are not a bowl
+//   continuation       how far the surface around it keeps its depth on two opposite sides, over
+//                      that depth (SegmentMeasurement::continuation): a design line goes on, a
+//                      dent does not
 // and the probability is a logistic function of them,
 //   p = 1 / (1 + exp(-(b + sum_i w_i (x_i - mean_i) / scale_i))),
 // fitted (certainty_fit.h) on labelled scans: the corpus's train split for the built-in
@@ -41,6 +44,12 @@ double logistic(double z);
 
 // The quantities above for one measurement, in the order of evidenceNames().
 const std::vector<std::string>& evidenceNames();
+// Per quantity, the direction its stated meaning gives its weight: +1 more of it can only make
+// a deformation more likely real (depth over the noise, the surround scanned, its side's
+// dominance, its upper half sampled, its area out of the noise), -1 only less (a design line
+// going on past it), 0 no direction (a position in the size range, a shape ratio). The fit
+// keeps each weight on its side (certainty_fit.h).
+const std::vector<int>& evidenceDirections();
 Eigen::VectorXd measureEvidence(const SegmentMeasurement& m, double spacing_mm, double min_size_mm);
 
 struct CertaintyModel {

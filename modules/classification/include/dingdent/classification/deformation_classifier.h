@@ -61,6 +61,13 @@ struct SegmentMeasurement {
   // Share of the directions around the segment (12 sectors in its plane) in which the
   // surrounding surface was scanned: below 1 at the scan's border or beside a large hole.
   double surround_coverage = 0.0;
+  // Weighted: how far the surface just around it (the annulus its reference was fitted on)
+  // keeps its depth on two opposite sides, as a share of that depth: of each of the six pairs
+  // of opposite 30-degree sectors the smaller of the two sectors' third-highest heights
+  // (toward its side), the largest pair. A design line through it continues both ways, a thin
+  // strip of a sector at its depth (~1); a dent beside a line reaches one side, an isolated
+  // one neither (the noise's extremes over the depth).
+  double continuation = 0.0;
   // The method whose type and certainty the report carries (the other is kept beside it).
   bool weighted = false;
   // Weighted: the share of the ellipse spanned by the half-depth footprint's extents that the

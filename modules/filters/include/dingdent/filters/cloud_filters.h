@@ -19,8 +19,11 @@ CloudPtr passThrough(const Cloud& cloud, const std::string& field, float min, fl
 // pcl::StatisticalOutlierRemoval: drops points whose mean distance to their mean_k nearest
 // neighbours is more than stddev_mul standard deviations above the cloud's mean. progress, when
 // given, is called now and then (from any thread) with the fraction of the points judged.
+// local_ratio > 0: a point so judged stays when that distance is at most local_ratio x the
+// median of its neighbours' own (a sparsely sampled patch of the surface, not a stray point;
+// 0: PCL's test alone).
 CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev_mul,
-                                   const std::function<void(double)>& progress = {});
+                                   const std::function<void(double)>& progress = {}, double local_ratio = 0.0);
 
 // pcl::RadiusOutlierRemoval: drops points with fewer than min_neighbors within radius.
 CloudPtr radiusOutlierRemoval(const Cloud& cloud, double radius, int min_neighbors);
