@@ -57,7 +57,8 @@ void registerFiltersStatisticalOutlier(StageRegistry& registry) {
        ParamSpec::real("stddev", 3.0, "standard deviations above the mean distance that make an outlier", 0.01, 100),
        ParamSpec::real("local_ratio", 1.5,
                        "keep a point so judged when that mean distance is at most this multiple of the median of its "
-                       "neighbours' own: a sparsely sampled patch of the surface, not a stray point (0: PCL's test alone)",
+                       "neighbours' own: a sparsely sampled patch of the surface, not a stray point (0: PCL's test alone; "
+                       "docs/design.md, \"Outliers against their neighbourhood\")",
                        0, 100),
        ParamSpec::real("thin_below", 0.5,
                        "when the mean point spacing is below this fraction of thin_leaf, judge the centroids of a "

@@ -171,19 +171,21 @@ std::vector<Region> floodRegions(const LocalSurface& s, const std::vector<double
   return regions;
 }
 
+// Which of 12 sectors (30 degrees each, in the plane spanned by u and w) the offset d points into.
+constexpr int kSectors = 12;
+int sectorOf(const Eigen::Vector3d& d, const Eigen::Vector3d& u, const Eigen::Vector3d& w) {
+  const double angle = std::atan2(d.dot(w), d.dot(u));
+  return std::min(kSectors - 1, static_cast<int>((angle + M_PI) / (2.0 * M_PI) * kSectors));
+}
+
 // Share of 12 sectors around `centre` (in the plane of `frame`) holding any of `around`. One
 // sample per sector, not two: a sparse patch of a coarse scan (the door's, 4 mm with samples
 // missing) leaves sectors with a single sample though the surface goes on there, while beyond
 // the scan's edge or a cut-out a sector holds none.
 double surroundCoverage(const std::vector<Eigen::Vector3d>& around, const Eigen::Vector3d& centre, const PlaneFit& frame) {
   const Eigen::Vector3d u0 = frame.normal.unitOrthogonal(), w0 = frame.normal.cross(u0);
-  constexpr int kSectors = 12;
   int hits[kSectors] = {0};
-  for (const auto& p : around) {
-    const Eigen::Vector3d d = p - centre;
-    const double angle = std::atan2(d.dot(w0), d.dot(u0));
-    ++hits[std::min(kSectors - 1, static_cast<int>((angle + M_PI) / (2.0 * M_PI) * kSectors))];
-  }
+  for (const auto& p : around) ++hits[sectorOf(p - centre, u0, w0)];
   int covered = 0;
   for (int k = 0; k < kSectors; ++k) covered += hits[k] >= 1 ? 1 : 0;
   return static_cast<double>(covered) / kSectors;
@@ -396,15 +398,10 @@ SegmentMeasurement nothingStandsOut(const LocalSurface& s, const RingPass& pass,
 // a hole) cannot show a line: its pair counts nothing.
 double continuationAround(const LocalSurface& a, const std::vector<double>& hs, const std::vector<std::uint8_t>& annulus,
                           const Eigen::Vector3d& c, const PlaneFit& plane, bool up, double depth) {
-  constexpr int kSectors = 12;
   const Eigen::Vector3d u = plane.normal.unitOrthogonal(), w = plane.normal.cross(u);
   std::vector<std::vector<double>> sector(kSectors);
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (!annulus[i]) continue;
-    const Eigen::Vector3d d = a.p[i] - c;
-    const double angle = std::atan2(d.dot(w), d.dot(u)) + M_PI;
-    sector[std::min(kSectors - 1, static_cast<int>(angle / (2.0 * M_PI) * kSectors))].push_back(up ? hs[i] : -hs[i]);
-  }
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (annulus[i]) sector[static_cast<std::size_t>(sectorOf(a.p[i] - c, u, w))].push_back(up ? hs[i] : -hs[i]);
   std::vector<double> high(kSectors, std::numeric_limits<double>::quiet_NaN());
   for (int k = 0; k < kSectors; ++k) {
     std::vector<double>& v = sector[static_cast<std::size_t>(k)];
