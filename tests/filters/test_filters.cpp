@@ -86,6 +86,29 @@ TEST(StatisticalOutlier, ALocalRatioKeepsTheSparsePatchAndDropsTheStrays) {
   EXPECT_EQ(SparsePatchScan::keptOutliers(*out), 0u);
 }
 
+TEST(StatisticalOutlier, APointOffTheSurfaceAmongSparsePointsIsNoSparsePatchsPoint) {
+  // Mixed pixels at a sparse data edge, or a few stray points close together: 1 mm above the
+  // patch, about a patch spacing, as far from their neighbours as those are from theirs within
+  // local_ratio, but not in their plane.
+  SparsePatchScan scan;
+  const std::size_t before = scan.cloud->size();
+  for (float x : {45.0f, 50.0f, 55.0f}) {
+    pcl::PointNormal p;
+    p.x = x;
+    p.y = 50.0f;
+    p.z = 1.0f;
+    scan.cloud->push_back(p);
+  }
+  const auto lifted = [&](const Cloud& out) {
+    return std::count_if(out.begin(), out.end(), [](const auto& p) { return std::abs(p.z - 1.0f) < 1e-6f; });
+  };
+  ASSERT_EQ(lifted(*filters::statisticalOutlierRemoval(*scan.cloud, 16, 3.0)), 0) << "PCL's test drops them";
+  const auto out = filters::statisticalOutlierRemoval(*scan.cloud, 16, 3.0, {}, 1.5);
+  EXPECT_EQ(lifted(*out), 0);
+  EXPECT_GE(scan.keptInPatch(*out), scan.patch_points * 98 / 100);
+  EXPECT_EQ(scan.cloud->size(), before + 3);
+}
+
 TEST(StatisticalOutlier, LeavesTinyCloudsAlone) {
   auto cloud = test::makeNoisyPlane(3, 1.0f, 0.0f);
   EXPECT_EQ(filters::statisticalOutlierRemoval(*cloud, 16, 1.0)->size(), cloud->size());

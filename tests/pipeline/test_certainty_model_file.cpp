@@ -61,7 +61,7 @@ TEST(CertaintyModelFile, OnADenseScanTheResamplingPatternsWeakestEvidenceIsItsAr
   // --min-size 5, --viewpoint 80,-150,900): a resampling pattern 0.03 mm deep, a few vertices
   // spread over 5 mm, and the panel's 12 mm, 0.5 mm dent. Session 8's model rejected the
   // pattern (p 0.44-0.49 for the four such); the model refitted with `continuation` and the
-  // sparse patches kept (session 9) reads it at p 0.56 and reports it, one of three such false
+  // sparse patches kept (session 9) reads it at p 0.54 and reports it, one of three such false
   // reports on that panel (docs/results-notes.md, "Worse"): its area is still what weighs most
   // against it, and the dent far outweighs it.
   const auto& model = pipeline::builtinCertaintyModel();

@@ -13,6 +13,8 @@
 #include <pcl/search/kdtree.h>
 #include <pcl/surface/mls.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -63,12 +65,32 @@ double meanNeighbourDistance(const detail::NeighbourGrid& grid, const Cloud& clo
   return nn.size() > 1 ? sum / static_cast<double>(nn.size() - 1) : 0.0;
 }
 
+// Point `at` lies in the plane of its neighbours `nn` (the first is itself): within half its mean
+// distance to them. A point h above that plane with neighbours s away laterally has a mean
+// distance of about sqrt(h^2 + s^2): the test passes for h up to 0.58 s, so a mixed pixel or
+// a stray point more than about half a spacing off the surface is no sparse patch's point.
+bool nearItsNeighboursPlane(const Cloud& cloud, std::size_t at, const std::vector<std::pair<float, int>>& nn, double own) {
+  if (nn.size() < 4) return false;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (std::size_t k = 1; k < nn.size(); ++k) mean += cloud[static_cast<std::size_t>(nn[k].second)].getVector3fMap().cast<double>();
+  mean /= static_cast<double>(nn.size() - 1);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (std::size_t k = 1; k < nn.size(); ++k) {
+    const Eigen::Vector3d d = cloud[static_cast<std::size_t>(nn[k].second)].getVector3fMap().cast<double>() - mean;
+    cov += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  const Eigen::Vector3d normal = eig.eigenvectors().col(0);
+  return std::abs(normal.dot(cloud[at].getVector3fMap().cast<double>() - mean)) <= 0.5 * own;
+}
+
 // Of the points the global test drops, those lying no farther from their neighbours than
 // local_ratio x the median of the neighbours' own mean distances: a patch the scanner sampled
 // sparsely (a dark or glossy spot, a grazing strip: 0.3 of the points kept puts them 1.8x as
 // far apart) is surface, while a stray point or a mixed pixel millimetres off it lies farther
-// from its neighbours than they lie from theirs. `distance`: the mean distance per point when
-// known (else computed here).
+// from its neighbours than they lie from theirs; and in their plane (nearItsNeighboursPlane),
+// which a mixed pixel at the data's edge, among sparse edge points, is not. `distance`: the
+// mean distance per point when known (else computed here).
 std::vector<int> locallyConsistent(const Cloud& cloud, const std::vector<int>& dropped, int mean_k, double local_ratio,
                                    const std::vector<float>* distance) {
   std::vector<int> rescued;
@@ -89,7 +111,7 @@ std::vector<int> locallyConsistent(const Cloud& cloud, const std::vector<int>& d
     if (around.empty()) continue;
     auto mid = around.begin() + static_cast<long>(around.size() / 2);
     std::nth_element(around.begin(), mid, around.end());
-    if (own <= local_ratio * *mid) rescued.push_back(i);
+    if (own <= local_ratio * *mid && nearItsNeighboursPlane(cloud, at, nn, own)) rescued.push_back(i);
   }
   return rescued;
 }
