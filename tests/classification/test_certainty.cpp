@@ -34,6 +34,22 @@ std::size_t indexOf(const std::string& name) {
   const auto& names = classification::evidenceNames();
   return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
 }
+// n rows of two quantities, drawn by second(first) from a standard normal's first draw, each
+// labelled real with the probability logistic(logit(a, b)).
+template <class Second, class Logit>
+std::pair<Eigen::MatrixXd, std::vector<int>> labelledRows(unsigned seed, int n, Second second, Logit logit) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Eigen::MatrixXd rows(n, 2);
+  std::vector<int> labels(n);
+  for (int i = 0; i < n; ++i) {
+    rows(i, 0) = normal(rng);
+    rows(i, 1) = second(rows(i, 0), normal(rng));
+    const double z = logit(rows(i, 0), rows(i, 1));
+    labels[static_cast<std::size_t>(i)] = std::uniform_real_distribution<double>(0, 1)(rng) < 1.0 / (1.0 + std::exp(-z));
+  }
+  return {rows, labels};
+}
 }  // namespace
 
 TEST(CertaintyEvidence, TheSameDentInMetresOrAtTenfoldSpacingReadsTheSame) {
@@ -74,17 +90,9 @@ TEST(CertaintyEvidence, ZeroNoiseAndZeroDepthStayFinite) {
 }
 
 TEST(CertaintyFit, RecoversAKnownLogisticLawAndIsCalibratedOnItsRows) {
-  std::mt19937 rng(7);
-  std::normal_distribution<double> normal(0.0, 1.0);
   const int n = 6000;
-  Eigen::MatrixXd rows(n, 2);
-  std::vector<int> labels(n);
-  for (int i = 0; i < n; ++i) {
-    rows(i, 0) = normal(rng);
-    rows(i, 1) = 3.0 + 2.0 * normal(rng);
-    const double z = -0.5 + 1.5 * rows(i, 0) - 0.4 * (rows(i, 1) - 3.0);
-    labels[static_cast<std::size_t>(i)] = std::uniform_real_distribution<double>(0, 1)(rng) < 1.0 / (1.0 + std::exp(-z));
-  }
+  const auto [rows, labels] = labelledRows(
+      7, n, [](double, double e) { return 3.0 + 2.0 * e; }, [](double a, double b) { return -0.5 + 1.5 * a - 0.4 * (b - 3.0); });
   classification::CertaintyFitSettings settings;
   settings.ridge = 0.0;
   const auto fit = classification::fitCertaintyModel(rows, labels, {"a", "b"}, settings);
@@ -104,17 +112,8 @@ TEST(CertaintyFit, RecoversAKnownLogisticLawAndIsCalibratedOnItsRows) {
 TEST(CertaintyFit, AWeightIsKeptOnTheSideItsMeaningGives) {
   // Two readings of one quantity (b = a + a little noise), the label following 2a - b: left
   // free, b takes a negative weight that a cancels, which says "more of b, less likely real".
-  std::mt19937 rng(5);
-  std::normal_distribution<double> normal(0.0, 1.0);
-  const int n = 3000;
-  Eigen::MatrixXd rows(n, 2);
-  std::vector<int> labels(n);
-  for (int i = 0; i < n; ++i) {
-    rows(i, 0) = normal(rng);
-    rows(i, 1) = rows(i, 0) + 0.3 * normal(rng);
-    const double z = 2.0 * rows(i, 0) - rows(i, 1);
-    labels[static_cast<std::size_t>(i)] = std::uniform_real_distribution<double>(0, 1)(rng) < 1.0 / (1.0 + std::exp(-z));
-  }
+  const auto [rows, labels] = labelledRows(
+      5, 3000, [](double a, double e) { return a + 0.3 * e; }, [](double a, double b) { return 2.0 * a - b; });
   classification::CertaintyFitSettings settings;
   const auto free = classification::fitCertaintyModel(rows, labels, {"a", "b"}, settings);
   ASSERT_LT(free.model.weights(1), -0.1) << "the case the directions are for";

@@ -19,19 +19,34 @@ double footprintCoverage(const SegmentMeasurement& m, double spacing_mm) {
   const double across = m.width_mm / std::max(spacing_mm, 1e-6);
   return std::log((1.0 + static_cast<double>(m.footprint_points)) / (1.0 + M_PI / 16.0 * across * across));
 }
+// Each quantity with the direction its stated meaning gives its weight (evidenceDirections),
+// in the order measureEvidence fills them: one table, so the two cannot drift apart.
+struct Evidence {
+  const char* name;
+  int direction;
+};
+constexpr Evidence kEvidence[] = {
+    {"depth_to_noise", +1},    {"depth_to_scatter", +1},  {"samples_across", 0},     {"width_to_min_size", 0},
+    {"footprint_fill", 0},     {"compactness", 0},        {"surround_coverage", +1}, {"dominance", +1},
+    {"steepness", 0},          {"depth_to_height", 0},    {"footprint_coverage", +1}, {"is_ding", 0},
+    {"area_to_min_disc", +1},  {"continuation", -1}};
 }  // namespace
 
 const std::vector<std::string>& evidenceNames() {
-  static const std::vector<std::string> names = {
-      "depth_to_noise", "depth_to_scatter", "samples_across",  "width_to_min_size", "footprint_fill",   "compactness",
-      "surround_coverage", "dominance",     "steepness",       "depth_to_height",   "footprint_coverage", "is_ding",
-      "area_to_min_disc", "continuation"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const Evidence& e : kEvidence) out.emplace_back(e.name);
+    return out;
+  }();
   return names;
 }
 
 const std::vector<int>& evidenceDirections() {
-  // In evidenceNames() order.
-  static const std::vector<int> directions = {+1, +1, 0, 0, 0, 0, +1, +1, 0, 0, +1, 0, +1, -1};
+  static const std::vector<int> directions = [] {
+    std::vector<int> out;
+    for (const Evidence& e : kEvidence) out.push_back(e.direction);
+    return out;
+  }();
   return directions;
 }
 

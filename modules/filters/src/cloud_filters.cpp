@@ -1,5 +1,6 @@
 #include "dingdent/filters/cloud_filters.h"
 
+#include <pcl/common/centroid.h>
 #include <pcl/common/common.h>
 #include <pcl/common/io.h>
 #include <pcl/common/point_tests.h>
@@ -20,6 +21,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <unordered_map>
 
 #include "dingdent/filters/normal_estimation.h"
 #include "bulk_range.h"
@@ -67,47 +69,47 @@ double meanNeighbourDistance(const detail::NeighbourGrid& grid, const Cloud& clo
 
 // Point `at` lies in the plane of its neighbours `nn` (the first is itself): within half its mean
 // distance to them. A point h above that plane with neighbours s away laterally has a mean
-// distance of about sqrt(h^2 + s^2): the test passes for h up to 0.58 s, so a mixed pixel or
-// a stray point more than about half a spacing off the surface is no sparse patch's point.
+// distance of about sqrt(h^2 + s^2): the test passes for h up to 0.58 s, so a mixed pixel or a
+// stray point more than about half a spacing off the surface is no sparse patch's point, even
+// among other such points (the chapter's raw door has a cluster of them, each other's neighbours).
 bool nearItsNeighboursPlane(const Cloud& cloud, std::size_t at, const std::vector<std::pair<float, int>>& nn, double own) {
   if (nn.size() < 4) return false;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (std::size_t k = 1; k < nn.size(); ++k) mean += cloud[static_cast<std::size_t>(nn[k].second)].getVector3fMap().cast<double>();
-  mean /= static_cast<double>(nn.size() - 1);
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (std::size_t k = 1; k < nn.size(); ++k) {
-    const Eigen::Vector3d d = cloud[static_cast<std::size_t>(nn[k].second)].getVector3fMap().cast<double>() - mean;
-    cov += d * d.transpose();
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-  const Eigen::Vector3d normal = eig.eigenvectors().col(0);
-  return std::abs(normal.dot(cloud[at].getVector3fMap().cast<double>() - mean)) <= 0.5 * own;
+  pcl::Indices neighbours;
+  for (std::size_t k = 1; k < nn.size(); ++k) neighbours.push_back(nn[k].second);
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  Eigen::Vector4d centroid = Eigen::Vector4d::Zero();
+  if (pcl::computeMeanAndCovarianceMatrix(cloud, neighbours, covariance, centroid) < 3) return false;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(covariance);
+  const Eigen::Vector3d normal = eig.eigenvectors().col(0);  // smallest eigenvalue first
+  return std::abs(normal.dot(cloud[at].getVector3fMap().cast<double>() - centroid.head<3>())) <= 0.5 * own;
 }
 
 // Of the points the global test drops, those lying no farther from their neighbours than
 // local_ratio x the median of the neighbours' own mean distances: a patch the scanner sampled
 // sparsely (a dark or glossy spot, a grazing strip: 0.3 of the points kept puts them 1.8x as
 // far apart) is surface, while a stray point or a mixed pixel millimetres off it lies farther
-// from its neighbours than they lie from theirs; and in their plane (nearItsNeighboursPlane),
-// which a mixed pixel at the data's edge, among sparse edge points, is not. `distance`: the
-// mean distance per point when known (else computed here).
+// from its neighbours than they lie from theirs; and in their plane (nearItsNeighboursPlane).
+// `distance`: the mean distance per point when known (else computed here, once per point).
 std::vector<int> locallyConsistent(const Cloud& cloud, const std::vector<int>& dropped, int mean_k, double local_ratio,
                                    const std::vector<float>* distance) {
   std::vector<int> rescued;
   if (dropped.empty() || !(local_ratio > 0.0)) return rescued;
   const detail::NeighbourGrid grid(cloud, detail::NeighbourGrid::cellForK(cloud, mean_k + 1));
+  std::unordered_map<std::size_t, double> measured;  // without `distance`: the ones computed
   std::vector<std::pair<float, int>> nn, nn2;
+  const auto meanDistance = [&](std::size_t j) {
+    if (distance) return static_cast<double>((*distance)[j]);
+    const auto it = measured.find(j);
+    return it != measured.end() ? it->second : measured[j] = meanNeighbourDistance(grid, cloud, j, mean_k, nn2);
+  };
   std::vector<double> around;
   for (int i : dropped) {
     const auto at = static_cast<std::size_t>(i);
     if (!pcl::isFinite(cloud[at])) continue;
-    const double own = distance ? (*distance)[at] : meanNeighbourDistance(grid, cloud, at, mean_k, nn);
+    const double own = meanDistance(at);
     grid.nearestK(cloud[at].data, mean_k + 1, nn);
     around.clear();
-    for (std::size_t k = 1; k < nn.size(); ++k) {
-      const auto j = static_cast<std::size_t>(nn[k].second);
-      around.push_back(distance ? (*distance)[j] : meanNeighbourDistance(grid, cloud, j, mean_k, nn2));
-    }
+    for (std::size_t k = 1; k < nn.size(); ++k) around.push_back(meanDistance(static_cast<std::size_t>(nn[k].second)));
     if (around.empty()) continue;
     auto mid = around.begin() + static_cast<long>(around.size() / 2);
     std::nth_element(around.begin(), mid, around.end());
