@@ -12,6 +12,7 @@
 #include "dingdent/common/log.h"
 #include "dingdent/common/temporary_output.h"
 #include "dingdent/filters/normal_estimation.h"
+#include "dingdent/filters/scan_noise.h"
 #include "dingdent/geometry/pcl_conversion.h"
 #include "dingdent/io/scan_reader.h"
 #include "dingdent/io/stated_units.h"
@@ -73,6 +74,8 @@ void prepareInput(io::Scan& scan, const ScanRunOptions& options, RunContext& con
       context.viewpoint = {viewpointFromFileNormals(*scan.cloud), "file normals"};
     }
   }
+  context.scan_noise_mm = filters::scanWhiteNoise(*context.data.cloud);
+  log::detail("the scan's white noise: " + std::to_string(context.scan_noise_mm) + " mm (off its neighbours' plane)");
   if (const auto& at = context.viewpoint.position)
     log::info("outside: facing the viewpoint " + pointText(at->x(), at->y(), at->z()) + " from " + context.viewpoint.source);
   else if (!context.viewpoint.source.empty())

@@ -103,6 +103,18 @@ classification::DeformationBounds sizeBoundsOnly(const classification::Deformati
   return size;
 }
 
+// A deformation no deeper than `floor_mm` (a multiple of the scanner's white noise as read,
+// before any stage averaged points) is not told from that noise, however smooth the resampled
+// mesh around it is: the voxel grid's and the smoothing's own patterns on a dense scan are
+// such. Empty when it is deeper or the noise was not measured.
+std::string withinScanNoise(const classification::SegmentMeasurement& m, double floor_mm, double scan_noise_mm) {
+  if (!(floor_mm > 0.0) || m.depth_mm >= floor_mm) return "";
+  char text[200];
+  std::snprintf(text, sizeof text, "%.3f mm deep, less than %.1f x the scan's white noise %.3f mm (min_depth_to_scan_noise)",
+                m.depth_mm, floor_mm / scan_noise_mm, scan_noise_mm);
+  return text;
+}
+
 const classification::SegmentMeasurement* measurementOf(const report::Deformation& d, const RunContext& context) {
   for (const auto& candidate : *context.data.measurements)
     if (candidate.id == d.id) return &candidate;
@@ -158,12 +170,15 @@ struct Bounds {
     const double edge = context.data.mesh ? geometry::meanEdgeLength(*context.data.mesh) : 0.0;
     ProbabilityDecision probability{by_probability ? certaintyModel(p) : classification::CertaintyModel{},
                                     p.getDouble("min_probability"), edge, context.min_size_mm};
+    const double noise_floor_mm = p.getDouble("min_depth_to_scan_noise") * context.scan_noise_mm;
+    context.stageReport()["scan_noise_mm"] = context.scan_noise_mm;
     auto kept = std::make_shared<report::DeformationList>();
     auto rejected = std::make_shared<report::DeformationList>(*context.data.rejected);
     for (auto d : *context.data.deformations) {
       const classification::SegmentMeasurement* m = measurementOf(d, context);
       const bool model_decides = by_probability && m && m->weighted;
       std::string reason = !m ? std::string("not measured") : (model_decides ? size_bounds : bounds).rejectionReason(*m);
+      if (reason.empty()) reason = withinScanNoise(*m, noise_floor_mm, context.scan_noise_mm);
       if (reason.empty() && model_decides) reason = probability.decide(*m, d);
       if (reason.empty()) {
         kept->push_back(d);
@@ -205,6 +220,10 @@ void registerClassificationBounds(StageRegistry& registry) {
        ParamSpec::realAuto("max_depth", "largest depth (mm); auto: --max-size", 0, 1e6),
        ParamSpec::realAuto("min_area", "smallest segment area (mm2); auto: 0", 0, 1e12),
        ParamSpec::realAuto("max_area", "largest segment area (mm2); auto: 4 x --max-size^2", 0, 1e12),
+       ParamSpec::real("min_depth_to_scan_noise", 2.0,
+                       "shallowest depth kept, in sigmas of the scanner's white noise as read off the input (before any "
+                       "stage averaged points; 0: no floor): two sigmas hold 95% of single samples",
+                       0, 1000),
        ParamSpec::real("min_depth_to_noise", 5.0, "decision: bounds only; depth must exceed this many noise sigmas of the surrounding surface", 0, 1000),
        ParamSpec::real("min_depth_to_scatter", 5.0,
                        "decision: bounds only; depth must also exceed this many robust sigmas of the unsmoothed mesh around it (classification.weighted)", 0, 1000),

@@ -37,10 +37,13 @@ struct StatisticalOutlier {
                 " mm is below " + std::to_string(thin_below) + " x the leaf " + std::to_string(leaf) + " mm: judged on " +
                 std::to_string(thinned->size()) + " leaf centroids of " + std::to_string(in.size()) + " points");
     }
-    const double local_ratio = p.getDouble("local_ratio");
+    filters::SparsePatchRescue rescue;
+    rescue.ratio = p.getDouble("local_ratio");
+    rescue.max_incidence_deg = p.getDouble("local_max_incidence");
+    if (context.viewpoint.position) rescue.viewpoint = *context.viewpoint.position;
     auto out = filters::statisticalOutlierRemoval(
         *judged, mean_k, stddev, [&](double fraction) { context.reportProgress(judging_from + (1.0 - judging_from) * fraction); },
-        local_ratio);
+        rescue);
     context.stageReport()["removed"] = judged->size() - out->size();
     setCloud(context, out, context.data.has_normals);
   }
@@ -60,6 +63,11 @@ void registerFiltersStatisticalOutlier(StageRegistry& registry) {
                        "neighbours' own: a sparsely sampled patch of the surface, not a stray point (0: PCL's test alone; "
                        "docs/design.md, \"Outliers against their neighbourhood\")",
                        0, 100),
+       ParamSpec::real("local_max_incidence", 70,
+                       "keep such a point only where its neighbours' plane is seen at most this many degrees from "
+                       "head-on (from the viewpoint when known, else along the cloud's least principal axis): a steep "
+                       "wall seen near grazing incidence is what PCL's test drops (90: any incidence)",
+                       0, 90),
        ParamSpec::real("thin_below", 0.5,
                        "when the mean point spacing is below this fraction of thin_leaf, judge the centroids of a "
                        "thin_leaf voxel grid instead of the points (0: never)",

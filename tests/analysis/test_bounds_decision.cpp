@@ -23,7 +23,7 @@ struct Decided {
   report::DeformationList kept, rejected;
 };
 
-Decided decide(const std::string& bounds_settings) {
+Decided decide(const std::string& bounds_settings, double scan_noise_mm = 0.0) {
   const pipeline::Chain chain = pipeline::loadChainText(
       "- type: analysis.residual\n- type: classification.weighted\n- type: classification.bounds\n" + bounds_settings,
       "bounds.yaml");
@@ -35,6 +35,7 @@ Decided decide(const std::string& bounds_settings) {
   context.max_size_mm = 40.0;
   context.viewpoint.position = Eigen::Vector3f(60.0f, 60.0f, 500.0f);
   context.viewpoint.source = "--viewpoint";
+  context.scan_noise_mm = scan_noise_mm;
   pipeline::runChain(chain, context, true);
   return {context.data.deformations ? *context.data.deformations : report::DeformationList{},
           context.data.rejected ? *context.data.rejected : report::DeformationList{}};
@@ -91,4 +92,15 @@ TEST(BoundsDecision, AModelFileThatIsNotOneIsBadInputNamingIt) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("bad.yaml"), std::string::npos) << e.what();
   }
+}
+
+TEST(BoundsDecision, ADentWithinTwiceTheScansWhiteNoiseIsRejectedForIt) {
+  // The dent is 1 mm deep on a mesh whose own noise is 0.02 mm: what the scanner read decides.
+  const Decided quiet = decide("", 0.3);
+  ASSERT_EQ(quiet.kept.size(), 1u) << "1 mm is more than 2 x 0.3 mm";
+  const Decided noisy = decide("", 0.6);
+  EXPECT_TRUE(noisy.kept.empty()) << "1 mm is less than 2 x 0.6 mm";
+  EXPECT_TRUE(anyReasonHas(noisy.rejected, "x the scan's white noise 0.600 mm (min_depth_to_scan_noise)"));
+  const Decided unbounded = decide("  min_depth_to_scan_noise: 0\n", 0.6);
+  EXPECT_EQ(unbounded.kept.size(), 1u) << "0 switches the floor off";
 }

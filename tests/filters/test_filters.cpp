@@ -30,6 +30,12 @@ std::size_t addOutliers(Cloud& cloud, int count, float extent, unsigned seed) {
   return static_cast<std::size_t>(count);
 }
 bool isOutlier(const pcl::PointNormal& p) { return std::abs(p.z) > 1.0f; }
+filters::SparsePatchRescue sparseRescue(double ratio, double max_incidence_deg = 90.0) {
+  filters::SparsePatchRescue rescue;
+  rescue.ratio = ratio;
+  rescue.max_incidence_deg = max_incidence_deg;
+  return rescue;
+}
 }  // namespace
 
 TEST(StatisticalOutlier, DropsInjectedOutliersAndKeepsInliers) {
@@ -81,7 +87,7 @@ TEST(StatisticalOutlier, PclsGlobalTestDropsASparselySampledPatch) {
 
 TEST(StatisticalOutlier, ALocalRatioKeepsTheSparsePatchAndDropsTheStrays) {
   const SparsePatchScan scan;
-  const auto out = filters::statisticalOutlierRemoval(*scan.cloud, 16, 3.0, {}, 1.5);
+  const auto out = filters::statisticalOutlierRemoval(*scan.cloud, 16, 3.0, {}, sparseRescue(1.5));
   EXPECT_GE(scan.keptInPatch(*out), scan.patch_points * 98 / 100);
   EXPECT_EQ(SparsePatchScan::keptOutliers(*out), 0u);
 }
@@ -103,10 +109,38 @@ TEST(StatisticalOutlier, APointOffTheSurfaceAmongSparsePointsIsNoSparsePatchsPoi
     return std::count_if(out.begin(), out.end(), [](const auto& p) { return std::abs(p.z - 1.0f) < 1e-6f; });
   };
   ASSERT_EQ(lifted(*filters::statisticalOutlierRemoval(*scan.cloud, 16, 3.0)), 0) << "PCL's test drops them";
-  const auto out = filters::statisticalOutlierRemoval(*scan.cloud, 16, 3.0, {}, 1.5);
+  const auto out = filters::statisticalOutlierRemoval(*scan.cloud, 16, 3.0, {}, sparseRescue(1.5));
   EXPECT_EQ(lifted(*out), 0);
   EXPECT_GE(scan.keptInPatch(*out), scan.patch_points * 98 / 100);
   EXPECT_EQ(scan.cloud->size(), before + 3);
+}
+
+TEST(StatisticalOutlier, ASparsePatchSeenNearGrazingIncidenceStaysDropped) {
+  // The scan tilted 75 degrees about y and seen from far above: the patch is a steep wall now,
+  // where a scanner samples sparsely because of the angle and is least sure of what it reads.
+  const SparsePatchScan scan;
+  Cloud tilted = *scan.cloud;
+  const float c = std::cos(75.0f * static_cast<float>(M_PI) / 180.0f), s = std::sin(75.0f * static_cast<float>(M_PI) / 180.0f);
+  for (auto& p : tilted) std::tie(p.x, p.z) = std::make_tuple(c * p.x + s * p.z, -s * p.x + c * p.z);
+  const auto inTiltedPatch = [&](const Cloud& out) {
+    return std::count_if(out.begin(), out.end(), [&](const auto& p) {
+      const float x = c * p.x - s * p.z, z = s * p.x + c * p.z;  // back to the untilted frame
+      return std::abs(z) < 1.0f && std::hypot(x - 50.0f, p.y - 50.0f) < 15.0f;
+    });
+  };
+  filters::SparsePatchRescue head_on_only = sparseRescue(1.5, 60.0);
+  head_on_only.viewpoint = Eigen::Vector3f(0.0f, 50.0f, 5000.0f);
+  const auto steep = filters::statisticalOutlierRemoval(tilted, 16, 3.0, {}, head_on_only);
+  EXPECT_LT(static_cast<std::size_t>(inTiltedPatch(*steep)), scan.patch_points / 2) << "75 degrees is beyond 60";
+  filters::SparsePatchRescue any_angle = head_on_only;
+  any_angle.max_incidence_deg = 90.0;
+  const auto kept = filters::statisticalOutlierRemoval(tilted, 16, 3.0, {}, any_angle);
+  EXPECT_GE(static_cast<std::size_t>(inTiltedPatch(*kept)), scan.patch_points * 98 / 100);
+  // Without a viewpoint the cloud's own least principal axis is the line of sight: the tilted
+  // plane is then seen head-on, and its patch is kept.
+  head_on_only.viewpoint.reset();
+  const auto unseen = filters::statisticalOutlierRemoval(tilted, 16, 3.0, {}, head_on_only);
+  EXPECT_GE(static_cast<std::size_t>(inTiltedPatch(*unseen)), scan.patch_points * 98 / 100);
 }
 
 TEST(StatisticalOutlier, LeavesTinyCloudsAlone) {

@@ -67,34 +67,71 @@ double meanNeighbourDistance(const detail::NeighbourGrid& grid, const Cloud& clo
   return nn.size() > 1 ? sum / static_cast<double>(nn.size() - 1) : 0.0;
 }
 
-// Point `at` lies in the plane of its neighbours `nn` (the first is itself): within half its mean
-// distance to them. A point h above that plane with neighbours s away laterally has a mean
-// distance of about sqrt(h^2 + s^2): the test passes for h up to 0.58 s, so a mixed pixel or a
-// stray point more than about half a spacing off the surface is no sparse patch's point, even
-// among other such points (the chapter's raw door has a cluster of them, each other's neighbours).
-bool nearItsNeighboursPlane(const Cloud& cloud, std::size_t at, const std::vector<std::pair<float, int>>& nn, double own) {
-  if (nn.size() < 4) return false;
+// The plane of a point's neighbours `nn` (the first is the point itself): their centroid and
+// least principal direction; none for fewer than 3 of them.
+struct NeighbourPlane {
+  Eigen::Vector3d centroid;
+  Eigen::Vector3d normal;
+};
+std::optional<NeighbourPlane> neighboursPlane(const Cloud& cloud, const std::vector<std::pair<float, int>>& nn) {
+  if (nn.size() < 4) return std::nullopt;
   pcl::Indices neighbours;
   for (std::size_t k = 1; k < nn.size(); ++k) neighbours.push_back(nn[k].second);
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
   Eigen::Vector4d centroid = Eigen::Vector4d::Zero();
-  if (pcl::computeMeanAndCovarianceMatrix(cloud, neighbours, covariance, centroid) < 3) return false;
+  if (pcl::computeMeanAndCovarianceMatrix(cloud, neighbours, covariance, centroid) < 3) return std::nullopt;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(covariance);
-  const Eigen::Vector3d normal = eig.eigenvectors().col(0);  // smallest eigenvalue first
-  return std::abs(normal.dot(cloud[at].getVector3fMap().cast<double>() - centroid.head<3>())) <= 0.5 * own;
+  return NeighbourPlane{centroid.head<3>(), eig.eigenvectors().col(0)};  // smallest eigenvalue first
 }
 
+// Point `at` lies in its neighbours' plane: within half its mean distance `own` to them. A point
+// h above that plane with neighbours s away laterally has a mean distance of about
+// sqrt(h^2 + s^2): the test passes for h up to 0.58 s, so a mixed pixel or a stray point more
+// than about half a spacing off the surface is no sparse patch's point, even among other such
+// points (the chapter's raw door has a cluster of them, each other's neighbours).
+bool inPlane(const NeighbourPlane& plane, const Eigen::Vector3d& at, double own) {
+  return std::abs(plane.normal.dot(at - plane.centroid)) <= 0.5 * own;
+}
+
+// The direction the scanner looks along at a point: from the viewpoint when known, else along
+// the cloud's least principal axis (a panel's mean normal, seen from far away).
+class LineOfSight {
+ public:
+  LineOfSight(const Cloud& cloud, const std::optional<Eigen::Vector3f>& viewpoint) {
+    if (viewpoint) {
+      viewpoint_ = viewpoint->cast<double>();
+      return;
+    }
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    Eigen::Vector4d centroid = Eigen::Vector4d::Zero();
+    if (pcl::computeMeanAndCovarianceMatrix(cloud, covariance, centroid) >= 3)
+      axis_ = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvectors().col(0);
+  }
+  // |cos| of the angle between a surface normal at `at` and the line of sight there.
+  double cosIncidence(const Eigen::Vector3d& at, const Eigen::Vector3d& normal) const {
+    const Eigen::Vector3d sight = viewpoint_ ? Eigen::Vector3d((at - *viewpoint_).normalized()) : axis_;
+    return std::abs(sight.dot(normal));
+  }
+
+ private:
+  std::optional<Eigen::Vector3d> viewpoint_;
+  Eigen::Vector3d axis_ = Eigen::Vector3d::UnitZ();
+};
+
 // Of the points the global test drops, those lying no farther from their neighbours than
-// local_ratio x the median of the neighbours' own mean distances: a patch the scanner sampled
-// sparsely (a dark or glossy spot, a grazing strip: 0.3 of the points kept puts them 1.8x as
-// far apart) is surface, while a stray point or a mixed pixel millimetres off it lies farther
-// from its neighbours than they lie from theirs; and in their plane (nearItsNeighboursPlane).
+// rescue.ratio x the median of the neighbours' own mean distances: a patch the scanner sampled
+// sparsely (a dark or glossy spot: 0.3 of the points kept puts them 1.8x as far apart) is
+// surface, while a stray point or a mixed pixel millimetres off it lies farther from its
+// neighbours than they lie from theirs; and in their plane (inPlane), seen within
+// rescue.max_incidence_deg of head-on.
 // `distance`: the mean distance per point when known (else computed here, once per point).
-std::vector<int> locallyConsistent(const Cloud& cloud, const std::vector<int>& dropped, int mean_k, double local_ratio,
-                                   const std::vector<float>* distance) {
+std::vector<int> locallyConsistent(const Cloud& cloud, const std::vector<int>& dropped, int mean_k,
+                                   const SparsePatchRescue& rescue, const std::vector<float>* distance) {
   std::vector<int> rescued;
-  if (dropped.empty() || !(local_ratio > 0.0)) return rescued;
+  if (dropped.empty() || !(rescue.ratio > 0.0)) return rescued;
   const detail::NeighbourGrid grid(cloud, detail::NeighbourGrid::cellForK(cloud, mean_k + 1));
+  const LineOfSight sight(cloud, rescue.viewpoint);
+  const double min_cos = std::cos(std::clamp(rescue.max_incidence_deg, 0.0, 90.0) * M_PI / 180.0) - 1e-12;
   std::unordered_map<std::size_t, double> measured;  // without `distance`: the ones computed
   std::vector<std::pair<float, int>> nn, nn2;
   const auto meanDistance = [&](std::size_t j) {
@@ -113,7 +150,10 @@ std::vector<int> locallyConsistent(const Cloud& cloud, const std::vector<int>& d
     if (around.empty()) continue;
     auto mid = around.begin() + static_cast<long>(around.size() / 2);
     std::nth_element(around.begin(), mid, around.end());
-    if (own <= local_ratio * *mid && nearItsNeighboursPlane(cloud, at, nn, own)) rescued.push_back(i);
+    if (own > rescue.ratio * *mid) continue;
+    const auto plane = neighboursPlane(cloud, nn);
+    const Eigen::Vector3d point = cloud[at].getVector3fMap().cast<double>();
+    if (plane && inPlane(*plane, point, own) && sight.cosIncidence(point, plane->normal) >= min_cos) rescued.push_back(i);
   }
   return rescued;
 }
@@ -134,7 +174,7 @@ CloudPtr withoutDropped(const Cloud& cloud, const std::vector<int>& dropped, con
 }  // namespace
 
 CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev_mul,
-                                   const std::function<void(double)>& progress, double local_ratio) {
+                                   const std::function<void(double)>& progress, const SparsePatchRescue& rescue) {
   auto out = std::make_shared<Cloud>();
   if (cloud.size() <= static_cast<std::size_t>(mean_k)) {
     *out = cloud;  // too few points to judge; PCL would drop everything
@@ -146,10 +186,10 @@ CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev
     filter.setMeanK(mean_k);
     filter.setStddevMulThresh(stddev_mul);
     filter.filter(*out);
-    if (!(local_ratio > 0.0)) return out;
+    if (!(rescue.ratio > 0.0)) return out;
     std::vector<int> dropped(filter.getRemovedIndices()->begin(), filter.getRemovedIndices()->end());
     std::sort(dropped.begin(), dropped.end());
-    const std::vector<int> rescued = locallyConsistent(cloud, dropped, mean_k, local_ratio, nullptr);
+    const std::vector<int> rescued = locallyConsistent(cloud, dropped, mean_k, rescue, nullptr);
     return rescued.empty() ? out : withoutDropped(cloud, dropped, rescued);
   }
   // pcl::StatisticalOutlierRemoval's arithmetic, step for step (so the same points go), with
@@ -189,7 +229,7 @@ CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev
   std::vector<int> dropped;
   for (std::size_t i = 0; i < cloud.size(); ++i)
     if (distances[i] > threshold) dropped.push_back(static_cast<int>(i));
-  return withoutDropped(cloud, dropped, locallyConsistent(cloud, dropped, mean_k, local_ratio, &distances));
+  return withoutDropped(cloud, dropped, locallyConsistent(cloud, dropped, mean_k, rescue, &distances));
 }
 
 CloudPtr radiusOutlierRemoval(const Cloud& cloud, double radius, int min_neighbors) {

@@ -72,6 +72,9 @@ struct RunContext {
   Viewpoint viewpoint;
   double min_size_mm = 5.0;        // the operator's expected deformation diameters
   double max_size_mm = 50.0;
+  // The scanner's white noise as read, before any stage averaged points (filters::scanWhiteNoise,
+  // mm); 0: not measured.
+  double scan_noise_mm = 0.0;
   std::filesystem::path output_dir;  // where writers put files (a temporary folder during a run)
   std::vector<std::string> written_files;  // relative to output_dir
 

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "dingdent/geometry/cloud_fwd.h"
@@ -19,11 +20,22 @@ CloudPtr passThrough(const Cloud& cloud, const std::string& field, float min, fl
 // pcl::StatisticalOutlierRemoval: drops points whose mean distance to their mean_k nearest
 // neighbours is more than stddev_mul standard deviations above the cloud's mean. progress, when
 // given, is called now and then (from any thread) with the fraction of the points judged.
-// local_ratio > 0: a point so judged stays when that distance is at most local_ratio x the
-// median of its neighbours' own (a sparsely sampled patch of the surface, not a stray point;
-// 0: PCL's test alone).
+// With rescue.ratio > 0, a point so judged stays when it belongs to a sparsely sampled patch of
+// the surface, not a stray point (SparsePatchRescue; ratio 0: PCL's test alone).
+struct SparsePatchRescue {
+  // That distance is at most ratio x the median of its neighbours' own...
+  double ratio = 0.0;
+  // ...and their plane is seen at most this far from head-on (degrees): a patch facing the
+  // scanner is one it sampled sparsely (a dark or glossy spot), while a wall seen near grazing
+  // incidence is where a scanner's data is least sure, and what PCL's test drops there stays
+  // dropped (90: any incidence).
+  double max_incidence_deg = 90.0;
+  // Where the scanner stood; none: the cloud's least principal axis is the line of sight.
+  std::optional<Eigen::Vector3f> viewpoint;
+};
 CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev_mul,
-                                   const std::function<void(double)>& progress = {}, double local_ratio = 0.0);
+                                   const std::function<void(double)>& progress = {},
+                                   const SparsePatchRescue& rescue = {});
 
 // pcl::RadiusOutlierRemoval: drops points with fewer than min_neighbors within radius.
 CloudPtr radiusOutlierRemoval(const Cloud& cloud, double radius, int min_neighbors);

@@ -1,0 +1,56 @@
+#include "dingdent/filters/scan_noise.h"
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "neighbour_grid.h"
+
+namespace dingdent::filters {
+namespace {
+// The distance of point q from the least-squares plane of its neighbours nn (the first, q
+// itself, left out); negative when they span no plane.
+double offPlane(const Cloud& cloud, const Eigen::Vector3d& q, const std::vector<std::pair<float, int>>& nn) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (std::size_t k = 1; k < nn.size(); ++k) mean += cloud[static_cast<std::size_t>(nn[k].second)].getVector3fMap().cast<double>();
+  mean /= static_cast<double>(nn.size() - 1);
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (std::size_t k = 1; k < nn.size(); ++k) {
+    const Eigen::Vector3d d = cloud[static_cast<std::size_t>(nn[k].second)].getVector3fMap().cast<double>() - mean;
+    covariance += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(covariance);
+  if (!(eig.eigenvalues()(1) > 0.0)) return -1.0;  // on a line
+  return std::abs(eig.eigenvectors().col(0).dot(q - mean));
+}
+}  // namespace
+
+double scanWhiteNoise(const Cloud& cloud, const ScanNoiseSettings& settings) {
+  const int k = std::max(3, settings.neighbours);
+  std::vector<std::size_t> finite;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (std::isfinite(cloud[i].x) && std::isfinite(cloud[i].y) && std::isfinite(cloud[i].z)) finite.push_back(i);
+  if (finite.size() < static_cast<std::size_t>(k) + 1) return 0.0;
+  const detail::NeighbourGrid grid(cloud, detail::NeighbourGrid::cellForK(cloud, k + 1));
+  const std::size_t stride = std::max<std::size_t>(1, finite.size() / std::max<std::size_t>(1, settings.sample));
+  const std::size_t samples = (finite.size() + stride - 1) / stride;
+  std::vector<double> off(samples, -1.0);
+  detail::parallelFor(static_cast<std::int64_t>(samples), 0, [&](std::int64_t s) {
+    thread_local std::vector<std::pair<float, int>> nn;
+    const auto& p = cloud[finite[static_cast<std::size_t>(s) * stride]];
+    grid.nearestK(p.data, k + 1, nn);
+    if (nn.size() == static_cast<std::size_t>(k) + 1) off[static_cast<std::size_t>(s)] = offPlane(cloud, p.getVector3fMap().cast<double>(), nn);
+  });
+  off.erase(std::remove_if(off.begin(), off.end(), [](double d) { return d < 0.0; }), off.end());
+  if (off.empty()) return 0.0;
+  auto mid = off.begin() + static_cast<long>(off.size() / 2);
+  std::nth_element(off.begin(), mid, off.end());
+  return 1.4826 * *mid / std::sqrt(1.0 + 1.0 / k);
+}
+
+}  // namespace dingdent::filters
