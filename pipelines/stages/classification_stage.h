@@ -26,6 +26,7 @@ struct Classify {
       classifier.setSmoothing(p.getDoubleOr("smoothing", context.min_size_mm / 12.0));
       // As classification.bounds' widest by default: wider regions are rejected for their width.
       classifier.setMaxWidth(1.5 * context.max_size_mm);
+      classifier.setGrowingScales(p.getBool("growing_scales"));
       if (!context.data.segments->segments.empty()) classifier.setAdjacency(context.vertexAdjacency());
     }
     classifier.setReference(p.getString("reference") == "plane" ? classification::ReferenceKind::Plane
@@ -57,6 +58,10 @@ inline std::vector<ParamSpec> weightedParams() {
       "smoothing", "sigma (mm) of the Gaussian the heights are smoothed with before depth and noise are read; auto: "
                    "--min-size / 12 (a cosine dent of the smallest size then reads 14% shallow, one of twice that 4%)",
       0, 1e6));
+  params.push_back(ParamSpec::boolean(
+      "growing_scales", true,
+      "where nothing stands out of the surface just around a region, measure again around its centre with rims of "
+      "2, 4, 8 ... mesh edges, up to 0.75 x --max-size: a rough strip beside it, or a piece of a wider deformation"));
   return params;
 }
 

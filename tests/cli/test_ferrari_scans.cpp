@@ -74,3 +74,29 @@ TEST(FerrariScans, DesignSurfacesReportNothingAndTheDentsOnThemAreFound) {
   EXPECT_EQ(rows["ferrari_bonnet_dented"]["target_true_positives"], "4");
   EXPECT_GE(std::stoi(rows["ferrari_door_dented"]["target_true_positives"]), 2);
 }
+
+// The sill under the door: its 16 mm dent lies beside a strip seen near grazing incidence, and
+// just around the dent that strip gives a band of 0.6 mm, as deep as the dent; measured again
+// at growing scales (classification.weighted growing_scales) the dent stands out, and the
+// design surface reports nothing. Without growing_scales it is 2 of 3 found.
+TEST(FerrariScans, TheSillsDentBesideAGrazingStripIsFoundAtAWiderScale) {
+  DINGDENT_REQUIRE_SHARED_DATA("ferrari_parts.npz");
+  dingdent::test::TempDir dir;
+  const auto scans = dir.path() / "scans";
+  const auto spec = dingdent::test::sourceDir() / "scans" / "ferrari.yaml";
+  auto r = dingdent::test::runCommand(withDataDir(dingdent::test::sharedDataDir()) +
+                                      dingdent::test::quote(dingdent::test::dingdentBinary()) + " -q synth " +
+                                      dingdent::test::quote(spec) + " --output " + dingdent::test::quote(scans) +
+                                      " --only ferrari_sill_dented");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto out = dir.path() / "suite";
+  r = dingdent::test::runDingdent("-q evaluate-suite " + dingdent::test::quote(scans) + " --output " + dingdent::test::quote(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto rows = readSuiteCsv(out / "suite.csv");
+  ASSERT_EQ(rows.count("ferrari_sill_dented"), 1u);
+  Row& row = rows["ferrari_sill_dented"];
+  EXPECT_EQ(row["target_truths"], "3");
+  EXPECT_EQ(row["target_true_positives"], "3");
+  EXPECT_EQ(row["target_false_positives"], "0");
+  EXPECT_EQ(row["type_accuracy"], "1.000");
+}

@@ -487,11 +487,44 @@ bool remeasureAroundRim(const geometry::TriangleMesh& mesh, const geometry::Vert
   return grew;
 }
 
+// Nothing may stand out of the surface just around a seed because that surface is not the
+// panel's: a rough or steep strip beside it (the Ferrari sill's 16 mm dent, whose annulus holds
+// a strip seen near grazing incidence: a band of 0.6 mm), or the deformation's own flank when
+// the seed is a piece of a wider one (the real stereo scan's 68 mm dent, train c0097, flagged
+// by its 14 mm bottom). So it is measured again around its centre with rims of twice, four
+// times ... `radius`, up to half the largest width (from two mesh edges for a seed: starting at
+// the seed's own width instead read train 123 found / 21 false, against 123 / 17, and lost the
+// sill's dent again):
+// the first at which a region of sign `up` stands out of the surface just around it answers
+// (m, measured as remeasureAroundRim measures, once more when it grew), when the piece lies within
+// its footprint. False when none does.
+bool measureAtGrowingScales(const geometry::TriangleMesh& mesh, const geometry::VertexAdjacency& adjacency,
+                            const LocalSurface& s, std::size_t from, const Eigen::Vector3d& centre, double radius, bool up,
+                            const SegmentMeasurement& base, const RegionSettings& settings, RegionScratch& scratch,
+                            SegmentMeasurement& m) {
+  const Region start{from, {from}, 0.0};
+  for (double rim = 2.0 * std::max(radius, s.mean_edge); rim <= 0.5 * settings.max_width_mm; rim *= 2.0) {
+    SegmentMeasurement trial = base;
+    trial.centroid = centre;
+    trial.width_mm = rim / 0.6;  // remeasureAroundRim's rim is 0.6 x the width
+    const bool grew = remeasureAroundRim(mesh, adjacency, s, start, up, base, settings, scratch, trial);
+    if (!trial.problem.empty()) continue;
+    if (grew && trial.width_mm <= settings.max_width_mm) remeasureAroundRim(mesh, adjacency, s, start, up, base, settings, scratch, trial);
+    // What answers must hold the piece: a region beside it is another one (or, in a disc
+    // holding many more vertices, the noise's largest excursion).
+    if (!trial.problem.empty() || (trial.centroid - centre).norm() > 0.5 * trial.width_mm) continue;
+    m = trial;
+    return true;
+  }
+  return false;
+}
+
 // Pass 2 for one seed: its shape against the ring, then its measurement against the surface
 // just around it (at most twice).
 SegmentMeasurement measureSeed(const geometry::TriangleMesh& mesh, const geometry::VertexAdjacency& adjacency,
                                const LocalSurface& s, const RingPass& pass, const Region& seed,
-                               const SegmentMeasurement& base, const RegionSettings& settings, RegionScratch& scratch) {
+                               const SegmentMeasurement& base, const RegionSettings& settings, RegionScratch& scratch,
+                               bool growing_scales) {
   SegmentMeasurement m = base;
   describeRegion(s, seed, pass.h, pass.hs, s.inside, pass.band, m, true);
   for (int attempt = 0; attempt < 2; ++attempt) {
@@ -502,6 +535,12 @@ SegmentMeasurement measureSeed(const geometry::TriangleMesh& mesh, const geometr
       break;
     }
     if (!remeasureAroundRim(mesh, adjacency, s, seed, pass.hs[seed.peak] > 0.0, base, settings, scratch, m)) break;
+  }
+  if (growing_scales && !m.problem.empty()) {
+    SegmentMeasurement wider;
+    if (measureAtGrowingScales(mesh, adjacency, s, seed.peak, m.centroid, s.mean_edge,
+                               pass.hs[seed.peak] > 0.0, base, settings, scratch, wider))
+      m = wider;
   }
   return m;
 }
@@ -567,7 +606,7 @@ std::vector<SegmentMeasurement> DeformationClassifier::measureRegions(const segm
     const Region& seed = pass.seeds[r];
     // Beside the largest region, only those clearly out of the noise are answers of their own.
     if (r > 0 && (std::abs(pass.hs[seed.peak]) < 2.0 * pass.band || seed.members.size() < 3)) continue;
-    SegmentMeasurement m = measureSeed(mesh, adjacency, s, pass, seed, base, settings, scratch);
+    SegmentMeasurement m = measureSeed(mesh, adjacency, s, pass, seed, base, settings, scratch, growing_scales_);
     if (!keptAlready(out, m)) out.push_back(std::move(m));
   }
   return out;

@@ -112,6 +112,10 @@ public:
   // Weighted only: regions wider than this (mm) are not measured again against the surface
   // around them (it would be most of the scan); they keep the segment's reference.
   void setMaxWidth(double mm) { max_width_mm_ = mm; }
+  // Weighted only: where nothing stands out of the surface just around a seed, measure again
+  // around its centre with rims of 2, 4, 8 ... mesh edges, up to half the largest width
+  // (deformation_regions.cpp, measureAtGrowingScales).
+  void setGrowingScales(bool on) { growing_scales_ = on; }
   // Weighted only: the input mesh's vertex adjacency, when the caller has it already
   // (geometry::buildVertexAdjacency of its triangles); otherwise compute() builds it.
   void setAdjacency(geometry::VertexAdjacencyPtr adjacency) { adjacency_ = std::move(adjacency); }
@@ -131,6 +135,7 @@ private:
   ReferenceKind reference_ = ReferenceKind::Quadric;
   double smoothing_mm_ = 0.0;
   double max_width_mm_ = 1e9;
+  bool growing_scales_ = false;
   geometry::VertexAdjacencyPtr adjacency_;
 };
 
