@@ -16,6 +16,24 @@ using dingdent::test::readSuiteCsv;
 std::string withDataDir(const std::filesystem::path& dir) {
   return "DINGDENT_DATA_DIR=" + dingdent::test::quote(dir) + " ";
 }
+
+// scans/ferrari.yaml's scenes `only` (space separated) synthesized into dir and scored by the
+// default chain: suite.csv's rows by scan; empty after a failure the test has reported.
+std::map<std::string, Row> scoreFerrariScenes(const std::filesystem::path& dir, const std::string& only) {
+  const auto scans = dir / "scans";
+  const auto spec = dingdent::test::sourceDir() / "scans" / "ferrari.yaml";
+  auto r = dingdent::test::runCommand(withDataDir(dingdent::test::sharedDataDir()) +
+                                      dingdent::test::quote(dingdent::test::dingdentBinary()) + " -q synth " +
+                                      dingdent::test::quote(spec) + " --output " + dingdent::test::quote(scans) +
+                                      " --only " + only);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  if (r.exit_code != 0) return {};
+  const auto out = dir / "suite";
+  r = dingdent::test::runDingdent("-q evaluate-suite " + dingdent::test::quote(scans) + " --output " + dingdent::test::quote(out));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  if (r.exit_code != 0) return {};
+  return readSuiteCsv(out / "suite.csv");
+}
 }  // namespace
 
 TEST(FerrariScans, AMissingModelFileIsOneLineNamingIt) {
@@ -51,17 +69,7 @@ panel: {shape: model, size_mm: [100, 80], model: {file: no_such_car.npz, center_
 TEST(FerrariScans, DesignSurfacesReportNothingAndTheDentsOnThemAreFound) {
   DINGDENT_REQUIRE_SHARED_DATA("ferrari_parts.npz");
   dingdent::test::TempDir dir;
-  const auto scans = dir.path() / "scans";
-  const auto spec = dingdent::test::sourceDir() / "scans" / "ferrari.yaml";
-  auto r = dingdent::test::runCommand(withDataDir(dingdent::test::sharedDataDir()) +
-                                      dingdent::test::quote(dingdent::test::dingdentBinary()) + " -q synth " +
-                                      dingdent::test::quote(spec) + " --output " + dingdent::test::quote(scans) +
-                                      " --only ferrari_door_dented ferrari_bonnet_dented");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto out = dir.path() / "suite";
-  r = dingdent::test::runDingdent("-q evaluate-suite " + dingdent::test::quote(scans) + " --output " + dingdent::test::quote(out));
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  auto rows = readSuiteCsv(out / "suite.csv");
+  auto rows = scoreFerrariScenes(dir.path(), "ferrari_door_dented ferrari_bonnet_dented");
   ASSERT_EQ(rows.count("ferrari_door_dented"), 1u);
   ASSERT_EQ(rows.count("ferrari_bonnet_dented"), 1u);
   for (const char* scan : {"ferrari_door_dented", "ferrari_bonnet_dented"}) {
@@ -82,17 +90,7 @@ TEST(FerrariScans, DesignSurfacesReportNothingAndTheDentsOnThemAreFound) {
 TEST(FerrariScans, TheSillsDentBesideAGrazingStripIsFoundAtAWiderScale) {
   DINGDENT_REQUIRE_SHARED_DATA("ferrari_parts.npz");
   dingdent::test::TempDir dir;
-  const auto scans = dir.path() / "scans";
-  const auto spec = dingdent::test::sourceDir() / "scans" / "ferrari.yaml";
-  auto r = dingdent::test::runCommand(withDataDir(dingdent::test::sharedDataDir()) +
-                                      dingdent::test::quote(dingdent::test::dingdentBinary()) + " -q synth " +
-                                      dingdent::test::quote(spec) + " --output " + dingdent::test::quote(scans) +
-                                      " --only ferrari_sill_dented");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto out = dir.path() / "suite";
-  r = dingdent::test::runDingdent("-q evaluate-suite " + dingdent::test::quote(scans) + " --output " + dingdent::test::quote(out));
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  auto rows = readSuiteCsv(out / "suite.csv");
+  auto rows = scoreFerrariScenes(dir.path(), "ferrari_sill_dented");
   ASSERT_EQ(rows.count("ferrari_sill_dented"), 1u);
   Row& row = rows["ferrari_sill_dented"];
   EXPECT_EQ(row["target_truths"], "3");
