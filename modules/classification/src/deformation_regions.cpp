@@ -491,13 +491,12 @@ bool remeasureAroundRim(const geometry::TriangleMesh& mesh, const geometry::Vert
 // panel's: a rough or steep strip beside it (the Ferrari sill's 16 mm dent, whose annulus holds
 // a strip seen near grazing incidence: a band of 0.6 mm), or the deformation's own flank when
 // the seed is a piece of a wider one (the real stereo scan's 68 mm dent, train c0097, flagged
-// by its 14 mm bottom). So it is measured again around its centre with rims of twice, four
-// times ... `radius`, up to half the largest width (from two mesh edges for a seed: starting at
-// the seed's own width instead read train 123 found / 21 false, against 123 / 17, and lost the
-// sill's dent again):
-// the first at which a region of sign `up` stands out of the surface just around it answers
-// (m, measured as remeasureAroundRim measures, once more when it grew), when the piece lies within
-// its footprint. False when none does.
+// by its 14 mm bottom). So it is measured again around `centre` with rims of 2, 4, 8 ... x
+// `radius`, up to half the largest width; the first at which a region of sign `up` stands out
+// of the surface just around it, and holds the centre within its footprint, answers (m,
+// measured as remeasureAroundRim measures, once more when it grew). False when none does.
+// (Rims from the seed's own width instead of two mesh edges read train 123 found / 21 false
+// against 123 / 17, and lost the sill's dent again.)
 bool measureAtGrowingScales(const geometry::TriangleMesh& mesh, const geometry::VertexAdjacency& adjacency,
                             const LocalSurface& s, std::size_t from, const Eigen::Vector3d& centre, double radius, bool up,
                             const SegmentMeasurement& base, const RegionSettings& settings, RegionScratch& scratch,
