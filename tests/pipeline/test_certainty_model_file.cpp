@@ -61,9 +61,10 @@ TEST(CertaintyModelFile, OnADenseScanTheResamplingPatternsWeakestEvidenceIsItsAr
   // --min-size 5, --viewpoint 80,-150,900): a resampling pattern 0.03 mm deep, a few vertices
   // spread over 5 mm, and the panel's 12 mm, 0.5 mm dent. Session 8's model rejected the
   // pattern (p 0.44-0.49 for the four such); the model refitted with `continuation` and the
-  // sparse patches kept (session 9) reads it at p 0.54 and reports it, one of three such false
-  // reports on that panel (docs/results-notes.md, "Worse"): its area is still what weighs most
-  // against it, and the dent far outweighs it.
+  // sparse patches kept (session 9) reads it at p 0.54: its area is still what weighs most
+  // against it, and the dent far outweighs it. (Since session 10 such a pattern is rejected
+  // before the model is asked: 0.03 mm is less than twice the scanner's 0.05 mm white noise,
+  // classification.bounds' min_depth_to_scan_noise.)
   const auto& model = pipeline::builtinCertaintyModel();
   Eigen::VectorXd pattern(14), dent(14);
   pattern << 1.9159, 1.4421, 2.3955, 0.0334, 0.1916, 0.8018, 1.0, 1.0, -0.1216, -4.8926, -0.0264, 0.0, -1.7232, 0.1331;
