@@ -1,5 +1,6 @@
 #include "dingdent/filters/scan_noise.h"
 
+#include <pcl/common/point_tests.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -32,17 +33,18 @@ double offPlane(const Cloud& cloud, const Eigen::Vector3d& q, const std::vector<
 
 double scanWhiteNoise(const Cloud& cloud, const ScanNoiseSettings& settings) {
   const int k = std::max(3, settings.neighbours);
-  std::vector<std::size_t> finite;
-  for (std::size_t i = 0; i < cloud.size(); ++i)
-    if (std::isfinite(cloud[i].x) && std::isfinite(cloud[i].y) && std::isfinite(cloud[i].z)) finite.push_back(i);
-  if (finite.size() < static_cast<std::size_t>(k) + 1) return 0.0;
+  const auto finite = static_cast<std::size_t>(std::count_if(cloud.begin(), cloud.end(), [](const auto& p) { return pcl::isFinite(p); }));
+  if (finite < static_cast<std::size_t>(k) + 1) return 0.0;
   const detail::NeighbourGrid grid(cloud, detail::NeighbourGrid::cellForK(cloud, k + 1));
-  const std::size_t stride = std::max<std::size_t>(1, finite.size() / std::max<std::size_t>(1, settings.sample));
-  const std::size_t samples = (finite.size() + stride - 1) / stride;
+  // Every stride-th point of the cloud (a non-finite one is not measured): no index list of a
+  // 10 M-point scan's finite points is built for it.
+  const std::size_t stride = std::max<std::size_t>(1, cloud.size() / std::max<std::size_t>(1, settings.sample));
+  const std::size_t samples = (cloud.size() + stride - 1) / stride;
   std::vector<double> off(samples, -1.0);
   detail::parallelFor(static_cast<std::int64_t>(samples), 0, [&](std::int64_t s) {
     thread_local std::vector<std::pair<float, int>> nn;
-    const auto& p = cloud[finite[static_cast<std::size_t>(s) * stride]];
+    const auto& p = cloud[static_cast<std::size_t>(s) * stride];
+    if (!pcl::isFinite(p)) return;
     grid.nearestK(p.data, k + 1, nn);
     if (nn.size() == static_cast<std::size_t>(k) + 1) off[static_cast<std::size_t>(s)] = offPlane(cloud, p.getVector3fMap().cast<double>(), nn);
   });
