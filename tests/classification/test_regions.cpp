@@ -295,28 +295,3 @@ TEST(DeformationRegions, TheMarkedPointIsOnTheSurface) {
   EXPECT_NEAR(ding->centroid.z(), surface, 0.5) << "at " << r << " mm from the apex";
   EXPECT_GT(ding->centroid.z(), 9.0);
 }
-
-namespace {
-std::vector<SegmentMeasurement> classifyWithScales(std::shared_ptr<geometry::TriangleMesh> mesh, segmentation::Segment seg,
-                                                   bool growing_scales) {
-  auto set = std::make_shared<segmentation::SegmentSet>();
-  set->segments.push_back(std::move(seg));
-  DeformationClassifier classifier;
-  classifier.setInputMesh(mesh);
-  classifier.setSegments(set);
-  classifier.setSmoothing(0.5);
-  classifier.setMaxWidth(60.0);
-  classifier.setGrowingScales(growing_scales);
-  std::vector<SegmentMeasurement> out;
-  classifier.compute(out);
-  return out;
-}
-}  // namespace
-
-TEST(DeformationRegions, GrowingScalesFindNothingInNoise) {
-  for (unsigned seed : {1u, 2u, 3u}) {
-    auto mesh = std::make_shared<geometry::TriangleMesh>(test::makeDeformedGrid(161, 0.5f, {}, 0.05f, seed));
-    const auto ms = classifyWithScales(mesh, handMadeSegment(*mesh, disk(40, 40, 3), annulus(40, 40, 3, 5)), true);
-    for (const auto& m : ms) EXPECT_FALSE(m.problem.empty() && m.depth_mm > 0.25) << "seed " << seed << ": " << m.depth_mm << " mm";
-  }
-}

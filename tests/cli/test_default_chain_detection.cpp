@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <utility>
 
 #include "cli_fixture.h"
 
@@ -97,4 +98,33 @@ TEST(DefaultChainDetection, WarnsWhenTheSmallestDeformationIsASingleSample) {
                                   dingdent::test::quote(dir.path() / "fine_enough"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err.find("samples on its upper half"), std::string::npos) << r.err;
+}
+
+// classification.weighted's wider rims (growing_scales): the sweep's dent beside an emblem's
+// frame has the frame's wall in the annulus just around it, and nothing stands out there; at a
+// wider rim it does (1 of the scan's 2 found without them). And what a wider rim finds must
+// hold the seed's centre: on the chapter's flat panel with one small dent, noise seeds measured
+// at wider rims otherwise answer with the noise's largest excursions (4 false reports without
+// that test). (near_emblem_and_frame also reports a piece of the frame: not asserted here,
+// docs/results-notes.md.)
+TEST(DefaultChainDetection, WiderRimsFindTheDentBesideAFrameAndNotTheNoise) {
+  dingdent::test::TempDir dir;
+  const auto scans = dir.path() / "scans";
+  const auto source = dingdent::test::sourceDir() / "scans";
+  for (const auto& [spec, only] : {std::pair<const char*, const char*>{"sweep.yaml", "near_emblem_and_frame"},
+                                   std::pair<const char*, const char*>{"chapter.yaml", "artificial_flat_small_dent"}}) {
+    const auto r = dingdent::test::runDingdent("-q synth " + dingdent::test::quote(source / spec) + " --output " +
+                                               dingdent::test::quote(scans) + " --only " + only);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const auto out = dir.path() / "suite";
+  const auto r = dingdent::test::runDingdent("-q evaluate-suite " + dingdent::test::quote(scans) + " --output " + dingdent::test::quote(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto rows = dingdent::test::readSuiteCsv(out / "suite.csv");
+  ASSERT_EQ(rows.count("near_emblem_and_frame"), 1u);
+  ASSERT_EQ(rows.count("artificial_flat_small_dent"), 1u);
+  EXPECT_EQ(rows["near_emblem_and_frame"]["target_truths"], "2");
+  EXPECT_EQ(rows["near_emblem_and_frame"]["target_true_positives"], "2") << "the dent beside the frame is missed";
+  EXPECT_EQ(rows["artificial_flat_small_dent"]["target_true_positives"], "1");
+  EXPECT_EQ(rows["artificial_flat_small_dent"]["target_false_positives"], "0") << "the noise reported";
 }

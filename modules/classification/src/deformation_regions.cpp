@@ -491,18 +491,18 @@ bool remeasureAroundRim(const geometry::TriangleMesh& mesh, const geometry::Vert
 // panel's: a rough or steep strip beside it (the Ferrari sill's 16 mm dent, whose annulus holds
 // a strip seen near grazing incidence: a band of 0.6 mm), or the deformation's own flank when
 // the seed is a piece of a wider one (the real stereo scan's 68 mm dent, train c0097, flagged
-// by its 14 mm bottom). So it is measured again around `centre` with rims of 2, 4, 8 ... x
-// `radius`, up to half the largest width; the first at which a region of sign `up` stands out
+// by its 14 mm bottom). So it is measured again around `centre` with rims of 2, 4, 8 ... mesh
+// edges, up to half the largest width; the first at which a region of sign `up` stands out
 // of the surface just around it, and holds the centre within its footprint, answers (m,
 // measured as remeasureAroundRim measures, once more when it grew). False when none does.
 // (Rims from the seed's own width instead of two mesh edges read train 123 found / 21 false
 // against 123 / 17, and lost the sill's dent again.)
 bool measureAtGrowingScales(const geometry::TriangleMesh& mesh, const geometry::VertexAdjacency& adjacency,
-                            const LocalSurface& s, std::size_t from, const Eigen::Vector3d& centre, double radius, bool up,
+                            const LocalSurface& s, std::size_t from, const Eigen::Vector3d& centre, bool up,
                             const SegmentMeasurement& base, const RegionSettings& settings, RegionScratch& scratch,
                             SegmentMeasurement& m) {
   const Region start{from, {from}, 0.0};
-  for (double rim = 2.0 * std::max(radius, s.mean_edge); rim <= 0.5 * settings.max_width_mm; rim *= 2.0) {
+  for (double rim = 2.0 * s.mean_edge; rim <= 0.5 * settings.max_width_mm; rim *= 2.0) {
     SegmentMeasurement trial = base;
     trial.centroid = centre;
     trial.width_mm = rim / 0.6;  // remeasureAroundRim's rim is 0.6 x the width
@@ -537,8 +537,8 @@ SegmentMeasurement measureSeed(const geometry::TriangleMesh& mesh, const geometr
   }
   if (growing_scales && !m.problem.empty()) {
     SegmentMeasurement wider;
-    if (measureAtGrowingScales(mesh, adjacency, s, seed.peak, m.centroid, s.mean_edge,
-                               pass.hs[seed.peak] > 0.0, base, settings, scratch, wider))
+    if (measureAtGrowingScales(mesh, adjacency, s, seed.peak, m.centroid, pass.hs[seed.peak] > 0.0, base, settings,
+                               scratch, wider))
       m = wider;
   }
   return m;

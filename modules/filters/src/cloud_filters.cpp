@@ -25,6 +25,7 @@
 
 #include "dingdent/filters/normal_estimation.h"
 #include "bulk_range.h"
+#include "neighbour_plane.h"
 #include "neighbour_grid.h"
 
 namespace dingdent::filters {
@@ -67,30 +68,13 @@ double meanNeighbourDistance(const detail::NeighbourGrid& grid, const Cloud& clo
   return nn.size() > 1 ? sum / static_cast<double>(nn.size() - 1) : 0.0;
 }
 
-// The plane of a point's neighbours `nn` (the first is the point itself): their centroid and
-// least principal direction; none for fewer than 3 of them.
-struct NeighbourPlane {
-  Eigen::Vector3d centroid;
-  Eigen::Vector3d normal;
-};
-std::optional<NeighbourPlane> neighboursPlane(const Cloud& cloud, const std::vector<std::pair<float, int>>& nn) {
-  if (nn.size() < 4) return std::nullopt;
-  pcl::Indices neighbours;
-  for (std::size_t k = 1; k < nn.size(); ++k) neighbours.push_back(nn[k].second);
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  Eigen::Vector4d centroid = Eigen::Vector4d::Zero();
-  if (pcl::computeMeanAndCovarianceMatrix(cloud, neighbours, covariance, centroid) < 3) return std::nullopt;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(covariance);
-  return NeighbourPlane{centroid.head<3>(), eig.eigenvectors().col(0)};  // smallest eigenvalue first
-}
-
 // Point `at` lies in its neighbours' plane: within half its mean distance `own` to them. A point
 // h above that plane with neighbours s away laterally has a mean distance of about
 // sqrt(h^2 + s^2): the test passes for h up to 0.58 s, so a mixed pixel or a stray point more
 // than about half a spacing off the surface is no sparse patch's point, even among other such
 // points (the chapter's raw door has a cluster of them, each other's neighbours).
-bool inPlane(const NeighbourPlane& plane, const Eigen::Vector3d& at, double own) {
-  return std::abs(plane.normal.dot(at - plane.centroid)) <= 0.5 * own;
+bool inPlane(const detail::NeighbourPlane& plane, const Eigen::Vector3d& at, double own) {
+  return plane.distance(at) <= 0.5 * own;
 }
 
 // The direction the scanner looks along at a point: from the viewpoint when known, else along
@@ -124,12 +108,12 @@ class LineOfSight {
 // surface, while a stray point or a mixed pixel millimetres off it lies farther from its
 // neighbours than they lie from theirs; and in their plane (inPlane), seen within
 // rescue.max_incidence_deg of head-on.
-// `distance`: the mean distance per point when known (else computed here, once per point).
-std::vector<int> locallyConsistent(const Cloud& cloud, const std::vector<int>& dropped, int mean_k,
-                                   const SparsePatchRescue& rescue, const std::vector<float>* distance) {
+// `grid`: the cloud's neighbour grid; `distance`: the mean distance per point when known (else
+// computed here, once per point).
+std::vector<int> locallyConsistent(const Cloud& cloud, const detail::NeighbourGrid& grid, const std::vector<int>& dropped,
+                                   int mean_k, const SparsePatchRescue& rescue, const std::vector<float>* distance) {
   std::vector<int> rescued;
   if (dropped.empty() || !(rescue.ratio > 0.0)) return rescued;
-  const detail::NeighbourGrid grid(cloud, detail::NeighbourGrid::cellForK(cloud, mean_k + 1));
   const LineOfSight sight(cloud, rescue.viewpoint);
   const double min_cos = std::cos(std::clamp(rescue.max_incidence_deg, 0.0, 90.0) * M_PI / 180.0) - 1e-12;
   std::unordered_map<std::size_t, double> measured;  // without `distance`: the ones computed
@@ -151,7 +135,7 @@ std::vector<int> locallyConsistent(const Cloud& cloud, const std::vector<int>& d
     auto mid = around.begin() + static_cast<long>(around.size() / 2);
     std::nth_element(around.begin(), mid, around.end());
     if (own > rescue.ratio * *mid) continue;
-    const auto plane = neighboursPlane(cloud, nn);
+    const auto plane = detail::neighboursPlane(cloud, nn);
     const Eigen::Vector3d point = cloud[at].getVector3fMap().cast<double>();
     if (plane && inPlane(*plane, point, own) && sight.cosIncidence(point, plane->normal) >= min_cos) rescued.push_back(i);
   }
@@ -189,7 +173,9 @@ CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev
     if (!(rescue.ratio > 0.0)) return out;
     std::vector<int> dropped(filter.getRemovedIndices()->begin(), filter.getRemovedIndices()->end());
     std::sort(dropped.begin(), dropped.end());
-    const std::vector<int> rescued = locallyConsistent(cloud, dropped, mean_k, rescue, nullptr);
+    if (dropped.empty()) return out;
+    const detail::NeighbourGrid grid(cloud, detail::NeighbourGrid::cellForK(cloud, mean_k + 1));
+    const std::vector<int> rescued = locallyConsistent(cloud, grid, dropped, mean_k, rescue, nullptr);
     return rescued.empty() ? out : withoutDropped(cloud, dropped, rescued);
   }
   // pcl::StatisticalOutlierRemoval's arithmetic, step for step (so the same points go), with
@@ -229,7 +215,7 @@ CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev
   std::vector<int> dropped;
   for (std::size_t i = 0; i < cloud.size(); ++i)
     if (distances[i] > threshold) dropped.push_back(static_cast<int>(i));
-  return withoutDropped(cloud, dropped, locallyConsistent(cloud, dropped, mean_k, rescue, &distances));
+  return withoutDropped(cloud, dropped, locallyConsistent(cloud, grid, dropped, mean_k, rescue, &distances));
 }
 
 CloudPtr radiusOutlierRemoval(const Cloud& cloud, double radius, int min_neighbors) {

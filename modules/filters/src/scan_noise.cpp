@@ -4,32 +4,14 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
-#include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "neighbour_grid.h"
+#include "neighbour_plane.h"
 
 namespace dingdent::filters {
-namespace {
-// The distance of point q from the least-squares plane of its neighbours nn (the first, q
-// itself, left out); negative when they span no plane.
-double offPlane(const Cloud& cloud, const Eigen::Vector3d& q, const std::vector<std::pair<float, int>>& nn) {
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (std::size_t k = 1; k < nn.size(); ++k) mean += cloud[static_cast<std::size_t>(nn[k].second)].getVector3fMap().cast<double>();
-  mean /= static_cast<double>(nn.size() - 1);
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (std::size_t k = 1; k < nn.size(); ++k) {
-    const Eigen::Vector3d d = cloud[static_cast<std::size_t>(nn[k].second)].getVector3fMap().cast<double>() - mean;
-    covariance += d * d.transpose();
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(covariance);
-  if (!(eig.eigenvalues()(1) > 0.0)) return -1.0;  // on a line
-  return std::abs(eig.eigenvectors().col(0).dot(q - mean));
-}
-}  // namespace
 
 double scanWhiteNoise(const Cloud& cloud, const ScanNoiseSettings& settings) {
   const int k = std::max(3, settings.neighbours);
@@ -46,7 +28,8 @@ double scanWhiteNoise(const Cloud& cloud, const ScanNoiseSettings& settings) {
     const auto& p = cloud[static_cast<std::size_t>(s) * stride];
     if (!pcl::isFinite(p)) return;
     grid.nearestK(p.data, k + 1, nn);
-    if (nn.size() == static_cast<std::size_t>(k) + 1) off[static_cast<std::size_t>(s)] = offPlane(cloud, p.getVector3fMap().cast<double>(), nn);
+    if (nn.size() != static_cast<std::size_t>(k) + 1) return;
+    if (const auto plane = detail::neighboursPlane(cloud, nn)) off[static_cast<std::size_t>(s)] = plane->distance(p.getVector3fMap().cast<double>());
   });
   off.erase(std::remove_if(off.begin(), off.end(), [](double d) { return d < 0.0; }), off.end());
   if (off.empty()) return 0.0;
