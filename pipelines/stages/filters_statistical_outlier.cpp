@@ -1,8 +1,11 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include "dingdent/common/error.h"
 #include "dingdent/common/log.h"
 #include "dingdent/filters/cloud_filters.h"
+#include "dingdent/geometry/mesh_stray_vertices.h"
+#include "dingdent/geometry/pcl_conversion.h"
 #include "stage_support.h"
 
 namespace dingdent::pipeline::stages {
@@ -10,7 +13,50 @@ namespace {
 struct StatisticalOutlier {
   Parameters p;
   explicit StatisticalOutlier(const Parameters& params) : p(params) {}
+  filters::SparsePatchRescue rescue(const RunContext& context) const {
+    filters::SparsePatchRescue rescue;
+    rescue.ratio = p.getDouble("local_ratio");
+    rescue.max_incidence_deg = p.getDouble("local_max_incidence");
+    if (context.viewpoint.position) rescue.viewpoint = *context.viewpoint.position;
+    return rescue;
+  }
+
   void run(RunContext& context) {
+    if (context.data.mesh && context.data.mesh->vertices.size() == requireCloud(context).size())
+      runOnMesh(context);
+    else
+      runOnPoints(context);
+  }
+
+  // A mesh input (a scanner's own triangulation) holds its stray samples as spikes: a vertex
+  // millimetres off the surface with its grid neighbours' triangles. Smoothing spreads each into
+  // a bump as wide as a small ding (test c0164, 1.7 mm spacing: eight reported, 0.6-1.4 mm
+  // deep, 12-15 mm wide). The vertices get the verdict a cloud's points get (PCL's test, then
+  // the sparse-patch rescue), and the ones it drops are put back among their mesh neighbours
+  // (geometry::repairStrayVertices): the triangulation stays whole. Never thinned: the vertices
+  // are the mesh.
+  void runOnMesh(RunContext& context) {
+    const std::vector<int> stray = filters::statisticalOutliers(
+        requireCloud(context), static_cast<int>(p.getInt("mean_k")), p.getDouble("stddev"),
+        [&](double fraction) { context.reportProgress(fraction); }, rescue(context));
+    context.stageReport()["stray_vertices"] = stray.size();
+    context.stageReport()["removed"] = 0;
+    if (stray.empty()) return;
+    geometry::StrayVertexRepair repair = geometry::repairStrayVertices(*context.data.mesh, stray);
+    if (repair.mesh.triangles.empty()) throw InputError(context.input_path, "no triangles left after removing outliers");
+    context.stageReport()["moved_onto_neighbours"] = repair.moved;
+    context.stageReport()["removed"] = repair.removed;
+    context.stageReport()["removed_triangles"] = repair.removed_triangles;
+    log::info("filters.statistical_outlier: " + std::to_string(stray.size()) + " stray vertices of the mesh: " +
+              std::to_string(repair.moved) + " put among their neighbours, " + std::to_string(repair.removed) +
+              " removed with their " + std::to_string(repair.removed_triangles) + " triangles");
+    auto cleaned = std::make_shared<geometry::TriangleMesh>(std::move(repair.mesh));
+    geometry::computeVertexNormalsFromFaces(*cleaned);  // around a moved vertex they changed
+    context.data.mesh = cleaned;
+    setCloud(context, geometry::cloudFromMeshVertices(*cleaned), true);
+  }
+
+  void runOnPoints(RunContext& context) {
     const Cloud& in = requireCloud(context);
     const int mean_k = static_cast<int>(p.getInt("mean_k"));
     const double stddev = p.getDouble("stddev");
@@ -37,13 +83,9 @@ struct StatisticalOutlier {
                 " mm is below " + std::to_string(thin_below) + " x the leaf " + std::to_string(leaf) + " mm: judged on " +
                 std::to_string(thinned->size()) + " leaf centroids of " + std::to_string(in.size()) + " points");
     }
-    filters::SparsePatchRescue rescue;
-    rescue.ratio = p.getDouble("local_ratio");
-    rescue.max_incidence_deg = p.getDouble("local_max_incidence");
-    if (context.viewpoint.position) rescue.viewpoint = *context.viewpoint.position;
     auto out = filters::statisticalOutlierRemoval(
         *judged, mean_k, stddev, [&](double fraction) { context.reportProgress(judging_from + (1.0 - judging_from) * fraction); },
-        rescue);
+        rescue(context));
     context.stageReport()["removed"] = judged->size() - out->size();
     setCloud(context, out, context.data.has_normals);
   }
@@ -55,7 +97,9 @@ void registerFiltersStatisticalOutlier(StageRegistry& registry) {
       "filters.statistical_outlier",
       "Drops points whose mean distance to their mean_k neighbours exceeds the cloud's mean by stddev "
       "standard deviations (pcl::StatisticalOutlierRemoval). A scan much denser than the analysis's voxel leaf "
-      "is judged (and passed on) as the centroids of that leaf grid (pcl::VoxelGrid).",
+      "is judged (and passed on) as the centroids of that leaf grid (pcl::VoxelGrid). On a mesh input the vertices are "
+      "judged alike, and one it drops is moved to its mesh neighbours' mean (a scanner's mesh holds its stray samples as "
+      "spikes; docs/design.md).",
       {ParamSpec::integer("mean_k", 16, "neighbours per point", 1, 1000),
        ParamSpec::real("stddev", 3.0, "standard deviations above the mean distance that make an outlier", 0.01, 100),
        ParamSpec::real("local_ratio", 1.5,
@@ -74,7 +118,7 @@ void registerFiltersStatisticalOutlier(StageRegistry& registry) {
                        0, 1),
        ParamSpec::realAuto("thin_leaf", "leaf edge (mm) of that grid; auto: --min-size / 10, filters.voxel_grid's auto leaf",
                            1e-6, 1e6)},
-      bits(DataKind::Points), bits(DataKind::Points), true));
+      bits(DataKind::Points), bits(DataKind::Points), false));
 }
 
 }  // namespace dingdent::pipeline::stages

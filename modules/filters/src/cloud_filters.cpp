@@ -142,41 +142,47 @@ std::vector<int> locallyConsistent(const Cloud& cloud, const detail::NeighbourGr
   return rescued;
 }
 
-// The cloud without `dropped` (ascending) but with `rescued` (ascending, a subset of it).
-CloudPtr withoutDropped(const Cloud& cloud, const std::vector<int>& dropped, const std::vector<int>& rescued) {
-  std::vector<unsigned char> drop(cloud.size(), 0);
-  for (int i : dropped) drop[static_cast<std::size_t>(i)] = 1;
-  for (int i : rescued) drop[static_cast<std::size_t>(i)] = 0;
+// `dropped` (ascending) without `rescued` (ascending, a subset of it).
+std::vector<int> withoutRescued(const std::vector<int>& dropped, const std::vector<int>& rescued) {
+  std::vector<int> out;
+  out.reserve(dropped.size() - std::min(dropped.size(), rescued.size()));
+  std::set_difference(dropped.begin(), dropped.end(), rescued.begin(), rescued.end(), std::back_inserter(out));
+  return out;
+}
+
+// The cloud without the points `dropped` (ascending).
+CloudPtr withoutPoints(const Cloud& cloud, const std::vector<int>& dropped) {
   pcl::Indices kept;
-  kept.reserve(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i)
-    if (!drop[i]) kept.push_back(static_cast<int>(i));
+  kept.reserve(cloud.size() - std::min(cloud.size(), dropped.size()));
+  std::size_t next = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (next < dropped.size() && static_cast<std::size_t>(dropped[next]) == i) {
+      ++next;
+      continue;
+    }
+    kept.push_back(static_cast<int>(i));
+  }
   auto out = std::make_shared<Cloud>();
   pcl::copyPointCloud(cloud, kept, *out);
   return out;
 }
 }  // namespace
 
-CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev_mul,
-                                   const std::function<void(double)>& progress, const SparsePatchRescue& rescue) {
-  auto out = std::make_shared<Cloud>();
-  if (cloud.size() <= static_cast<std::size_t>(mean_k)) {
-    *out = cloud;  // too few points to judge; PCL would drop everything
-    return out;
-  }
+std::vector<int> statisticalOutliers(const Cloud& cloud, int mean_k, double stddev_mul,
+                                    const std::function<void(double)>& progress, const SparsePatchRescue& rescue) {
+  if (cloud.size() <= static_cast<std::size_t>(mean_k)) return {};  // too few to judge; PCL would drop all
   if (cloud.isOrganized()) {  // PCL searches an organized cloud differently (OrganizedNeighbor)
     pcl::StatisticalOutlierRemoval<pcl::PointNormal> filter(true);
     filter.setInputCloud(share(cloud));
     filter.setMeanK(mean_k);
     filter.setStddevMulThresh(stddev_mul);
-    filter.filter(*out);
-    if (!(rescue.ratio > 0.0)) return out;
+    Cloud kept;
+    filter.filter(kept);
     std::vector<int> dropped(filter.getRemovedIndices()->begin(), filter.getRemovedIndices()->end());
     std::sort(dropped.begin(), dropped.end());
-    if (dropped.empty()) return out;
+    if (dropped.empty() || !(rescue.ratio > 0.0)) return dropped;
     const detail::NeighbourGrid grid(cloud, detail::NeighbourGrid::cellForK(cloud, mean_k + 1));
-    const std::vector<int> rescued = locallyConsistent(cloud, grid, dropped, mean_k, rescue, nullptr);
-    return rescued.empty() ? out : withoutDropped(cloud, dropped, rescued);
+    return withoutRescued(dropped, locallyConsistent(cloud, grid, dropped, mean_k, rescue, nullptr));
   }
   // pcl::StatisticalOutlierRemoval's arithmetic, step for step (so the same points go), with
   // its k-d tree's k searches done on a grid in parallel: the same distances, sooner.
@@ -215,7 +221,12 @@ CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev
   std::vector<int> dropped;
   for (std::size_t i = 0; i < cloud.size(); ++i)
     if (distances[i] > threshold) dropped.push_back(static_cast<int>(i));
-  return withoutDropped(cloud, dropped, locallyConsistent(cloud, grid, dropped, mean_k, rescue, &distances));
+  return withoutRescued(dropped, locallyConsistent(cloud, grid, dropped, mean_k, rescue, &distances));
+}
+
+CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev_mul,
+                                   const std::function<void(double)>& progress, const SparsePatchRescue& rescue) {
+  return withoutPoints(cloud, statisticalOutliers(cloud, mean_k, stddev_mul, progress, rescue));
 }
 
 CloudPtr radiusOutlierRemoval(const Cloud& cloud, double radius, int min_neighbors) {

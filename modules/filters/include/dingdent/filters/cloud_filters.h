@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "dingdent/geometry/cloud_fwd.h"
 
@@ -36,6 +37,11 @@ struct SparsePatchRescue {
 CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev_mul,
                                    const std::function<void(double)>& progress = {},
                                    const SparsePatchRescue& rescue = {});
+// The same test's verdict as indices (ascending) of the points it drops: for a cloud whose
+// points are something else's too (a mesh's vertices, which take their triangles along).
+std::vector<int> statisticalOutliers(const Cloud& cloud, int mean_k, double stddev_mul,
+                                    const std::function<void(double)>& progress = {},
+                                    const SparsePatchRescue& rescue = {});
 
 // pcl::RadiusOutlierRemoval: drops points with fewer than min_neighbors within radius.
 CloudPtr radiusOutlierRemoval(const Cloud& cloud, double radius, int min_neighbors);

@@ -1,0 +1,75 @@
+// A scanner's own mesh export holds its stray samples as spikes: a vertex millimetres off the
+// panel, triangulated with its grid neighbours. The default chain judges a mesh input's
+// vertices by the same statistical test as a cloud's points and drops the spikes with their
+// triangles; left in, smoothing spreads each into a bump as wide as a small ding (the corpus's
+// test scene c0164: eight false reports at 1.7 mm spacing).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+
+#include "cli_fixture.h"
+#include "dingdent/io/scan_writer.h"
+
+using namespace dingdent;
+using namespace dingdent::test;
+
+namespace {
+
+constexpr float kSpacing = 1.6f;
+constexpr int kSide = 51;  // 80 x 80 mm
+const Eigen::Vector2f kDent(24.0f, 40.0f);
+
+// A noisy plane with one cosine dent (20 mm across, 0.5 mm deep) and 12 spikes 4-8 mm off it,
+// each at least 20 mm from the dent, as a mesh of the scanner's grid.
+geometry::TriangleMesh spikedPanel() {
+  std::mt19937 rng(3);
+  std::normal_distribution<float> noise(0.0f, 0.02f);
+  geometry::TriangleMesh mesh = makeGridMesh(kSide, kSpacing);
+  for (auto& v : mesh.vertices) {
+    const float r = (v.head<2>() - kDent).norm();
+    if (r < 10.0f) v.z() -= 0.25f * (1.0f + std::cos(static_cast<float>(M_PI) * r / 10.0f));
+    v.z() += noise(rng);
+  }
+  for (int k = 0; k < 12; ++k) {
+    const int i = 27 + 3 * (k % 6), j = 8 + 6 * (k / 6) + 20 * (k % 2);
+    mesh.vertices[static_cast<std::size_t>(j * kSide + i)].z() += (k % 2 ? -1.0f : 1.0f) * (4.0f + 0.33f * k);
+  }
+  return mesh;
+}
+
+nlohmann::json runOn(const TempDir& dir, const std::string& extra) {
+  const auto out = dir / ("out" + std::to_string(extra.size()));
+  const auto r = runDingdent("-q run " + quote(dir / "panel.ply") + " --min-size 10 --max-size 40 --viewpoint 40,40,500 --no-html --output " +
+                             quote(out) + extra);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(out / "report.json");
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEST(MeshInput, SpikesOfAScannersMeshAreDroppedAndTheDentIsTheOneReport) {
+  TempDir dir;
+  io::writeMesh((dir / "panel.ply").string(), spikedPanel());
+  const nlohmann::json report = runOn(dir, "");
+  const auto& stage = report["stages"][0];
+  ASSERT_EQ(stage["name"], "filters.statistical_outlier");
+  EXPECT_EQ(stage["stray_vertices"], 12) << stage.dump();
+  EXPECT_EQ(stage["moved_onto_neighbours"], 12) << "a grid vertex has sound neighbours";
+  EXPECT_FALSE(stage.contains("skipped")) << "a mesh input's vertices are judged, not skipped";
+  ASSERT_EQ(report["deformations"].size(), 1u) << report["deformations"].dump();
+  const auto& dent = report["deformations"][0];
+  EXPECT_EQ(dent["type"], "dent");
+  EXPECT_NEAR(dent["centroid"][0].get<double>(), kDent.x(), 2.0);
+  EXPECT_NEAR(dent["centroid"][1].get<double>(), kDent.y(), 2.0);
+
+  // The same panel with the test made blind (no vertex is that far above the mean): the spikes
+  // stay, and some are reported.
+  const nlohmann::json blind = runOn(dir, " --set filters.statistical_outlier.stddev=100");
+  EXPECT_EQ(blind["stages"][0]["stray_vertices"], 0);
+  EXPECT_GT(blind["deformations"].size(), 1u) << "the spikes are what this test is about";
+}
