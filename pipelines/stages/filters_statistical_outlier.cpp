@@ -24,6 +24,8 @@ struct StatisticalOutlier {
     return rescue;
   }
 
+  // A mesh whose vertices are the cloud's points (a mesh input; or a mesher's output, when a
+  // chain puts the stage after one) is cleaned as a mesh.
   void run(RunContext& context) {
     if (context.data.mesh && context.data.mesh->vertices.size() == requireCloud(context).size())
       runOnMesh(context);
@@ -37,10 +39,8 @@ struct StatisticalOutlier {
   // deep, 12-15 mm wide). A vertex is stray when the test a cloud's points get drops it (PCL's,
   // then the sparse-patch rescue), or when it lies off its neighbours' plane by more than half
   // its distance to them (filters::offNeighboursPlane: a spike 3 mm up at 1.7 mm spacing is
-  // inside PCL's global threshold). Stray vertices are put back among their mesh neighbours
-  // (geometry::repairStrayVertices): the triangulation stays whole. Never thinned: the
-  // vertices are the mesh.
-  void runOnMesh(RunContext& context) {
+  // inside PCL's global threshold). Ascending.
+  std::vector<int> strayVertices(RunContext& context) const {
     const Cloud& vertices = requireCloud(context);
     const int mean_k = static_cast<int>(p.getInt("mean_k"));
     const std::vector<int> dropped = filters::statisticalOutliers(
@@ -49,14 +49,22 @@ struct StatisticalOutlier {
     const std::vector<int> spikes = filters::offNeighboursPlane(vertices, mean_k);
     std::vector<int> stray;
     std::set_union(dropped.begin(), dropped.end(), spikes.begin(), spikes.end(), std::back_inserter(stray));
-    context.stageReport()["stray_vertices"] = stray.size();
-    context.stageReport()["removed"] = 0;
+    return stray;
+  }
+
+  // The stray vertices put back among their mesh neighbours (geometry::repairStrayVertices): the
+  // triangulation stays whole. Never thinned: the vertices are the mesh.
+  void runOnMesh(RunContext& context) {
+    const std::vector<int> stray = strayVertices(context);
+    auto& report = context.stageReport();
+    report["stray_vertices"] = stray.size();
+    report["removed"] = 0;
     if (stray.empty()) return;
     geometry::StrayVertexRepair repair = geometry::repairStrayVertices(*context.data.mesh, stray);
     if (repair.mesh.triangles.empty()) throw InputError(context.input_path, "no triangles left after removing outliers");
-    context.stageReport()["moved_onto_neighbours"] = repair.moved;
-    context.stageReport()["removed"] = repair.removed;
-    context.stageReport()["removed_triangles"] = repair.removed_triangles;
+    report["moved_onto_neighbours"] = repair.moved;
+    report["removed"] = repair.removed;
+    report["removed_triangles"] = repair.removed_triangles;
     log::info("filters.statistical_outlier: " + std::to_string(stray.size()) + " stray vertices of the mesh: " +
               std::to_string(repair.moved) + " put among their neighbours, " + std::to_string(repair.removed) +
               " removed with their " + std::to_string(repair.removed_triangles) + " triangles");
