@@ -17,21 +17,6 @@ namespace {
 // Two samples above half the depth tell a bell from a lone spike; but when the operator asks for
 // deformations the scan samples too coarsely to give two (a 10 mm ding at 4 mm spacing has one
 // sample on its upper half), asking for two would reject every one of them.
-// Samples the mesh has on the upper half of a --min-size bell (its half-depth disc); 0 unknown.
-double minSizeSamples(const RunContext& context) {
-  const auto& mesh = context.data.mesh;
-  if (!mesh || mesh->vertices.empty()) return 0.0;
-  // Per vertex the triangles use: points left out of the mesh sample nothing.
-  std::vector<std::uint8_t> used(mesh->vertices.size(), 0);
-  for (const auto& t : mesh->triangles)
-    for (int k = 0; k < 3; ++k)
-      if (t[k] >= 0 && static_cast<std::size_t>(t[k]) < used.size()) used[static_cast<std::size_t>(t[k])] = 1;
-  const auto meshed = static_cast<double>(std::count(used.begin(), used.end(), std::uint8_t{1}));
-  if (meshed == 0.0) return 0.0;
-  const double vertex_area = geometry::totalArea(*mesh) / meshed;
-  return vertex_area > 0.0 ? M_PI / 16.0 * context.min_size_mm * context.min_size_mm / vertex_area : 0.0;
-}
-
 double autoFootprintPoints(double min_size_samples) {
   return min_size_samples > 0.0 && min_size_samples < 2.0 ? 1.0 : 2.0;
 }

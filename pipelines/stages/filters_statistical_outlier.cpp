@@ -11,6 +11,7 @@
 namespace dingdent::pipeline::stages {
 namespace {
 struct StatisticalOutlier {
+  static constexpr double kMinSizeSamplesToJudge = 2.0;
   Parameters p;
   explicit StatisticalOutlier(const Parameters& params) : p(params) {}
   filters::SparsePatchRescue rescue(const RunContext& context) const {
@@ -45,9 +46,25 @@ struct StatisticalOutlier {
 
   // The stray vertices put back among their mesh neighbours (geometry::repairStrayVertices): the
   // triangulation stays whole. Never thinned: the vertices are the mesh.
+  //
+  // Not where the smallest deformation asked for has fewer than two vertices on its upper half
+  // (minSizeSamples, as classification.bounds reads it): there a single vertex off the surface
+  // may be a whole deformation's top (the chapter's filtered car door, a mesh at 4 mm spacing
+  // with 10 mm dings, lost one of three to the repair), and nothing tells it from a stray one.
   void runOnMesh(RunContext& context) {
-    const std::vector<int> stray = strayVertices(context);
     auto& report = context.stageReport();
+    const double samples = minSizeSamples(context);
+    report["min_size_upper_half_samples"] = samples;
+    if (samples < kMinSizeSamplesToJudge) {
+      report["stray_vertices"] = 0;
+      report["removed"] = 0;
+      report["not_judged"] = "a --min-size deformation has fewer than 2 vertices on its upper half";
+      log::info("filters.statistical_outlier: the mesh's vertices are not judged: a " + std::to_string(context.min_size_mm) +
+                " mm deformation (--min-size) has " + std::to_string(samples) +
+                " vertices on its upper half, so one vertex off the surface may be one");
+      return;
+    }
+    const std::vector<int> stray = strayVertices(context);
     report["stray_vertices"] = stray.size();
     report["removed"] = 0;
     if (stray.empty()) return;

@@ -48,6 +48,20 @@ void setSegments(RunContext& context, std::shared_ptr<const segmentation::Segmen
   context.data.measurements.reset();
 }
 
+double minSizeSamples(const RunContext& context) {
+  const auto& mesh = context.data.mesh;
+  if (!mesh || mesh->vertices.empty()) return 0.0;
+  // Per vertex the triangles use: points left out of the mesh sample nothing.
+  std::vector<std::uint8_t> used(mesh->vertices.size(), 0);
+  for (const auto& t : mesh->triangles)
+    for (int k = 0; k < 3; ++k)
+      if (t[k] >= 0 && static_cast<std::size_t>(t[k]) < used.size()) used[static_cast<std::size_t>(t[k])] = 1;
+  const auto meshed = static_cast<double>(std::count(used.begin(), used.end(), std::uint8_t{1}));
+  if (meshed == 0.0) return 0.0;
+  const double vertex_area = geometry::totalArea(*mesh) / meshed;
+  return vertex_area > 0.0 ? M_PI / 16.0 * context.min_size_mm * context.min_size_mm / vertex_area : 0.0;
+}
+
 double autoMinClusterSize(const RunContext& context, double mean_edge_mm) {
   const double disc_vertices = M_PI * 0.25 * context.min_size_mm * context.min_size_mm / (mean_edge_mm * mean_edge_mm);
   return std::max(5.0, std::round(0.1 * disc_vertices));

@@ -66,6 +66,10 @@ void setSegments(RunContext& context, std::shared_ptr<const segmentation::Segmen
 // --min-size disc holds at the mesh's mean edge length, at least 5.
 double autoMinClusterSize(const RunContext& context, double mean_edge_mm);
 
+// Samples the context's mesh has on the upper half of a --min-size bell (its half-depth disc,
+// pi --min-size^2 / 16) per the area its triangles' vertices cover; 0 unknown (no mesh).
+double minSizeSamples(const RunContext& context);
+
 // How a per-vertex detector (analysis.curvature, analysis.residual) clusters its flagged
 // vertices into segments: the parameters both declare (clusteringParams(), last among theirs
 // but for what follows them) and their values, auto ones derived from the mesh's mean edge.

@@ -73,3 +73,22 @@ TEST(MeshInput, SpikesOfAScannersMeshAreDroppedAndTheDentIsTheOneReport) {
   EXPECT_EQ(blind["stages"][0]["stray_vertices"], 0);
   EXPECT_GT(blind["deformations"].size(), 1u) << "the spikes are what this test is about";
 }
+
+// Where the smallest deformation asked for has fewer than two vertices on its upper half (here
+// --min-size 4 at 1.6 mm spacing: 1.2), one vertex off the surface may be a whole deformation's
+// top (the chapter's filtered car door, 10 mm dings at 4 mm spacing): the vertices are not
+// judged, and the report says why.
+TEST(MeshInput, VerticesAreNotJudgedWhereOneMayBeAWholeDeformation) {
+  TempDir dir;
+  io::writeMesh((dir / "panel.ply").string(), spikedPanel());
+  const auto out = dir / "fine";
+  const auto r = runDingdent("-q run " + quote(dir / "panel.ply") + " --min-size 4 --max-size 40 --viewpoint 40,40,500 --no-html --output " +
+                             quote(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(out / "report.json");
+  const nlohmann::json stage = nlohmann::json::parse(in)["stages"][0];
+  ASSERT_EQ(stage["name"], "filters.statistical_outlier");
+  EXPECT_EQ(stage["stray_vertices"], 0) << stage.dump();
+  EXPECT_LT(stage["min_size_upper_half_samples"].get<double>(), 2.0);
+  EXPECT_TRUE(stage.contains("not_judged")) << stage.dump();
+}
