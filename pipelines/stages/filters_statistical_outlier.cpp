@@ -125,7 +125,7 @@ void registerFiltersStatisticalOutlier(StageRegistry& registry) {
       "standard deviations (pcl::StatisticalOutlierRemoval). A scan much denser than the analysis's voxel leaf "
       "is judged (and passed on) as the centroids of that leaf grid (pcl::VoxelGrid). On a mesh input the vertices are "
       "judged alike, and one it drops is moved to its mesh neighbours' mean (a scanner's mesh holds its stray samples as "
-      "spikes; docs/design.md).",
+      "spikes; docs/design.md), except where a --min-size bell has fewer than 2 vertices on its upper half.",
       {ParamSpec::integer("mean_k", 16, "neighbours per point", 1, 1000),
        ParamSpec::real("stddev", 3.0, "standard deviations above the mean distance that make an outlier", 0.01, 100),
        ParamSpec::real("local_ratio", 1.5,
