@@ -1,3 +1,6 @@
+#include <algorithm>
+#include <iterator>
+
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -35,13 +38,19 @@ struct StatisticalOutlier {
   // millimetres off the surface with its grid neighbours' triangles. Smoothing spreads each into
   // a bump as wide as a small ding (test c0164, 1.7 mm spacing: eight reported, 0.6-1.4 mm
   // deep, 12-15 mm wide). A vertex is stray when the test a cloud's points get drops it (PCL's,
-  // then the sparse-patch rescue). Ascending. (Also taking a vertex off its neighbours' plane
-  // for one finds the spikes PCL's global threshold keeps, but the chapter's filtered car door
-  // is a mesh whose 10 mm dings are such vertices: docs/results-notes.md.)
+  // then the sparse-patch rescue), or when it lies off its neighbours' plane by more than half
+  // its distance to them (filters::offNeighboursPlane: a spike 3 mm up at 1.7 mm spacing is
+  // inside PCL's global threshold, which a scan's rough border raises further). Ascending.
   std::vector<int> strayVertices(RunContext& context) const {
-    return filters::statisticalOutliers(
-        requireCloud(context), static_cast<int>(p.getInt("mean_k")), p.getDouble("stddev"),
-        [&](double fraction) { context.reportProgress(fraction); }, rescue(context));
+    const Cloud& vertices = requireCloud(context);
+    const int mean_k = static_cast<int>(p.getInt("mean_k"));
+    const std::vector<int> dropped = filters::statisticalOutliers(
+        vertices, mean_k, p.getDouble("stddev"), [&](double fraction) { context.reportProgress(0.5 * fraction); },
+        rescue(context));
+    const std::vector<int> spikes = filters::offNeighboursPlane(vertices, mean_k);
+    std::vector<int> stray;
+    std::set_union(dropped.begin(), dropped.end(), spikes.begin(), spikes.end(), std::back_inserter(stray));
+    return stray;
   }
 
   // The stray vertices put back among their mesh neighbours (geometry::repairStrayVertices): the
@@ -124,8 +133,9 @@ void registerFiltersStatisticalOutlier(StageRegistry& registry) {
       "Drops points whose mean distance to their mean_k neighbours exceeds the cloud's mean by stddev "
       "standard deviations (pcl::StatisticalOutlierRemoval). A scan much denser than the analysis's voxel leaf "
       "is judged (and passed on) as the centroids of that leaf grid (pcl::VoxelGrid). On a mesh input the vertices are "
-      "judged alike, and one it drops is moved to its mesh neighbours' mean (a scanner's mesh holds its stray samples as "
-      "spikes; docs/design.md), except where a --min-size bell has fewer than 2 vertices on its upper half.",
+      "judged alike, and one it drops or that lies off its neighbours' plane is moved to its mesh neighbours' mean (a "
+      "scanner's mesh holds its stray samples as spikes; docs/design.md), except where a --min-size bell has fewer than "
+      "2 vertices on its upper half.",
       {ParamSpec::integer("mean_k", 16, "neighbours per point", 1, 1000),
        ParamSpec::real("stddev", 3.0, "standard deviations above the mean distance that make an outlier", 0.01, 100),
        ParamSpec::real("local_ratio", 1.5,

@@ -10,6 +10,8 @@
 #include <cmath>
 #include <fstream>
 #include <random>
+#include <sstream>
+#include <string>
 
 #include "cli_fixture.h"
 #include "dingdent/io/scan_writer.h"
@@ -23,8 +25,9 @@ constexpr float kSpacing = 1.6f;
 constexpr int kSide = 51;  // 80 x 80 mm
 const Eigen::Vector2f kDent(24.0f, 40.0f);
 
-// A noisy plane with one cosine dent (20 mm across, 0.5 mm deep) and 12 spikes 4-8 mm off it,
-// each at least 20 mm from the dent, as a mesh of the scanner's grid.
+// A noisy plane with one cosine dent (20 mm across, 0.5 mm deep), 12 spikes 4-8 mm off it and 4
+// only 2.2-2.5 mm up (inside PCL's global threshold: the plane test finds them), each at least
+// 20 mm from the dent, as a mesh of the scanner's grid.
 geometry::TriangleMesh spikedPanel() {
   std::mt19937 rng(3);
   std::normal_distribution<float> noise(0.0f, 0.02f);
@@ -38,11 +41,12 @@ geometry::TriangleMesh spikedPanel() {
     const int i = 27 + 3 * (k % 6), j = 8 + 6 * (k / 6) + 20 * (k % 2);
     mesh.vertices[static_cast<std::size_t>(j * kSide + i)].z() += (k % 2 ? -1.0f : 1.0f) * (4.0f + 0.33f * k);
   }
+  for (int k = 0; k < 4; ++k) mesh.vertices[static_cast<std::size_t>((40 + 2 * k) * kSide + 10 + 9 * k)].z() += 2.2f + 0.1f * k;
   return mesh;
 }
 
-nlohmann::json runOn(const TempDir& dir, const std::string& extra) {
-  const auto out = dir / ("out" + std::to_string(extra.size()));
+nlohmann::json runOn(const TempDir& dir, const std::string& extra, const std::string& name) {
+  const auto out = dir / name;
   const auto r = runDingdent("-q run " + quote(dir / "panel.ply") + " --min-size 10 --max-size 40 --viewpoint 40,40,500 --no-html --output " +
                              quote(out) + extra);
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -55,11 +59,11 @@ nlohmann::json runOn(const TempDir& dir, const std::string& extra) {
 TEST(MeshInput, SpikesOfAScannersMeshAreDroppedAndTheDentIsTheOneReport) {
   TempDir dir;
   io::writeMesh((dir / "panel.ply").string(), spikedPanel());
-  const nlohmann::json report = runOn(dir, "");
+  const nlohmann::json report = runOn(dir, "", "cleaned");
   const auto& stage = report["stages"][0];
   ASSERT_EQ(stage["name"], "filters.statistical_outlier");
-  EXPECT_EQ(stage["stray_vertices"], 12) << stage.dump();
-  EXPECT_EQ(stage["moved_onto_neighbours"], 12) << "a grid vertex has sound neighbours";
+  EXPECT_EQ(stage["stray_vertices"], 16) << stage.dump();
+  EXPECT_EQ(stage["moved_onto_neighbours"], 16) << "a grid vertex has sound neighbours";
   EXPECT_FALSE(stage.contains("skipped")) << "a mesh input's vertices are judged, not skipped";
   ASSERT_EQ(report["deformations"].size(), 1u) << report["deformations"].dump();
   const auto& dent = report["deformations"][0];
@@ -67,10 +71,15 @@ TEST(MeshInput, SpikesOfAScannersMeshAreDroppedAndTheDentIsTheOneReport) {
   EXPECT_NEAR(dent["centroid"][0].get<double>(), kDent.x(), 2.0);
   EXPECT_NEAR(dent["centroid"][1].get<double>(), kDent.y(), 2.0);
 
-  // The same panel with the test made blind (no vertex is that far above the mean): the spikes
-  // stay, and some are reported.
-  const nlohmann::json blind = runOn(dir, " --set filters.statistical_outlier.stddev=100");
-  EXPECT_EQ(blind["stages"][0]["stray_vertices"], 0);
+  // The same panel through the default chain without the stage: the spikes stay, and some are
+  // reported.
+  std::ifstream chain_in(sourceDir() / "config" / "default.yaml");
+  std::ostringstream without;
+  for (std::string line; std::getline(chain_in, line);)
+    if (line.find("filters.statistical_outlier") == std::string::npos) without << line << '\n';
+  writeTextFile(dir / "without.yaml", without.str());
+  const nlohmann::json blind = runOn(dir, " --config " + quote(dir / "without.yaml"), "uncleaned");
+  ASSERT_NE(blind["stages"][0]["name"], "filters.statistical_outlier");
   EXPECT_GT(blind["deformations"].size(), 1u) << "the spikes are what this test is about";
 }
 

@@ -260,3 +260,36 @@ TEST(PointSpacing, MeasuresGridSpacing) {
   EXPECT_NEAR(filters::meanPointSpacing(*test::makeNoisyPlane(50, 0.8f, 0.0f)), 0.8, 1e-4);
   EXPECT_EQ(filters::meanPointSpacing(*test::makeNoisyPlane(1, 0.8f, 0.0f)), 0.0);
 }
+
+// A scanner's stray samples close above the surface: at 1.6 mm spacing, spikes 1.9-2.4 mm up are
+// only 1.2-1.5 x as far from their neighbours as those are from theirs, and a rough strip along
+// one edge (as a scan's border band) widens the spread PCL's global test compares with. The
+// plane test finds every spike, and no sample of the smooth plane is taken for one.
+TEST(OffNeighboursPlane, FindsSpikesCloseAboveTheSurfaceThatPclsTestKeeps) {
+  std::mt19937 rng(4);
+  std::normal_distribution<float> noise(0.0f, 0.03f), rough(0.0f, 1.0f);
+  Cloud cloud;
+  const float h = 1.6f;
+  for (int j = 0; j < 50; ++j)
+    for (int i = 0; i < 50; ++i) {
+      pcl::PointNormal p;
+      p.x = i * h;
+      p.y = j * h;
+      p.z = i < 5 ? rough(rng) : noise(rng);
+      cloud.push_back(p);
+    }
+  std::vector<int> spikes;
+  for (int k = 0; k < 6; ++k) {
+    const int at = (10 + 6 * k) * 50 + 10 + 5 * k;
+    cloud[static_cast<std::size_t>(at)].z += 1.9f + 0.1f * k;
+    spikes.push_back(at);
+  }
+  std::vector<int> on_the_panel;  // off the rough strip, whose own samples may read as spikes
+  for (int i : filters::offNeighboursPlane(cloud, 16))
+    if (i % 50 >= 8) on_the_panel.push_back(i);
+  EXPECT_EQ(on_the_panel, spikes);
+  const std::vector<int> pcl_drops = filters::statisticalOutliers(cloud, 16, 3.0);
+  int kept = 0;
+  for (int s : spikes) kept += std::binary_search(pcl_drops.begin(), pcl_drops.end(), s) ? 0 : 1;
+  EXPECT_GE(kept, 1) << "PCL's global test keeps some of them: that is why the plane test is there";
+}

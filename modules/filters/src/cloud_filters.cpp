@@ -224,6 +224,27 @@ std::vector<int> statisticalOutliers(const Cloud& cloud, int mean_k, double stdd
   return withoutRescued(dropped, locallyConsistent(cloud, grid, dropped, mean_k, rescue, &distances));
 }
 
+std::vector<int> offNeighboursPlane(const Cloud& cloud, int k) {
+  if (k < 3 || cloud.size() <= static_cast<std::size_t>(k)) return {};
+  const detail::NeighbourGrid grid(cloud, detail::NeighbourGrid::cellForK(cloud, k + 1));
+  std::vector<unsigned char> off(cloud.size(), 0);
+  detail::parallelFor(static_cast<std::int64_t>(cloud.size()), 0, [&](std::int64_t i) {
+    thread_local std::vector<std::pair<float, int>> nn;
+    const auto at = static_cast<std::size_t>(i);
+    if (!pcl::isFinite(cloud[at])) return;
+    grid.nearestK(cloud[at].data, k + 1, nn);
+    double own = 0.0;
+    for (std::size_t n = 1; n < nn.size(); ++n) own += std::sqrt(static_cast<double>(nn[n].first));
+    if (nn.size() > 1) own /= static_cast<double>(nn.size() - 1);
+    const auto plane = detail::neighboursPlane(cloud, nn);
+    if (plane && !inPlane(*plane, cloud[at].getVector3fMap().cast<double>(), own)) off[at] = 1;
+  });
+  std::vector<int> out;
+  for (std::size_t i = 0; i < off.size(); ++i)
+    if (off[i]) out.push_back(static_cast<int>(i));
+  return out;
+}
+
 CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev_mul,
                                    const std::function<void(double)>& progress, const SparsePatchRescue& rescue) {
   return withoutPoints(cloud, statisticalOutliers(cloud, mean_k, stddev_mul, progress, rescue));

@@ -43,6 +43,14 @@ std::vector<int> statisticalOutliers(const Cloud& cloud, int mean_k, double stdd
                                     const std::function<void(double)>& progress = {},
                                     const SparsePatchRescue& rescue = {});
 
+// Indices (ascending) of the points lying off the plane of their k nearest neighbours by more
+// than half their mean distance to them (the sparse-patch rescue's plane test, failed): a
+// spike, not a sample of the surface its neighbours span. For a mesh's vertices, whose stray
+// samples sit close above the surface (a 3 mm spike at 1.7 mm spacing is only 1.3 x as far
+// from its neighbours as they are from theirs, inside PCL's global threshold); on a cloud it
+// would also take a bump one sample wide (the chapter's car door dings).
+std::vector<int> offNeighboursPlane(const Cloud& cloud, int k);
+
 // pcl::RadiusOutlierRemoval: drops points with fewer than min_neighbors within radius.
 CloudPtr radiusOutlierRemoval(const Cloud& cloud, double radius, int min_neighbors);
 
