@@ -1,6 +1,3 @@
-#include <algorithm>
-#include <iterator>
-
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -42,15 +39,8 @@ struct StatisticalOutlier {
   // its distance to them (filters::offNeighboursPlane: a spike 3 mm up at 1.7 mm spacing is
   // inside PCL's global threshold, which a scan's rough border raises further). Ascending.
   std::vector<int> strayVertices(RunContext& context) const {
-    const Cloud& vertices = requireCloud(context);
-    const int mean_k = static_cast<int>(p.getInt("mean_k"));
-    const std::vector<int> dropped = filters::statisticalOutliers(
-        vertices, mean_k, p.getDouble("stddev"), [&](double fraction) { context.reportProgress(0.5 * fraction); },
-        rescue(context));
-    const std::vector<int> spikes = filters::offNeighboursPlane(vertices, mean_k);
-    std::vector<int> stray;
-    std::set_union(dropped.begin(), dropped.end(), spikes.begin(), spikes.end(), std::back_inserter(stray));
-    return stray;
+    return filters::strayMeshVertices(requireCloud(context), static_cast<int>(p.getInt("mean_k")), p.getDouble("stddev"),
+                                      [&](double fraction) { context.reportProgress(fraction); }, rescue(context));
   }
 
   // The stray vertices put back among their mesh neighbours (geometry::repairStrayVertices): the
@@ -77,7 +67,8 @@ struct StatisticalOutlier {
     report["stray_vertices"] = stray.size();
     report["removed"] = 0;
     if (stray.empty()) return;
-    geometry::StrayVertexRepair repair = geometry::repairStrayVertices(*context.data.mesh, stray);
+    const geometry::TriangleMesh::ConstPtr before = context.data.mesh;
+    geometry::StrayVertexRepair repair = geometry::repairStrayVertices(*before, *context.vertexAdjacency(), stray);
     if (repair.mesh.triangles.empty()) throw InputError(context.input_path, "no triangles left after removing outliers");
     report["moved_onto_neighbours"] = repair.moved;
     report["removed"] = repair.removed;
@@ -88,6 +79,7 @@ struct StatisticalOutlier {
     auto cleaned = std::make_shared<geometry::TriangleMesh>(std::move(repair.mesh));
     geometry::computeVertexNormalsFromFaces(*cleaned);  // around a moved vertex they changed
     context.data.mesh = cleaned;
+    context.keepAdjacencyIfSameTriangles(before);  // moved vertices only: the smoothing reuses it
     setCloud(context, geometry::cloudFromMeshVertices(*cleaned), true);
   }
 

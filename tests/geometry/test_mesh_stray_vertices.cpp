@@ -39,7 +39,7 @@ TEST(StrayVertexRepair, ASpikeGoesBackAmongItsNeighboursAndKeepsItsTriangles) {
   const int spike = 2 * 6 + 3, beside = spike + 1;
   mesh.vertices[static_cast<std::size_t>(spike)].z() = 7.0f;
   mesh.vertices[static_cast<std::size_t>(beside)].z() = -5.0f;  // a stray neighbour does not vote
-  const auto out = geometry::repairStrayVertices(mesh, {spike, beside});
+  const auto out = geometry::repairStrayVertices(mesh, geometry::buildVertexAdjacency(mesh), {spike, beside});
   EXPECT_EQ(out.moved, 2u);
   EXPECT_EQ(out.removed, 0u);
   ASSERT_EQ(out.mesh.triangles.size(), mesh.triangles.size());
@@ -57,7 +57,7 @@ TEST(StrayVertexRepair, AStrayVertexWithNoSoundNeighbourIsRemovedWithItsTriangle
   mesh.vertices.emplace_back(21.0f, 0.0f, 5.0f);
   mesh.vertices.emplace_back(20.0f, 1.0f, 5.0f);
   mesh.triangles.emplace_back(a, b, c);
-  const auto out = geometry::repairStrayVertices(mesh, {lone, a, b, c});
+  const auto out = geometry::repairStrayVertices(mesh, geometry::buildVertexAdjacency(mesh), {lone, a, b, c});
   EXPECT_EQ(out.moved, 0u);
   EXPECT_EQ(out.removed, 4u);
   EXPECT_EQ(out.removed_triangles, 1u);

@@ -166,6 +166,11 @@ CloudPtr withoutPoints(const Cloud& cloud, const std::vector<int>& dropped) {
   pcl::copyPointCloud(cloud, kept, *out);
   return out;
 }
+
+// statisticalOutliers on an unorganized cloud, with its neighbour grid (below).
+std::vector<int> statisticalOutliersOnGrid(const Cloud& cloud, const detail::NeighbourGrid& grid, int mean_k,
+                                          double stddev_mul, const std::function<void(double)>& progress,
+                                          const SparsePatchRescue& rescue);
 }  // namespace
 
 std::vector<int> statisticalOutliers(const Cloud& cloud, int mean_k, double stddev_mul,
@@ -176,7 +181,7 @@ std::vector<int> statisticalOutliers(const Cloud& cloud, int mean_k, double stdd
     filter.setInputCloud(share(cloud));
     filter.setMeanK(mean_k);
     filter.setStddevMulThresh(stddev_mul);
-    Cloud kept;
+    pcl::Indices kept;  // the verdict only: no copy of the points
     filter.filter(kept);
     std::vector<int> dropped(filter.getRemovedIndices()->begin(), filter.getRemovedIndices()->end());
     std::sort(dropped.begin(), dropped.end());
@@ -184,10 +189,17 @@ std::vector<int> statisticalOutliers(const Cloud& cloud, int mean_k, double stdd
     const detail::NeighbourGrid grid(cloud, detail::NeighbourGrid::cellForK(cloud, mean_k + 1));
     return withoutRescued(dropped, locallyConsistent(cloud, grid, dropped, mean_k, rescue, nullptr));
   }
+  const detail::NeighbourGrid grid(cloud, detail::NeighbourGrid::cellForK(cloud, mean_k + 1));
+  return statisticalOutliersOnGrid(cloud, grid, mean_k, stddev_mul, progress, rescue);
+}
+
+namespace {
+std::vector<int> statisticalOutliersOnGrid(const Cloud& cloud, const detail::NeighbourGrid& grid, int mean_k,
+                                          double stddev_mul, const std::function<void(double)>& progress,
+                                          const SparsePatchRescue& rescue) {
   // pcl::StatisticalOutlierRemoval's arithmetic, step for step (so the same points go), with
   // its k-d tree's k searches done on a grid in parallel: the same distances, sooner.
   const int searcher_k = mean_k + 1;  // the first neighbour is the point itself
-  const detail::NeighbourGrid grid(cloud, detail::NeighbourGrid::cellForK(cloud, searcher_k));
   std::vector<float> distances(cloud.size(), 0.0f);  // 0 for a non-finite point, as in PCL
   std::vector<unsigned char> valid(cloud.size(), 0);
   // Progress in steps of 16 Ki points per thread: an atomic add per point would be contended.
@@ -224,18 +236,14 @@ std::vector<int> statisticalOutliers(const Cloud& cloud, int mean_k, double stdd
   return withoutRescued(dropped, locallyConsistent(cloud, grid, dropped, mean_k, rescue, &distances));
 }
 
-std::vector<int> offNeighboursPlane(const Cloud& cloud, int k) {
-  if (k < 3 || cloud.size() <= static_cast<std::size_t>(k)) return {};
-  const detail::NeighbourGrid grid(cloud, detail::NeighbourGrid::cellForK(cloud, k + 1));
+// offNeighboursPlane with the cloud's neighbour grid.
+std::vector<int> offNeighboursPlaneOnGrid(const Cloud& cloud, const detail::NeighbourGrid& grid, int k) {
   std::vector<unsigned char> off(cloud.size(), 0);
   detail::parallelFor(static_cast<std::int64_t>(cloud.size()), 0, [&](std::int64_t i) {
     thread_local std::vector<std::pair<float, int>> nn;
     const auto at = static_cast<std::size_t>(i);
     if (!pcl::isFinite(cloud[at])) return;
-    grid.nearestK(cloud[at].data, k + 1, nn);
-    double own = 0.0;
-    for (std::size_t n = 1; n < nn.size(); ++n) own += std::sqrt(static_cast<double>(nn[n].first));
-    if (nn.size() > 1) own /= static_cast<double>(nn.size() - 1);
+    const double own = meanNeighbourDistance(grid, cloud, at, k, nn);
     const auto plane = detail::neighboursPlane(cloud, nn);
     if (plane && !inPlane(*plane, cloud[at].getVector3fMap().cast<double>(), own)) off[at] = 1;
   });
@@ -243,6 +251,31 @@ std::vector<int> offNeighboursPlane(const Cloud& cloud, int k) {
   for (std::size_t i = 0; i < off.size(); ++i)
     if (off[i]) out.push_back(static_cast<int>(i));
   return out;
+}
+}  // namespace
+
+std::vector<int> offNeighboursPlane(const Cloud& cloud, int k) {
+  if (k < 3 || cloud.size() <= static_cast<std::size_t>(k)) return {};
+  const detail::NeighbourGrid grid(cloud, detail::NeighbourGrid::cellForK(cloud, k + 1));
+  return offNeighboursPlaneOnGrid(cloud, grid, k);
+}
+
+std::vector<int> strayMeshVertices(const Cloud& vertices, int mean_k, double stddev_mul,
+                                   const std::function<void(double)>& progress, const SparsePatchRescue& rescue) {
+  if (vertices.isOrganized() || mean_k < 3 || vertices.size() <= static_cast<std::size_t>(mean_k)) {
+    const std::vector<int> dropped = statisticalOutliers(vertices, mean_k, stddev_mul, progress, rescue);
+    const std::vector<int> spikes = offNeighboursPlane(vertices, mean_k);
+    std::vector<int> stray;
+    std::set_union(dropped.begin(), dropped.end(), spikes.begin(), spikes.end(), std::back_inserter(stray));
+    return stray;
+  }
+  const detail::NeighbourGrid grid(vertices, detail::NeighbourGrid::cellForK(vertices, mean_k + 1));  // one for both
+  const std::vector<int> dropped = statisticalOutliersOnGrid(
+      vertices, grid, mean_k, stddev_mul, [&](double f) { if (progress) progress(0.5 * f); }, rescue);
+  const std::vector<int> spikes = offNeighboursPlaneOnGrid(vertices, grid, mean_k);
+  std::vector<int> stray;
+  std::set_union(dropped.begin(), dropped.end(), spikes.begin(), spikes.end(), std::back_inserter(stray));
+  return stray;
 }
 
 CloudPtr statisticalOutlierRemoval(const Cloud& cloud, int mean_k, double stddev_mul,

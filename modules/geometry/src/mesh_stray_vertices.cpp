@@ -2,8 +2,6 @@
 
 #include <cstdint>
 
-#include "dingdent/geometry/vertex_adjacency.h"
-
 namespace dingdent::geometry {
 
 VertexRemoval withoutVertices(const TriangleMesh& mesh, const std::vector<int>& removed) {
@@ -35,7 +33,8 @@ VertexRemoval withoutVertices(const TriangleMesh& mesh, const std::vector<int>& 
   return out;
 }
 
-StrayVertexRepair repairStrayVertices(const TriangleMesh& mesh, const std::vector<int>& stray) {
+StrayVertexRepair repairStrayVertices(const TriangleMesh& mesh, const VertexAdjacency& adjacency,
+                                      const std::vector<int>& stray) {
   StrayVertexRepair out;
   if (stray.empty()) {
     out.mesh = mesh;
@@ -43,7 +42,6 @@ StrayVertexRepair repairStrayVertices(const TriangleMesh& mesh, const std::vecto
   }
   std::vector<char> is_stray(mesh.vertices.size(), 0);
   for (int v : stray) is_stray[static_cast<std::size_t>(v)] = 1;
-  const VertexAdjacency adjacency = buildVertexAdjacency(mesh);
   TriangleMesh moved = mesh;
   std::vector<int> unplaced;
   for (int v : stray) {

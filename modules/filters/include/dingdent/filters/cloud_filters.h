@@ -51,6 +51,12 @@ std::vector<int> statisticalOutliers(const Cloud& cloud, int mean_k, double stdd
 // would also take a bump one sample wide (the chapter's car door dings).
 std::vector<int> offNeighboursPlane(const Cloud& cloud, int k);
 
+// A mesh's vertices that are stray samples (ascending): those statisticalOutliers drops and
+// those offNeighboursPlane finds (k = mean_k), judged on one neighbour grid.
+std::vector<int> strayMeshVertices(const Cloud& vertices, int mean_k, double stddev_mul,
+                                   const std::function<void(double)>& progress = {},
+                                   const SparsePatchRescue& rescue = {});
+
 // pcl::RadiusOutlierRemoval: drops points with fewer than min_neighbors within radius.
 CloudPtr radiusOutlierRemoval(const Cloud& cloud, double radius, int min_neighbors);
 

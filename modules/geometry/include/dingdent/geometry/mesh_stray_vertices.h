@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "dingdent/geometry/triangle_mesh.h"
+#include "dingdent/geometry/vertex_adjacency.h"
 
 namespace dingdent::geometry {
 
@@ -22,9 +23,11 @@ struct StrayVertexRepair {
   std::size_t moved = 0, removed = 0, removed_triangles = 0;
 };
 
-// `stray`: vertex indices, ascending, each at most once. Vertex normals (when the mesh has
-// them) are kept as they were; recompute them from the faces where that matters.
-StrayVertexRepair repairStrayVertices(const TriangleMesh& mesh, const std::vector<int>& stray);
+// `adjacency`: the mesh's (buildVertexAdjacency); `stray`: vertex indices, ascending, each at
+// most once. Vertex normals (when the mesh has them) are kept as they were; recompute them from
+// the faces where that matters.
+StrayVertexRepair repairStrayVertices(const TriangleMesh& mesh, const VertexAdjacency& adjacency,
+                                      const std::vector<int>& stray);
 
 struct VertexRemoval {
   TriangleMesh mesh;
