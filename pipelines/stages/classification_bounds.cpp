@@ -68,7 +68,8 @@ struct ProbabilityDecision {
     const Eigen::VectorXd x = classification::measureEvidence(m, spacing_mm, min_size_mm);
     d.certainty = model.probability(x);
     evidence.push_back({{"id", d.id}, {"type", report::toString(d.type)}, {"centroid", {d.centroid.x(), d.centroid.y(), d.centroid.z()}},
-                        {"probability", d.certainty}, {"x", std::vector<double>(x.data(), x.data() + x.size())}});
+                        {"probability", d.certainty}, {"width_mm", d.width_mm}, {"height_mm", d.height_mm},
+                        {"x", std::vector<double>(x.data(), x.data() + x.size())}});
     if (d.certainty >= min_probability) return "";
     const std::size_t weakest = model.weakestEvidence(x);
     char text[240];
@@ -97,6 +98,23 @@ std::string withinScanNoise(const classification::SegmentMeasurement& m, double 
   char text[200];
   std::snprintf(text, sizeof text, "%.3f mm deep, less than %.1f x the scan's white noise %.3f mm (min_depth_to_scan_noise)",
                 m.depth_mm, floor_mm / scan_noise_mm, scan_noise_mm);
+  return text;
+}
+
+// A body panel's dent or ding is shallower than half its narrower extent (a cosine bell that
+// deep has walls of 58 degrees; the corpus's true deformations read at most 0.45); a pocket, a
+// hole, a step's corner or an emblem's wall is not. Read only where that extent spans
+// kResolvedEdges mesh edges: a deformation sampled by a vertex or two (the chapter's 10 mm dings
+// at 4 mm spacing) has the spacing's width, not its own. Empty when it passes or the bound is off.
+constexpr double kResolvedEdges = 4.0;
+std::string deeperThanWide(const classification::SegmentMeasurement& m, double max_ratio, double edge_mm) {
+  const double narrower = m.height_mm > 0.0 ? m.height_mm : m.width_mm;
+  if (!(max_ratio > 0.0) || narrower < kResolvedEdges * edge_mm || m.depth_mm <= max_ratio * narrower) return "";
+  char text[240];
+  std::snprintf(text, sizeof text,
+                "%.2f mm deep, more than %.2f x its narrower extent %.1f mm: a pocket, a hole or a step's corner, not a "
+                "dent in sheet metal (max_depth_to_extent)",
+                m.depth_mm, max_ratio, narrower);
   return text;
 }
 
@@ -156,6 +174,7 @@ struct Bounds {
     ProbabilityDecision probability{by_probability ? certaintyModel(p) : classification::CertaintyModel{},
                                     p.getDouble("min_probability"), edge, context.min_size_mm};
     const double noise_floor_mm = p.getDouble("min_depth_to_scan_noise") * context.scan_noise_mm;
+    const double max_depth_to_extent = p.getDouble("max_depth_to_extent");
     context.stageReport()["scan_noise_mm"] = context.scan_noise_mm;
     auto kept = std::make_shared<report::DeformationList>();
     auto rejected = std::make_shared<report::DeformationList>(*context.data.rejected);
@@ -164,6 +183,7 @@ struct Bounds {
       const bool model_decides = by_probability && m && m->weighted;
       std::string reason = !m ? std::string("not measured") : (model_decides ? size_bounds : bounds).rejectionReason(*m);
       if (reason.empty()) reason = withinScanNoise(*m, noise_floor_mm, context.scan_noise_mm);
+      if (reason.empty()) reason = deeperThanWide(*m, max_depth_to_extent, edge);
       if (reason.empty() && model_decides) reason = probability.decide(*m, d);
       if (reason.empty()) {
         kept->push_back(d);
@@ -199,8 +219,8 @@ void registerClassificationBounds(StageRegistry& registry) {
                          "measurements); bounds: the size bounds and every shape and noise bound below, certainty as measured"),
        certaintyModelParam(),
        ParamSpec::real("min_probability", 0.5, "lowest probability of being real kept (decision: probability)", 0, 1),
-       ParamSpec::realAuto("min_width", "smallest footprint width (mm); auto: 0.5 x --min-size", 0, 1e6),
-       ParamSpec::realAuto("max_width", "largest footprint width (mm); auto: 1.5 x --max-size", 0, 1e6),
+       ParamSpec::realAuto("min_width", "smallest footprint width (mm); auto: 0.7 x --min-size", 0, 1e6),
+       ParamSpec::realAuto("max_width", "largest footprint width (mm), read at half depth; auto: 1.3 x --max-size (a hammer blow of the largest size reads 1.25 x)", 0, 1e6),
        ParamSpec::realAuto("min_depth", "smallest depth (mm); auto: 0", 0, 1e6),
        ParamSpec::realAuto("max_depth", "largest depth (mm); auto: --max-size", 0, 1e6),
        ParamSpec::realAuto("min_area", "smallest segment area (mm2); auto: 0", 0, 1e12),
@@ -208,6 +228,10 @@ void registerClassificationBounds(StageRegistry& registry) {
        ParamSpec::real("min_depth_to_scan_noise", 2.0,
                        "shallowest depth kept, in sigmas of the scanner's white noise as read off the input (before any "
                        "stage averaged points; 0: no floor): two sigmas hold 95% of single samples",
+                       0, 1000),
+       ParamSpec::real("max_depth_to_extent", 0.5,
+                       "deepest deformation kept, as a share of its narrower extent, where that extent spans at least 4 "
+                       "mesh edges (deeper: a pocket, a hole or a step's corner; 0: no bound)",
                        0, 1000),
        ParamSpec::real("min_depth_to_noise", 5.0, "decision: bounds only; depth must exceed this many noise sigmas of the surrounding surface", 0, 1000),
        ParamSpec::real("min_depth_to_scatter", 5.0,

@@ -24,7 +24,9 @@ struct Classify {
     classifier.setCertaintyMethod(Method);
     if (Method == classification::CertaintyMethod::Weighted) {
       classifier.setSmoothing(p.getDoubleOr("smoothing", context.min_size_mm / 12.0));
-      // As classification.bounds' widest by default: wider regions are rejected for their width.
+      // Regions wider than this are not measured again around their rim (the surface around them
+      // would be most of the scan): classification.bounds rejects them for their width (from
+      // 1.3 x --max-size by default; between the two a region's own rim may still narrow it).
       classifier.setMaxWidth(1.5 * context.max_size_mm);
       classifier.setGrowingScales(p.getBool("growing_scales"));
       if (!context.data.segments->segments.empty()) classifier.setAdjacency(context.vertexAdjacency());

@@ -186,6 +186,26 @@ TEST(DeformationClassifier, ASegmentOnTheScansBorderHasSurfaceOnOneSideOnly) {
   EXPECT_EQ(b.rejectionReason(*whole), "");
 }
 
+TEST(DeformationClassifier, TheWidestKeptIsAHammerBlowOfTheLargestSizeAskedFor) {
+  // A cosine dent 1.2 x --max-size across reads 1.2 x at half depth (a hammer blow of the
+  // largest size reads 1.25 x): kept by its width; one 1.4 x across, as wide as the piece of a
+  // design line beside a dent often reads, is rejected for it. With the bound at 1.5 x (before
+  // session 12) both were kept.
+  auto mesh = std::make_shared<geometry::TriangleMesh>(
+      test::makeDeformedGrid(241, 0.5f, {{30, 60, 36, -1.0f}, {85, 60, 42, -1.2f}}, 0.01f));
+  const auto ms = measureAll(mesh, 10, 30);
+  const SegmentMeasurement* kept = nearest(ms, 30, 60);
+  const SegmentMeasurement* wide = nearest(ms, 85, 60);
+  ASSERT_TRUE(kept && wide && kept != wide);
+  EXPECT_NEAR(kept->width_mm, 36.0, 2.0);
+  EXPECT_NEAR(wide->width_mm, 42.0, 2.0);
+  const auto b = DeformationBounds::fromSizeRange(10, 30);
+  EXPECT_DOUBLE_EQ(b.max_diameter_mm, 39.0);
+  EXPECT_EQ(b.rejectionReason(*kept).find("wide"), std::string::npos) << b.rejectionReason(*kept);
+  EXPECT_NE(b.rejectionReason(*wide).find("above the largest diameter 39.0 mm"), std::string::npos)
+      << b.rejectionReason(*wide);
+}
+
 TEST(DeformationClassifier, TheOutsideDecidesDingVersusDent) {
   auto mesh = std::make_shared<geometry::TriangleMesh>(test::makeDeformedGrid(121, 0.5f, {{30, 30, 20, -1.0f}}, 0.01f));
   const auto up = measureAll(mesh, 10, 30);

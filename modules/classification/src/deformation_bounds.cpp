@@ -15,7 +15,12 @@ std::string format(const char* pattern, double a, double b) {
 DeformationBounds DeformationBounds::fromSizeRange(double min_size_mm, double max_size_mm) {
   DeformationBounds b;
   b.min_diameter_mm = 0.7 * min_size_mm;
-  b.max_diameter_mm = 1.5 * max_size_mm;
+  // The width is read at half depth, which is a cosine bell's diameter and 1.25 x a hammer
+  // blow's: 1.3 x keeps both at the largest size asked for. A flat-bottomed dent reads 1.47 x
+  // and is kept up to 0.88 x --max-size; a design feature's piece at 1.3-1.5 x --max-size is
+  // not (on train and a second draw of its distributions, 1.5 -> 1.3: 327 -> 324 found, 56 -> 39
+  // false; docs/results-notes.md, session 12).
+  b.max_diameter_mm = kMaxWidthToMaxSize * max_size_mm;
   b.min_depth_mm = 0.0;
   b.max_depth_mm = max_size_mm;
   b.min_depth_to_noise = 5.0;

@@ -26,10 +26,12 @@ struct DeformationBounds {
   double max_steepness = 1e9;
   double max_depth_to_height = 1e9;  // a dent deeper than this share of its narrower extent: a pocket       // walls steeper than a dent's: a recess or step in the design
 
-  // The defaults for an operator's diameter range [min_size, max_size]: footprints from half
-  // the smallest to 1.5 x the largest diameter (the footprint is measured where the surface
-  // leaves the noise band, so it reads smaller than the nominal diameter for shallow
-  // profiles and larger at coarse voxels), depth at most the largest diameter, depth at
+  // The widest footprint kept by default, as a share of the largest diameter asked for.
+  static constexpr double kMaxWidthToMaxSize = 1.3;
+
+  // The defaults for an operator's diameter range [min_size, max_size]: widths from 0.7 x the
+  // smallest to 1.3 x the largest diameter (the width is read at half depth: a cosine bell's
+  // diameter, 0.78 x a Gaussian's, 1.25 x a hammer blow's, 1.47 x a flat bottom's), depth at most the largest diameter, depth at
   // least 5 x the local noise (and 5 x the unsmoothed scatter), compactness >= 0.3, and scanned surface around the segment in
   // at least 11 of 12 directions (a segment on the scan's border has it on one side only; a
   // hole inside a deformation does not matter), a footprint of at least 2 points filling at least 40% of its
