@@ -68,7 +68,7 @@ struct ProbabilityDecision {
     const Eigen::VectorXd x = classification::measureEvidence(m, spacing_mm, min_size_mm);
     d.certainty = model.probability(x);
     evidence.push_back({{"id", d.id}, {"type", report::toString(d.type)}, {"centroid", {d.centroid.x(), d.centroid.y(), d.centroid.z()}},
-                        {"probability", d.certainty}, {"width_mm", d.width_mm}, {"height_mm", d.height_mm},
+                        {"probability", d.certainty}, {"width_mm", m.width_mm}, {"height_mm", m.height_mm},
                         {"x", std::vector<double>(x.data(), x.data() + x.size())}});
     if (d.certainty >= min_probability) return "";
     const std::size_t weakest = model.weakestEvidence(x);

@@ -29,6 +29,7 @@ struct Classify {
       // 1.3 x --max-size by default; between the two a region's own rim may still narrow it).
       classifier.setMaxWidth(1.5 * context.max_size_mm);
       classifier.setGrowingScales(p.getBool("growing_scales"));
+      classifier.setExtentLevel(p.getDouble("extent_level"));
       if (!context.data.segments->segments.empty()) classifier.setAdjacency(context.vertexAdjacency());
     }
     classifier.setReference(p.getString("reference") == "plane" ? classification::ReferenceKind::Plane
@@ -64,6 +65,13 @@ inline std::vector<ParamSpec> weightedParams() {
       "growing_scales", true,
       "where nothing stands out of the surface just around a region, measure again around its centre with rims of "
       "2, 4, 8 ... mesh edges, up to 0.75 x --max-size: a rough strip beside it, or a piece of a wider deformation"));
+  params.push_back(ParamSpec::real(
+      "extent_level", 0.15,
+      "share of a deformation's depth at which its footprint gives the reported width and height (at least the noise "
+      "band; converted to the diameter of a cosine bell with that footprint): lower reads a profile other than a "
+      "cosine bell nearer its diameter; 0.5: twice the full width at half depth, which the size bounds and the "
+      "certainty read whatever this is",
+      0.05, 0.5));
   return params;
 }
 

@@ -206,6 +206,39 @@ TEST(DeformationClassifier, TheWidestKeptIsAHammerBlowOfTheLargestSizeAskedFor) 
       << b.rejectionReason(*wide);
 }
 
+// A grid n x n vertices h apart over z = 0, dented at (cx, cy) by depth x profile(r / radius).
+template <class Profile>
+geometry::TriangleMesh gridDentedBy(int n, float h, float cx, float cy, float radius, float depth, Profile profile) {
+  geometry::TriangleMesh mesh = test::makeDeformedGrid(n, h, {}, 0.01f);
+  for (auto& v : mesh.vertices) {
+    const double r = std::hypot(v.x() - cx, v.y() - cy) / radius;
+    if (r < 1.0) v.z() -= static_cast<float>(depth * profile(r));
+  }
+  return mesh;
+}
+
+TEST(DeformationClassifier, TheReportedWidthIsTheDiameterWhateverTheProfile) {
+  // The corpus's flat-bottomed and Gaussian profiles (synth/deformation.cpp), 30 mm across:
+  // twice the full width at half depth reads them 1.47 x and 0.78 x (the size bounds allow
+  // for it); the width reported, from the footprint at 0.15 of the depth as a cosine bell's,
+  // 1.20 x and 0.84 x: within 20%, and nearer the diameter.
+  const auto flat = [](double r) { return (1.0 - r * r * r * r) * (1.0 - r * r * r * r); };
+  const auto gaussian = [](double r) {
+    const double tail = std::exp(-4.5);
+    return (std::exp(-4.5 * r * r) - tail * (1.0 + 4.5 * (1.0 - r * r))) / (1.0 - 5.5 * tail);
+  };
+  for (const bool is_flat : {true, false}) {
+    auto mesh = std::make_shared<geometry::TriangleMesh>(
+        is_flat ? gridDentedBy(241, 0.5f, 60, 60, 15, 1.0f, flat) : gridDentedBy(241, 0.5f, 60, 60, 15, 1.0f, gaussian));
+    const SegmentMeasurement* m = nearest(measureAll(mesh, 10, 40), 60, 60);
+    ASSERT_NE(m, nullptr);
+    EXPECT_NEAR(m->width_mm, is_flat ? 44.0 : 23.4, 3.0) << (is_flat ? "flat" : "gaussian") << ": at half depth";
+    EXPECT_NEAR(m->reportedWidth(), 30.0, 6.5) << (is_flat ? "flat" : "gaussian");
+    EXPECT_LT(std::abs(m->reportedWidth() - 30.0), std::abs(m->width_mm - 30.0)) << (is_flat ? "flat" : "gaussian");
+    EXPECT_NEAR(m->toDeformation(CertaintyMethod::Weighted).width_mm, m->reportedWidth(), 1e-9);
+  }
+}
+
 TEST(DeformationClassifier, TheOutsideDecidesDingVersusDent) {
   auto mesh = std::make_shared<geometry::TriangleMesh>(test::makeDeformedGrid(121, 0.5f, {{30, 30, 20, -1.0f}}, 0.01f));
   const auto up = measureAll(mesh, 10, 30);

@@ -25,8 +25,8 @@ report::Deformation SegmentMeasurement::toDeformation(CertaintyMethod method) co
   d.normal = plane.normal;
   d.area_mm2 = area_mm2;
   d.depth_mm = depth_mm;
-  d.width_mm = width_mm;
-  d.height_mm = height_mm;
+  d.width_mm = reportedWidth();
+  d.height_mm = reportedHeight();
   d.bbox_min = bbox_min;
   d.bbox_max = bbox_max;
   d.reason = problem;

@@ -191,12 +191,28 @@ double surroundCoverage(const std::vector<Eigen::Vector3d>& around, const Eigen:
   return static_cast<double>(covered) / kSectors;
 }
 
+// SegmentMeasurement::diameter_mm and minor_diameter_mm, the sizes reported: the region's extents
+// above `extent_level` of its depth `peak` (at least the noise band, at most half the depth)
+// read as a cosine bell's diameters. Lower, a Gaussian, a hammer blow or a flat bottom reads
+// nearer its diameter than at half depth; the noise band keeps the level out of the noise.
+// `flat` projects a vertex into the region's plane.
+template <class Flatten>
+void measureReportedDiameters(const LocalSurface& s, const Region& region, const std::vector<double>& hs, double peak,
+                              double band, double extent_level, const Flatten& flat, SegmentMeasurement& m) {
+  const double level = std::min(0.5 * peak, std::max(extent_level * peak, band));
+  std::vector<Eigen::Vector2d> low;
+  for (std::size_t v : region.members)
+    if (std::abs(hs[v]) >= level) low.push_back(flat(s.p[v]));
+  std::tie(m.diameter_mm, m.minor_diameter_mm) = bellDiameters(low, s.mean_edge, level / std::max(peak, 1e-12));
+}
+
 // Fills type, depth, footprint-derived size, centroid, box, certainty and point counts of m
 // from one region of the height field hs (raw heights h for the chapter's counts).
 // `shape_only`: type, depth, size, centroid and box only (where a seed is; the certainty and
 // the rest come from its measurement against the surface around it).
 void describeRegion(const LocalSurface& s, const Region& region, const std::vector<double>& h, const std::vector<double>& hs,
-                    const std::vector<std::uint8_t>& considered, double band, SegmentMeasurement& m, bool shape_only = false) {
+                    const std::vector<std::uint8_t>& considered, double band, double extent_level, SegmentMeasurement& m,
+                    bool shape_only = false) {
   const double peak = std::abs(hs[region.peak]);
   const bool up = hs[region.peak] > 0.0;
   m.weighted_type = up ? report::DeformationType::Ding : report::DeformationType::Dent;
@@ -240,6 +256,7 @@ void describeRegion(const LocalSurface& s, const Region& region, const std::vect
     if (lift_weight > 0.0) m.centroid += (lift / lift_weight) * m.plane.normal;
   }
   std::tie(m.width_mm, m.height_mm) = footprintDiameters(q, s.mean_edge);
+  measureReportedDiameters(s, region, hs, peak, band, extent_level, flat, m);
   m.footprint_points = footprint.size();
   m.footprint_fill = s.vertex_area * static_cast<double>(footprint.size()) / (M_PI / 16.0 * m.width_mm * m.height_mm);
   m.area_mm2 = s.vertex_area * static_cast<double>(region.members.size());
@@ -288,6 +305,7 @@ struct RegionSettings {
   ReferenceKind reference = ReferenceKind::Quadric;
   double max_width_mm = 1e9;
   int rounds = 0;  // smoothing rounds of smooth()
+  double extent_level = 0.15;  // SegmentMeasurement::diameter_mm's share of the depth
 };
 
 // The segment's vertices and its ring's (`ring`: ascending) with the mesh edges among them:
@@ -480,7 +498,7 @@ bool remeasureAroundRim(const geometry::TriangleMesh& mesh, const geometry::Vert
     m = again;
     return false;
   }
-  describeRegion(a, *same, h2, hs2, disk, band2, again);
+  describeRegion(a, *same, h2, hs2, disk, band2, settings.extent_level, again);
   again.continuation = continuationAround(a, hs2, annulus, c, local.plane, up, again.depth_mm);
   const bool grew = again.width_mm > 1.2 * m.width_mm;
   m = again;
@@ -525,12 +543,12 @@ SegmentMeasurement measureSeed(const geometry::TriangleMesh& mesh, const geometr
                                const SegmentMeasurement& base, const RegionSettings& settings, RegionScratch& scratch,
                                bool growing_scales) {
   SegmentMeasurement m = base;
-  describeRegion(s, seed, pass.h, pass.hs, s.inside, pass.band, m, true);
+  describeRegion(s, seed, pass.h, pass.hs, s.inside, pass.band, settings.extent_level, m, true);
   for (int attempt = 0; attempt < 2; ++attempt) {
     // A region wider than any deformation asked for stays as seen against the ring (and is
     // rejected for its width): the surface around it would be most of the scan.
     if (m.width_mm > settings.max_width_mm) {
-      describeRegion(s, seed, pass.h, pass.hs, s.inside, pass.band, m);
+      describeRegion(s, seed, pass.h, pass.hs, s.inside, pass.band, settings.extent_level, m);
       break;
     }
     if (!remeasureAroundRim(mesh, adjacency, s, seed, pass.hs[seed.peak] > 0.0, base, settings, scratch, m)) break;
@@ -593,6 +611,7 @@ std::vector<SegmentMeasurement> DeformationClassifier::measureRegions(const segm
   settings.min_boundary_points = min_boundary_points_;
   settings.reference = reference_;
   settings.max_width_mm = max_width_mm_;
+  settings.extent_level = extent_level_;
   if (smoothing_mm_ > 0.0 && s.mean_edge > 0.0)
     settings.rounds =
         static_cast<int>(std::lround(std::min(40.0, smoothing_mm_ * smoothing_mm_ / (0.43 * s.mean_edge * s.mean_edge))));

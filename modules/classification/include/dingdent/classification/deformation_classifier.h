@@ -58,6 +58,15 @@ struct SegmentMeasurement {
   // a flat-bottomed hammer blow ~1.25x its footprint diameter).
   double width_mm = 0.0;
   double height_mm = 0.0;
+  // Weighted: the diameters reported (width_mm and height_mm are what the size bounds and the
+  // certainty read): of the cosine bell whose footprint at the lowest level the noise allows
+  // (classification.weighted extent_level of the depth, at least the noise band) has the
+  // region's extents; a profile other than a cosine bell reads nearer its diameter there than
+  // at half depth. 0: width_mm and height_mm are reported.
+  double diameter_mm = 0.0;
+  double minor_diameter_mm = 0.0;
+  double reportedWidth() const { return diameter_mm > 0.0 ? diameter_mm : width_mm; }
+  double reportedHeight() const { return diameter_mm > 0.0 ? minor_diameter_mm : height_mm; }
   // Share of the directions around the segment (12 sectors in its plane) in which the
   // surrounding surface was scanned: below 1 at the scan's border or beside a large hole.
   double surround_coverage = 0.0;
@@ -116,6 +125,11 @@ public:
   // around its centre with rims of 2, 4, 8 ... mesh edges, up to half the largest width
   // (deformation_regions.cpp, measureAtGrowingScales).
   void setGrowingScales(bool on) { growing_scales_ = on; }
+  // The share of a region's depth at which its footprint gives the reported diameters
+  // (SegmentMeasurement::diameter_mm); 0.5: the half-depth footprint's (width_mm). 0.15 by
+  // default: on the corpus's train split the width error's median 3.57 -> 2.78 mm and its 90th
+  // percentile 11.7 -> 7.9 mm (0.25: 2.87 / 9.2; 0.1: 2.72 / 7.9, reading wider on average).
+  void setExtentLevel(double share) { extent_level_ = share; }
   // Weighted only: the input mesh's vertex adjacency, when the caller has it already
   // (geometry::buildVertexAdjacency of its triangles); otherwise compute() builds it.
   void setAdjacency(geometry::VertexAdjacencyPtr adjacency) { adjacency_ = std::move(adjacency); }
@@ -136,6 +150,7 @@ private:
   double smoothing_mm_ = 0.0;
   double max_width_mm_ = 1e9;
   bool growing_scales_ = false;
+  double extent_level_ = 0.15;
   geometry::VertexAdjacencyPtr adjacency_;
 };
 
