@@ -66,7 +66,7 @@ inline std::vector<ParamSpec> weightedParams() {
       "where nothing stands out of the surface just around a region, measure again around its centre with rims of "
       "2, 4, 8 ... mesh edges, up to 0.75 x --max-size: a rough strip beside it, or a piece of a wider deformation"));
   params.push_back(ParamSpec::real(
-      "extent_level", 0.15,
+      "extent_level", classification::DeformationClassifier::kDefaultExtentLevel,
       "share of a deformation's depth at which its footprint gives the reported width and height (at least the noise "
       "band; converted to the diameter of a cosine bell with that footprint): lower reads a profile other than a "
       "cosine bell nearer its diameter; 0.5: twice the full width at half depth, which the size bounds and the "

@@ -305,7 +305,7 @@ struct RegionSettings {
   ReferenceKind reference = ReferenceKind::Quadric;
   double max_width_mm = 1e9;
   int rounds = 0;  // smoothing rounds of smooth()
-  double extent_level = 0.15;  // SegmentMeasurement::diameter_mm's share of the depth
+  double extent_level = DeformationClassifier::kDefaultExtentLevel;  // diameter_mm's share of the depth
 };
 
 // The segment's vertices and its ring's (`ring`: ascending) with the mesh edges among them:

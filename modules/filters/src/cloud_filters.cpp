@@ -262,17 +262,16 @@ std::vector<int> offNeighboursPlane(const Cloud& cloud, int k) {
 
 std::vector<int> strayMeshVertices(const Cloud& vertices, int mean_k, double stddev_mul,
                                    const std::function<void(double)>& progress, const SparsePatchRescue& rescue) {
+  std::vector<int> dropped, spikes;
   if (vertices.isOrganized() || mean_k < 3 || vertices.size() <= static_cast<std::size_t>(mean_k)) {
-    const std::vector<int> dropped = statisticalOutliers(vertices, mean_k, stddev_mul, progress, rescue);
-    const std::vector<int> spikes = offNeighboursPlane(vertices, mean_k);
-    std::vector<int> stray;
-    std::set_union(dropped.begin(), dropped.end(), spikes.begin(), spikes.end(), std::back_inserter(stray));
-    return stray;
+    dropped = statisticalOutliers(vertices, mean_k, stddev_mul, progress, rescue);
+    spikes = offNeighboursPlane(vertices, mean_k);
+  } else {
+    const detail::NeighbourGrid grid(vertices, detail::NeighbourGrid::cellForK(vertices, mean_k + 1));  // one for both
+    dropped = statisticalOutliersOnGrid(vertices, grid, mean_k, stddev_mul, [&](double f) { if (progress) progress(0.5 * f); },
+                                        rescue);
+    spikes = offNeighboursPlaneOnGrid(vertices, grid, mean_k);
   }
-  const detail::NeighbourGrid grid(vertices, detail::NeighbourGrid::cellForK(vertices, mean_k + 1));  // one for both
-  const std::vector<int> dropped = statisticalOutliersOnGrid(
-      vertices, grid, mean_k, stddev_mul, [&](double f) { if (progress) progress(0.5 * f); }, rescue);
-  const std::vector<int> spikes = offNeighboursPlaneOnGrid(vertices, grid, mean_k);
   std::vector<int> stray;
   std::set_union(dropped.begin(), dropped.end(), spikes.begin(), spikes.end(), std::back_inserter(stray));
   return stray;

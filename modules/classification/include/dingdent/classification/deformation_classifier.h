@@ -130,6 +130,7 @@ public:
   // default: on the corpus's train split the width error's median 3.57 -> 2.78 mm and its 90th
   // percentile 11.7 -> 7.9 mm (0.25: 2.87 / 9.2; 0.1: 2.72 / 7.9, reading wider on average).
   void setExtentLevel(double share) { extent_level_ = share; }
+  static constexpr double kDefaultExtentLevel = 0.15;
   // Weighted only: the input mesh's vertex adjacency, when the caller has it already
   // (geometry::buildVertexAdjacency of its triangles); otherwise compute() builds it.
   void setAdjacency(geometry::VertexAdjacencyPtr adjacency) { adjacency_ = std::move(adjacency); }
@@ -150,7 +151,7 @@ private:
   double smoothing_mm_ = 0.0;
   double max_width_mm_ = 1e9;
   bool growing_scales_ = false;
-  double extent_level_ = 0.15;
+  double extent_level_ = kDefaultExtentLevel;
   geometry::VertexAdjacencyPtr adjacency_;
 };
 
