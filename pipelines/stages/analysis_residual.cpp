@@ -27,6 +27,7 @@ struct ResidualStage {
     detector.setMinDepth(p.getDouble("min_depth"));
     detector.setLocalNoise(p.getString("noise") == "local");
     detector.setFineScale(p.getDouble("fine_scale"));
+    detector.setAdaptiveWindows(p.getBool("adaptive_windows"));
     std::vector<std::uint32_t> above, below;
     detector.compute(above, below);
     auto deviation = std::make_shared<std::vector<float>>(detector.residuals().begin(), detector.residuals().end());
@@ -46,6 +47,8 @@ struct ResidualStage {
     report["local_noise_sigma_median_mm"] = s.local_sigma_median_mm;
     report["flagged_vertices"] = s.flagged;
     report["fine_reference_vertices"] = s.fine_vertices;
+    report["cells"] = s.cells;
+    report["cells_on_neighbour_disc"] = s.cells_on_neighbour_disc;
     report["min_cluster_size"] = min_points;
     report["segments"] = segments->segments.size();
     if (p.getBool("add") && context.data.segments) {
@@ -68,6 +71,11 @@ void registerAnalysisResidual(StageRegistry& registry) {
       ParamSpec::real("fine_scale", 0.0,
                       "a second reference over this fraction of fit_radius, used where the large one scatters more than "
                       "twice as much (it does not follow the panel there: a design line, a recess); 0: none (the default: 0.5 found more on the corpus's train split but reported a real door's design line)", 0, 1),
+      ParamSpec::boolean("adaptive_windows", false,
+                         "measure each cell against the best-fitting of the reference discs centred within half the fit "
+                         "radius of it (least scatter over the share of points kept; the own one unless another is 1.5 x "
+                         "better), not only its own: beside a design line or a step, a disc on its own side (off by default: on the corpus it "
+                         "found more on train and a second draw, but reported pieces of emblem strips on test)"),
       ParamSpec::choice("noise", "local", {"local", "global"},
                         "whose noise sigma a vertex is judged by: its own fit neighbourhood's (local; kept between a quarter "
                         "of the whole mesh's and the whole mesh's) or the whole mesh's (global)"),

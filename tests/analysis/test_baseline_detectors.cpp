@@ -290,3 +290,47 @@ TEST(ResidualDetector, BesideADesignLineTheFineReferenceKeepsTheDentApart) {
   EXPECT_GT(fine, 8.0) << "the fine reference should still flag the dent";
   EXPECT_LT(fine, 20.0) << "with the fine reference the dent should stand alone";
 }
+
+// The same step and dent at one scale: with adaptive windows the cells beside the step are
+// measured against a disc on their own side of it (the one that keeps nearly all its points),
+// so the step's band of misfit narrows to the step itself and the dent stands alone.
+TEST(ResidualDetector, AdaptiveWindowsKeepTheDentApartFromTheStep) {
+  auto mesh = std::make_shared<geometry::TriangleMesh>(makeDeformedGrid(241, kH, {Bump{75.0f, 60.0f, 14.0f, -0.4f}}, 0.01f));
+  for (auto& v : mesh->vertices) {
+    const float t = std::clamp((v.x() - 45.0f) / 20.0f, 0.0f, 1.0f);
+    v.z() += 3.0f * t * t * (3.0f - 2.0f * t);
+  }
+  const std::uint32_t centre = vertexNear(*mesh, 75.0f, 60.0f);
+  auto dentRegion = [&](bool adaptive, std::size_t* flagged_far_from_step) {
+    analysis::ResidualDetector d;
+    d.setInputMesh(mesh);
+    d.setFitRadius(40.0);
+    d.setAdaptiveWindows(adaptive);
+    std::vector<std::uint32_t> above, below;
+    d.compute(above, below);
+    if (adaptive) {
+      EXPECT_GT(d.stats().cells_on_neighbour_disc, 0u) << "the cells beside the step should take a neighbour's disc";
+    } else {
+      EXPECT_EQ(d.stats().cells_on_neighbour_disc, 0u);
+    }
+    *flagged_far_from_step = 0;
+    for (const auto* set : {&above, &below})
+      for (std::uint32_t v : *set) {
+        const float x = mesh->vertices[v].x(), y = mesh->vertices[v].y();
+        if ((x < 35.0f || x > 75.0f) && std::hypot(x - 75.0f, y - 60.0f) > 16.0f) ++*flagged_far_from_step;
+      }
+    for (const auto& cluster : segmentation::clusterVertexSets(*mesh, {above, below}, 2.0, 5))
+      if (std::binary_search(cluster.begin(), cluster.end(), centre)) {
+        Eigen::AlignedBox3f box;
+        for (std::uint32_t v : cluster) box.extend(mesh->vertices[v]);
+        return static_cast<double>(box.sizes().maxCoeff());
+      }
+    return -1.0;
+  };
+  std::size_t far_own = 0, far_adaptive = 0;
+  const double own = dentRegion(false, &far_own), adaptive = dentRegion(true, &far_adaptive);
+  EXPECT_GT(own, 60.0) << "with each cell's own disc the dent should merge with the step's misfit";
+  EXPECT_GT(adaptive, 8.0) << "adaptive windows should still flag the dent";
+  EXPECT_LT(adaptive, 20.0) << "with adaptive windows the dent should stand alone";
+  EXPECT_LT(far_adaptive, far_own / 4 + 1) << "the step's band of misfit should narrow (" << far_own << " vertices flagged away from it with the own discs)";
+}

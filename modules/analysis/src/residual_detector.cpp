@@ -26,6 +26,7 @@ struct LocalQuadric {
   // Robust sigma (1.4826 MAD) of the kept points about the final quadric: the noise of this
   // neighbourhood, the deformation and anything else beyond 2.5 sigmas left out.
   double sigma = 0.0;
+  double kept_fraction = 1.0;  // of the disc's points, within 2.5 sigmas of the final quadric
   double residual(const Eigen::Vector3d& p) const {
     const Eigen::Vector3d d = p - origin;
     const double u = d.dot(e0), v = d.dot(e1), h = d.dot(n);
@@ -73,6 +74,7 @@ bool fitQuadric(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3
       if (use[i]) kept.push_back(r[i]);
     const RobustSpread s = robustSpread(kept);
     fit.sigma = s.sigma;
+    fit.kept_fraction = static_cast<double>(kept.size()) / static_cast<double>(points.size());
     if (pass == 2) break;
     const double limit = 2.5 * std::max(s.sigma, 1e-9);
     for (std::size_t i = 0; i < points.size(); ++i) use[i] = std::abs(r[i] - s.median) <= limit;
@@ -96,8 +98,13 @@ std::vector<std::uint32_t> fitSample(const geometry::TriangleMesh& mesh, double 
   return sample;
 }
 
-// Cells of a quarter of the fit radius, each a list of its vertices.
-std::vector<std::vector<std::uint32_t>> fitCells(const geometry::TriangleMesh& mesh, double cell) {
+// Cells of a quarter of the fit radius, each a list of its vertices, with its integer key.
+struct FitCells {
+  std::vector<std::tuple<long, long, long>> key;
+  std::vector<std::vector<std::uint32_t>> members;
+};
+
+FitCells fitCells(const geometry::TriangleMesh& mesh, double cell) {
   std::map<std::tuple<long, long, long>, std::vector<std::uint32_t>> cells;
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     const auto& p = mesh.vertices[i];
@@ -105,10 +112,53 @@ std::vector<std::vector<std::uint32_t>> fitCells(const geometry::TriangleMesh& m
            static_cast<long>(std::floor(p.z() / cell))}]
         .push_back(static_cast<std::uint32_t>(i));
   }
-  std::vector<std::vector<std::uint32_t>> out;
-  out.reserve(cells.size());
-  for (auto& [key, list] : cells) out.push_back(std::move(list));
+  FitCells out;
+  out.key.reserve(cells.size());
+  out.members.reserve(cells.size());
+  for (auto& [key, list] : cells) {
+    out.key.push_back(key);
+    out.members.push_back(std::move(list));
+  }
   return out;
+}
+
+// How well a fit explains its disc: its robust scatter over the share of the disc it kept. A
+// disc across a step or a crease keeps the larger side and leaves the other out; one beside it
+// keeps nearly all its points at the same scatter.
+double fitCost(const LocalQuadric& fit) { return fit.sigma / std::max(fit.kept_fraction, 1e-3); }
+constexpr double kAdaptiveGain = 1.5;
+
+// Per cell, the cell whose fit is its reference: its own, or with adaptive windows the best
+// (fitCost) of the fits centred within a cell pitch of 2 (half the fit radius) of it, all of
+// whose discs cover the cell. A vertex beside a design line is then measured against a disc on
+// its own side of the line, not one the line runs through.
+std::vector<long> referenceCells(const FitCells& cells, const std::vector<LocalQuadric>& fit, const std::vector<char>& ok,
+                                 bool adaptive) {
+  const long n = static_cast<long>(cells.key.size());
+  std::vector<long> chosen(static_cast<std::size_t>(n), -1);
+  std::map<std::tuple<long, long, long>, long> index;
+  for (long c = 0; c < n; ++c) index[cells.key[static_cast<std::size_t>(c)]] = c;
+  for (long c = 0; c < n; ++c) {
+    if (ok[static_cast<std::size_t>(c)]) chosen[static_cast<std::size_t>(c)] = c;
+    if (!adaptive) continue;
+    const auto [x, y, z] = cells.key[static_cast<std::size_t>(c)];
+    // The own fit is left only for a clearly better one: the least of a dozen similar
+    // scatters is lower by chance alone, and would lower the noise band everywhere.
+    double best = ok[static_cast<std::size_t>(c)] ? fitCost(fit[static_cast<std::size_t>(c)]) / kAdaptiveGain : 1e300;
+    for (long dx = -2; dx <= 2; ++dx)
+      for (long dy = -2; dy <= 2; ++dy)
+        for (long dz = -2; dz <= 2; ++dz) {
+          if (dx * dx + dy * dy + dz * dz > 4) continue;
+          const auto it = index.find({x + dx, y + dy, z + dz});
+          if (it == index.end() || !ok[static_cast<std::size_t>(it->second)]) continue;
+          const double cost = fitCost(fit[static_cast<std::size_t>(it->second)]);
+          if (cost < best) {
+            best = cost;
+            chosen[static_cast<std::size_t>(c)] = it->second;
+          }
+        }
+  }
+  return chosen;
 }
 
 }  // namespace
@@ -126,15 +176,13 @@ ResidualDetector::ScaleFit ResidualDetector::fitAtRadius(const std::vector<Eigen
   for (std::uint32_t i : sample) cloud->push_back(pcl::PointXYZ(mesh.vertices[i].x(), mesh.vertices[i].y(), mesh.vertices[i].z()));
   pcl::KdTreeFLANN<pcl::PointXYZ> tree;
   tree.setInputCloud(cloud);
-  const std::vector<std::vector<std::uint32_t>> members = fitCells(mesh, radius / 4.0);
-
-  ScaleFit out;
-  out.residual.assign(nv, std::numeric_limits<double>::quiet_NaN());
-  out.sigma.assign(nv, std::numeric_limits<double>::quiet_NaN());
-  std::size_t fits = 0;
-#pragma omp parallel for schedule(dynamic) reduction(+ : fits)
-  for (long c = 0; c < static_cast<long>(members.size()); ++c) {
-    const std::vector<std::uint32_t>& in_cell = members[static_cast<std::size_t>(c)];
+  const FitCells cells = fitCells(mesh, radius / 4.0);
+  const long n = static_cast<long>(cells.members.size());
+  std::vector<LocalQuadric> fit(static_cast<std::size_t>(n));
+  std::vector<char> ok(static_cast<std::size_t>(n), 0);
+#pragma omp parallel for schedule(dynamic)
+  for (long c = 0; c < n; ++c) {
+    const std::vector<std::uint32_t>& in_cell = cells.members[static_cast<std::size_t>(c)];
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     for (std::uint32_t v : in_cell) centre += mesh.vertices[v].cast<double>();
     centre /= static_cast<double>(in_cell.size());
@@ -151,15 +199,27 @@ ResidualDetector::ScaleFit ResidualDetector::fitAtRadius(const std::vector<Eigen
       points.push_back(mesh.vertices[v].cast<double>());
       outward += normal[v].cast<double>();
     }
-    LocalQuadric fit;
-    if (!fitQuadric(points, outward, fit)) continue;
-    ++fits;
-    for (std::uint32_t v : in_cell) {
-      out.residual[v] = fit.residual(mesh.vertices[v].cast<double>());
-      out.sigma[v] = fit.sigma;
+    ok[static_cast<std::size_t>(c)] = fitQuadric(points, outward, fit[static_cast<std::size_t>(c)]) ? 1 : 0;
+  }
+
+  ScaleFit out;
+  out.residual.assign(nv, std::numeric_limits<double>::quiet_NaN());
+  out.sigma.assign(nv, std::numeric_limits<double>::quiet_NaN());
+  const std::vector<long> reference = referenceCells(cells, fit, ok, adaptive_windows_);
+  std::size_t fits = 0;
+  for (long c = 0; c < n; ++c) {
+    fits += ok[static_cast<std::size_t>(c)] ? 1 : 0;
+    const long r = reference[static_cast<std::size_t>(c)];
+    if (r < 0) continue;
+    out.cells_on_neighbour_disc += r != c ? 1 : 0;
+    const LocalQuadric& q = fit[static_cast<std::size_t>(r)];
+    for (std::uint32_t v : cells.members[static_cast<std::size_t>(c)]) {
+      out.residual[v] = q.residual(mesh.vertices[v].cast<double>());
+      out.sigma[v] = q.sigma;
     }
   }
   out.fits = fits;
+  out.cells = static_cast<std::size_t>(n);
   return out;
 }
 
@@ -170,6 +230,7 @@ void ResidualDetector::compute(std::vector<std::uint32_t>& above, std::vector<st
   const std::vector<Eigen::Vector3f> normal = geometry::vertexNormalSums(*mesh_);
   ScaleFit coarse = fitAtRadius(normal, fit_radius_mm_);
   std::size_t fits = coarse.fits, fine_vertices = 0;
+  const std::size_t coarse_cells = coarse.cells, coarse_neighbour_cells = coarse.cells_on_neighbour_disc;
   if (fine_scale_ > 0.0 && fine_scale_ < 1.0) {
     const ScaleFit fine = fitAtRadius(normal, fine_scale_ * fit_radius_mm_);
     fits += fine.fits;
@@ -181,6 +242,8 @@ void ResidualDetector::compute(std::vector<std::uint32_t>& above, std::vector<st
   stats_.fit_radius_mm = fit_radius_mm_;
   stats_.fits = fits;
   stats_.fine_vertices = fine_vertices;
+  stats_.cells = coarse_cells;
+  stats_.cells_on_neighbour_disc = coarse_neighbour_cells;
   stats_.flagged = above.size() + below.size();
 }
 

@@ -11,6 +11,20 @@
 // surface-defect maps. Quadrics are fitted at the centres of a grid of cells (fit radius / 4)
 // and each vertex measured against its cell's quadric.
 //
+// Adaptive windows (setAdaptiveWindows, analysis.residual adaptive_windows; off by default): a
+// disc that a design line, a step or a recess crosses keeps its larger side and leaves the
+// other out, so the cells on the smaller side are measured against the wrong surface and
+// flagged as a band along the feature, which swallows the dents beside it. With adaptive
+// windows each cell is measured against the best-fitting of the discs centred within half the
+// fit radius of it (all of which cover it): the least robust scatter over the share of points
+// kept, the own disc left only for one 1.5 x better (the least of a dozen similar scatters is
+// lower by chance alone). The choice of neighbourhood by its fit, as robust normal estimators
+// pick the neighbourhood on one side of a sharp edge; no more fits, the neighbours' quadrics
+// being the grid's own. On the corpus (docs/results-notes.md, session 13): train 122 -> 126
+// found at 9 false, a second draw of train's distributions 202 -> 206 at 26, but the test
+// split 87 -> 87 found at 12 -> 23 false (one scene's row of six recessed emblems: five pieces
+// between them, reported at 0.54-0.96), so it stays off until such pieces are told apart.
+//
 // Two scales (setFineScale): a quadric over the whole fit radius cannot follow a design line, a
 // handle's recess or a ripple crest inside its disc, and the band of misfit it leaves joins the
 // dents beside it into one region too wide to be a deformation. A second reference over a
@@ -36,6 +50,7 @@ struct ResidualStats {
   double local_sigma_median_mm = 0.0;               // the median of the neighbourhoods' sigmas
   std::size_t flagged = 0;
   std::size_t fine_vertices = 0;  // measured against the finer reference (setFineScale)
+  std::size_t cells = 0, cells_on_neighbour_disc = 0;  // adaptive windows: cells measured against another's disc
 };
 
 class ResidualDetector {
@@ -52,6 +67,10 @@ public:
   // against it where the large one scatters more than kFineMisfitRatio times as much.
   void setFineScale(double fine_scale) { fine_scale_ = fine_scale; }
   static constexpr double kFineMisfitRatio = 2.0;
+  // Adaptive windows (off by default): each cell measured
+  // against the best-fitting of the discs centred within half the fit radius of it, not only
+  // its own: beside a design line or a step, a disc on the cell's own side of it.
+  void setAdaptiveWindows(bool on) { adaptive_windows_ = on; }
 
   // The flagged vertices, ascending: above (outward of the reference) and below it.
   void compute(std::vector<std::uint32_t>& above, std::vector<std::uint32_t>& below);
@@ -62,7 +81,7 @@ public:
 private:
   struct ScaleFit {
     std::vector<double> residual, sigma;  // per vertex; NaN where no fit reached
-    std::size_t fits = 0;
+    std::size_t fits = 0, cells = 0, cells_on_neighbour_disc = 0;
   };
   ScaleFit fitAtRadius(const std::vector<Eigen::Vector3f>& normal, double radius) const;
   std::size_t preferFineWhereCoarseMisfits(ScaleFit& coarse, const ScaleFit& fine) const;
@@ -75,6 +94,7 @@ private:
   ResidualStats stats_;
   bool local_noise_ = true;
   double fine_scale_ = 0.0;
+  bool adaptive_windows_ = false;
   std::vector<double> residuals_;
   std::vector<double> local_sigma_;  // per vertex, its fit's sigma
 };
