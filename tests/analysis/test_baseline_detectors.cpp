@@ -334,3 +334,25 @@ TEST(ResidualDetector, AdaptiveWindowsKeepTheDentApartFromTheStep) {
   EXPECT_LT(adaptive, 20.0) << "with adaptive windows the dent should stand alone";
   EXPECT_LT(far_adaptive, far_own / 4 + 1) << "the step's band of misfit should narrow (" << far_own << " vertices flagged away from it with the own discs)";
 }
+
+// The stage's option reaches the detector: on a stepped panel, analysis.residual with
+// adaptive_windows reports cells measured against a neighbour's disc; with its default, none.
+TEST(ResidualStage, AdaptiveWindowsIsTheStagesOptionAndIsReported) {
+  auto mesh = std::make_shared<geometry::TriangleMesh>(makeDeformedGrid(161, kH, {}, 0.01f));
+  for (auto& v : mesh->vertices) {
+    const float t = std::clamp((v.x() - 70.0f) / 10.0f, 0.0f, 1.0f);
+    v.z() += 3.0f * t * t * (3.0f - 2.0f * t);
+  }
+  auto neighbourCells = [&](const std::string& option) {
+    const pipeline::Chain chain = pipeline::loadChainText("- type: analysis.residual\n" + option, "residual.yaml");
+    pipeline::RunContext context;
+    context.input_path = "stepped.ply";
+    context.data.mesh = mesh;
+    context.min_size_mm = 10.0;
+    context.max_size_mm = 40.0;
+    const auto records = pipeline::runChain(chain, context, true);
+    return records.back().extra.at("cells_on_neighbour_disc").get<std::size_t>();
+  };
+  EXPECT_EQ(neighbourCells(""), 0u) << "off by default";
+  EXPECT_GT(neighbourCells("  adaptive_windows: true\n"), 0u);
+}
