@@ -258,17 +258,41 @@ TEST(BaselineStages, EndInTheSameClassificationAndBounds) {
   }
 }
 
+namespace {
+// A step 3 mm high rising smoothly (a smoothstep) over `rise` mm from x = `start`.
+void addStep(geometry::TriangleMesh& mesh, float start, float rise) {
+  for (auto& v : mesh.vertices) {
+    const float t = std::clamp((v.x() - start) / rise, 0.0f, 1.0f);
+    v.z() += 3.0f * t * t * (3.0f - 2.0f * t);
+  }
+}
+// The character line of the next two tests: the step from x = 45 mm over 20 mm, and a dent
+// 14 mm wide, 0.4 mm deep, 10 mm beyond its top at (75, 60).
+geometry::TriangleMesh::Ptr stepBesideDent() {
+  auto mesh = std::make_shared<geometry::TriangleMesh>(makeDeformedGrid(241, kH, {Bump{75.0f, 60.0f, 14.0f, -0.4f}}, 0.01f));
+  addStep(*mesh, 45.0f, 20.0f);
+  return mesh;
+}
+// The largest extent of the flagged cluster (the stages' clustering) holding vertex v; -1 if none.
+double extentOfClusterHolding(const geometry::TriangleMesh& mesh, const std::vector<std::uint32_t>& above,
+                              const std::vector<std::uint32_t>& below, std::uint32_t v) {
+  for (const auto& cluster : segmentation::clusterVertexSets(mesh, {above, below}, 2.0, 5))
+    if (std::binary_search(cluster.begin(), cluster.end(), v)) {
+      Eigen::AlignedBox3f box;
+      for (std::uint32_t u : cluster) box.extend(mesh.vertices[u]);
+      return static_cast<double>(box.sizes().maxCoeff());
+    }
+  return -1.0;
+}
+}  // namespace
+
 // A character line (a step 3 mm high over 20 mm) with a shallow dent beside it: a quadric over
 // 40 mm cannot follow the step, so the fits that reach it leave a band of misfit along it and
 // the dent's flagged vertices join that band into one region far wider than any deformation
 // (rejected as too wide: the dent is lost). The fine reference (20 mm) follows the step where
 // the large one scatters twice as much: the dent stands alone, its own size.
 TEST(ResidualDetector, BesideADesignLineTheFineReferenceKeepsTheDentApart) {
-  auto mesh = std::make_shared<geometry::TriangleMesh>(makeDeformedGrid(241, kH, {Bump{75.0f, 60.0f, 14.0f, -0.4f}}, 0.01f));
-  for (auto& v : mesh->vertices) {
-    const float t = std::clamp((v.x() - 45.0f) / 20.0f, 0.0f, 1.0f);
-    v.z() += 3.0f * t * t * (3.0f - 2.0f * t);
-  }
+  const auto mesh = stepBesideDent();
   const std::uint32_t centre = vertexNear(*mesh, 75.0f, 60.0f);
   auto dentRegionExtent = [&](double fine_scale) {
     analysis::ResidualDetector d;
@@ -277,13 +301,7 @@ TEST(ResidualDetector, BesideADesignLineTheFineReferenceKeepsTheDentApart) {
     d.setFineScale(fine_scale);
     std::vector<std::uint32_t> above, below;
     d.compute(above, below);
-    for (const auto& cluster : segmentation::clusterVertexSets(*mesh, {above, below}, 2.0, 5))
-      if (std::binary_search(cluster.begin(), cluster.end(), centre)) {
-        Eigen::AlignedBox3f box;
-        for (std::uint32_t v : cluster) box.extend(mesh->vertices[v]);
-        return static_cast<double>(box.sizes().maxCoeff());
-      }
-    return -1.0;
+    return extentOfClusterHolding(*mesh, above, below, centre);
   };
   const double coarse = dentRegionExtent(0.0), fine = dentRegionExtent(0.5);
   EXPECT_GT(coarse, 60.0) << "with the large reference alone the dent should merge with the step's misfit";
@@ -295,11 +313,7 @@ TEST(ResidualDetector, BesideADesignLineTheFineReferenceKeepsTheDentApart) {
 // measured against a disc on their own side of it (the one that keeps nearly all its points),
 // so the step's band of misfit narrows to the step itself and the dent stands alone.
 TEST(ResidualDetector, AdaptiveWindowsKeepTheDentApartFromTheStep) {
-  auto mesh = std::make_shared<geometry::TriangleMesh>(makeDeformedGrid(241, kH, {Bump{75.0f, 60.0f, 14.0f, -0.4f}}, 0.01f));
-  for (auto& v : mesh->vertices) {
-    const float t = std::clamp((v.x() - 45.0f) / 20.0f, 0.0f, 1.0f);
-    v.z() += 3.0f * t * t * (3.0f - 2.0f * t);
-  }
+  const auto mesh = stepBesideDent();
   const std::uint32_t centre = vertexNear(*mesh, 75.0f, 60.0f);
   auto dentRegion = [&](bool adaptive, std::size_t* flagged_far_from_step) {
     analysis::ResidualDetector d;
@@ -319,13 +333,7 @@ TEST(ResidualDetector, AdaptiveWindowsKeepTheDentApartFromTheStep) {
         const float x = mesh->vertices[v].x(), y = mesh->vertices[v].y();
         if ((x < 35.0f || x > 75.0f) && std::hypot(x - 75.0f, y - 60.0f) > 16.0f) ++*flagged_far_from_step;
       }
-    for (const auto& cluster : segmentation::clusterVertexSets(*mesh, {above, below}, 2.0, 5))
-      if (std::binary_search(cluster.begin(), cluster.end(), centre)) {
-        Eigen::AlignedBox3f box;
-        for (std::uint32_t v : cluster) box.extend(mesh->vertices[v]);
-        return static_cast<double>(box.sizes().maxCoeff());
-      }
-    return -1.0;
+    return extentOfClusterHolding(*mesh, above, below, centre);
   };
   std::size_t far_own = 0, far_adaptive = 0;
   const double own = dentRegion(false, &far_own), adaptive = dentRegion(true, &far_adaptive);
@@ -339,10 +347,7 @@ TEST(ResidualDetector, AdaptiveWindowsKeepTheDentApartFromTheStep) {
 // adaptive_windows reports cells measured against a neighbour's disc; with its default, none.
 TEST(ResidualStage, AdaptiveWindowsIsTheStagesOptionAndIsReported) {
   auto mesh = std::make_shared<geometry::TriangleMesh>(makeDeformedGrid(161, kH, {}, 0.01f));
-  for (auto& v : mesh->vertices) {
-    const float t = std::clamp((v.x() - 70.0f) / 10.0f, 0.0f, 1.0f);
-    v.z() += 3.0f * t * t * (3.0f - 2.0f * t);
-  }
+  addStep(*mesh, 70.0f, 10.0f);
   auto neighbourCells = [&](const std::string& option) {
     const pipeline::Chain chain = pipeline::loadChainText("- type: analysis.residual\n" + option, "residual.yaml");
     pipeline::RunContext context;
