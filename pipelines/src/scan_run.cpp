@@ -13,6 +13,7 @@
 #include "dingdent/common/temporary_output.h"
 #include "dingdent/filters/normal_estimation.h"
 #include "dingdent/filters/scan_noise.h"
+#include "dingdent/filters/sensor_frame.h"
 #include "dingdent/geometry/pcl_conversion.h"
 #include "dingdent/io/scan_reader.h"
 #include "dingdent/io/stated_units.h"
@@ -51,6 +52,10 @@ void prepareInput(io::Scan& scan, const ScanRunOptions& options, RunContext& con
   } else if (scan.viewpoint) {
     // PCL writes 0 0 0 1 0 0 0 when it knows no sensor; on a loose cloud it says nothing.
     log::detail("the PCD's VIEWPOINT is PCL's default (0 0 0, identity) on an unorganised cloud: not taken as the scanner");
+  }
+  if (!context.viewpoint.position && !scan.mesh && !scan.has_normals && filters::raysFromOriginOnPixelGrid(*scan.cloud)) {
+    // A loose cloud straight from a camera: its points' rays leave the origin on a pixel grid.
+    context.viewpoint = {Eigen::Vector3f::Zero(), kSensorFrameSource};
   }
   if (scan.mesh) {
     auto mesh = scan.mesh;

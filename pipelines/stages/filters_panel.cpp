@@ -6,6 +6,7 @@
 #include "dingdent/common/format.h"
 #include "dingdent/common/log.h"
 #include "dingdent/filters/panel_selection.h"
+#include "dingdent/pipeline/outside.h"
 #include "stage_support.h"
 
 namespace dingdent::pipeline::stages {
@@ -77,6 +78,15 @@ void describe(const filters::PanelSelectionResult& r, RunContext& context) {
   log::info(os.str());
 }
 
+// No viewpoint was given, and the panel lies in front of a background: the scanner stood on
+// the panel's side of it, which is the outside (docs/design.md, "Orientation").
+void takeScannerSide(const Eigen::Vector3f& at, RunContext& context) {
+  context.viewpoint = {at, kBackgroundSource};
+  context.stageReport()["viewpoint_from_background"] = {at.x(), at.y(), at.z()};
+  log::info(std::string("no viewpoint given: the outside faces away from the surface behind the panel, toward ") +
+            pointText(at.x(), at.y(), at.z()) + " (use --viewpoint X,Y,Z to say otherwise)");
+}
+
 struct Panel {
   Parameters p;
   explicit Panel(const Parameters& params) : p(params) {}
@@ -99,6 +109,7 @@ struct Panel {
     const auto result = selection.compute();
     context.stageReport()["mode"] = "panel";
     describe(result, context);
+    if (result.scanner_side && !context.viewpoint.position) takeScannerSide(*result.scanner_side, context);
     if (result.left_out_points == 0 && result.non_finite == 0) return;  // nothing to drop: no copy
     setCloud(context, result.panel, context.data.has_normals);
   }

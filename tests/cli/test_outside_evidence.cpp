@@ -106,3 +106,35 @@ TEST(OutsideEvidence, FileNormalsOnTheConcaveSideAreKeptWithOneWarningNamingView
   ASSERT_EQ(o.run.exit_code, 0) << o.run.err;
   EXPECT_EQ(o.run.err.find("concave"), std::string::npos) << o.run.err;
 }
+
+// A camera's own frame, written as loose points (its invalid pixels dropped): a flat,
+// tilted panel 500 mm in front of a pinhole at the origin has no crown and no background, but
+// its points' rays leave the origin on a pixel grid. The outside faces the camera, and the
+// report names that evidence. Moved 30 mm off the origin, the same points say nothing of it.
+TEST(OutsideEvidence, ACamerasLooseCloudFacesTheCameraAtTheOrigin) {
+  auto cameraXyz = [](float shift) {
+    std::mt19937 rng(9);
+    std::normal_distribution<float> noise(0.0f, 0.05f);
+    std::bernoulli_distribution lost(0.1);
+    std::ostringstream os;
+    for (int v = 0; v < 120; ++v)
+      for (int u = 0; u < 160; ++u) {
+        if (lost(rng)) continue;
+        const float rx = (u - 80.0f) / 400.0f, ry = (v - 60.0f) / 400.0f;
+        const float t = 500.0f / (1.0f - 0.2f * rx - 0.15f * ry) + noise(rng);
+        os << rx * t + shift << " " << ry * t << " " << t << "\n";
+      }
+    return os.str();
+  };
+  TempDir dir;
+  const Outcome camera = runOn(dir, "camera", cameraXyz(0.0f), kNormalsChain);
+  ASSERT_EQ(camera.run.exit_code, 0) << camera.run.err;
+  EXPECT_EQ(camera.source, "sensor frame (rays from the origin on a pixel grid)");
+  const io::Scan out = io::readScan((dir / "camera" / "cloud.ply").string());
+  float mean_nz = 0.0f;
+  for (const auto& p : *out.cloud) mean_nz += p.normal_z / static_cast<float>(out.cloud->size());
+  EXPECT_LT(mean_nz, -0.9f) << "the normals should face the camera at the origin (the panel lies at z ~ 500)";
+  const Outcome moved = runOn(dir, "moved", cameraXyz(30.0f), kNormalsChain);
+  ASSERT_EQ(moved.run.exit_code, 0) << moved.run.err;
+  EXPECT_NE(moved.source, "sensor frame (rays from the origin on a pixel grid)");
+}

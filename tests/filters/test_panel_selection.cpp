@@ -12,6 +12,7 @@
 #include "dingdent/filters/panel_selection.h"
 #include "dingdent/pipeline/chain.h"
 #include "dingdent/pipeline/chain_runner.h"
+#include "dingdent/pipeline/outside.h"
 #include "dingdent/pipeline/run_context.h"
 
 using namespace dingdent;
@@ -228,6 +229,44 @@ TEST(PanelSelection, OneSurfaceOrAnEmptyCloudKeepsEverything) {
   EXPECT_THROW(filters::PanelSelection().compute(), InputError);
 }
 
+// Without a viewpoint, a surface behind the panel says where the scanner stood: on the
+// panel's side of it. Whether the background has more points than the panel (a wall seen
+// around it) or fewer (seen from farther or obliquely), the panel is kept, and the scanner's
+// side is the panel's side away from the wall; mirrored, the other side.
+TEST(PanelSelection, WithoutAViewpointAWallBehindThePanelSaysWhereTheScannerStood) {
+  const std::size_t panel_points = panelSheetPoints();
+  for (float wall_step : {2.0f, 4.0f}) {  // the wall with more points than the panel, then fewer
+    SCOPED_TRACE(wall_step);
+    const auto cloud = panelBeforeWall(-250, -200, 700, 550, wall_step, 1);
+    const auto r = select(cloud);
+    ASSERT_EQ(r.panel->size(), panel_points);
+    EXPECT_NE(r.decided_by.find("in front of a background"), std::string::npos) << r.decided_by;
+    ASSERT_TRUE(r.scanner_side.has_value());
+    EXPECT_GT(r.scanner_side->z(), 100.0f) << "the wall is at z = -150, the panel at 0: the scanner on +z";
+
+    auto mirrored = std::make_shared<Cloud>(*cloud);
+    for (auto& p : *mirrored) p.z = -p.z;
+    const auto m = select(mirrored);
+    ASSERT_TRUE(m.scanner_side.has_value());
+    EXPECT_LT(m.scanner_side->z(), -100.0f);
+    // Given a viewpoint, that decides; the background is not read for it.
+    EXPECT_FALSE(select(cloud, Eigen::Vector3f(100, 75, 600)).scanner_side.has_value());
+  }
+}
+
+// A neighbour across a seam straddles the panel's plane and is nearer than max_gap; a far
+// surface beside the panel is not seen around it: neither says where the scanner was.
+TEST(PanelSelection, ANeighbourOrASurfaceBesideThePanelSaysNothingOfTheScanner) {
+  auto neighbour = std::make_shared<Cloud>();
+  addSheet(*neighbour, 0, 0, 200, 150, 0, 1.0f, 5);
+  addSheet(*neighbour, 204, 0, 60, 150, 0.5f, 1.0f, 6);
+  EXPECT_FALSE(select(neighbour).scanner_side.has_value());
+  auto beside = std::make_shared<Cloud>();
+  addSheet(*beside, 0, 0, 100, 100, 0, 1.0f, 3);
+  addSheet(*beside, 300, 0, 300, 100, -1500, 1.0f, 4);
+  EXPECT_FALSE(select(beside).scanner_side.has_value());
+}
+
 namespace {
 pipeline::RunContext contextWith(const CloudPtr& cloud) {
   pipeline::RunContext context;
@@ -268,4 +307,17 @@ TEST(PanelStage, ReportNamesWhatWasLeftOutAndModeAllKeepsEverything) {
       runChain(pipeline::loadChainText("- type: filters.panel\n  seed: [230, 70, 0]\n", "c.yaml"), seeded, false);
   EXPECT_EQ(seeded_records[0].extra["decided_by"], "seed");
   EXPECT_EQ(seeded.data.cloud->size(), report["left_out_points"].get<std::size_t>());
+}
+
+// The stage: with no viewpoint in the context, a background behind the panel becomes it,
+// named as the evidence (report.json's viewpoint_source), and the report says where.
+TEST(PanelStage, WithoutAViewpointTheBackgroundDecidesTheOutside) {
+  pipeline::RunContext context;
+  context.input_path = "scan.ply";
+  context.data.cloud = panelBeforeWall(-250, -200, 700, 550, 2.0f, 1);
+  runChain(pipeline::loadChainText("- type: filters.panel\n", "c.yaml"), context, false);
+  ASSERT_TRUE(context.viewpoint.position.has_value());
+  EXPECT_EQ(context.viewpoint.source, pipeline::kBackgroundSource);
+  EXPECT_GT(context.viewpoint.position->z(), 100.0f);
+  EXPECT_EQ(context.data.cloud->size(), panelSheetPoints());
 }

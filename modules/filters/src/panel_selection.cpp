@@ -8,10 +8,13 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <string>
 
 #include "dingdent/common/error.h"
 #include "dingdent/filters/point_spacing.h"
+#include "component_cloud.h"
 #include "neighbour_grid.h"
+#include "panel_background.h"
 #include "panel_gaps.h"
 
 namespace dingdent::filters {
@@ -19,14 +22,7 @@ namespace {
 
 bool finite(const pcl::PointNormal& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
-// The points of component c, in input order.
-CloudPtr componentCloud(const Cloud& cloud, const std::vector<int>& label, std::size_t c, std::size_t points) {
-  auto part = std::make_shared<Cloud>();
-  part->reserve(points);
-  for (std::size_t i = 0; i < cloud.size(); ++i)
-    if (label[i] == static_cast<int>(c)) part->push_back(cloud[i]);
-  return part;
-}
+using detail::componentCloud;
 
 // Union-find whose root is the smallest index of its set, safe to use from several threads
 // at once (a root is only ever linked under a smaller one, by compare-and-swap): the sets,
@@ -342,6 +338,11 @@ PanelSelectionResult PanelSelection::compute() const {
   if (seed_) {
     panel = seededPanel(cloud, label, *seed_, result.seed_distance_mm);
     result.decided_by = "seed";
+  } else if (const auto cue = viewpoint_ ? std::nullopt : detail::backgroundBehind(cloud, label, parts, front_share_, max_gap_)) {
+    panel = cue->front;
+    result.decided_by = std::string(parts[cue->front].points >= parts[cue->background].points ? "largest, " : "") +
+                        "in front of a background (seen around it on " + std::to_string(cue->sides) + " of 4 sides)";
+    result.scanner_side = cue->scanner_side;
   } else {
     panel = choosePanel(cloud, label, parts, viewpoint_, front_share_, max_gap_, result.decided_by);
   }

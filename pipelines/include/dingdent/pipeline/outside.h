@@ -2,7 +2,9 @@
 // Which side of the panel is its outside (ding versus dent) when the operator did not say.
 // Order of evidence (docs/design.md, "Orientation: which side is outside"): --viewpoint; a PCD
 // VIEWPOINT (PCL's default 0 0 0 1 0 0 0 only on an organised grid, a sensor's own frame); the
-// file's normals or a mesh's winding, checked against the crown; the panel's crown
+// file's normals or a mesh's winding, checked against the crown; for a cloud without normals,
+// the scan's own hints of where its scanner stood (a camera's frame, filters/sensor_frame.h; a
+// background behind the panel, found by filters.panel); the panel's crown
 // (dingdent/filters/panel_crown.h); the least-principal-axis heuristic only where the crown is
 // too flat to decide.
 #include <Eigen/Core>
@@ -33,5 +35,9 @@ Eigen::Vector3f viewpointFromShape(const Cloud& cloud, Viewpoint& viewpoint, fil
 // The viewpoint_source of a crown decision and of the fallback (report.json, the log).
 inline const char* kCrownSource = "panel crown";
 inline const char* kHeuristicSource = "heuristic (least principal axis, +z side)";
+// The viewpoint_source when filters.panel found the panel in front of a background.
+inline const char* kBackgroundSource = "the background behind the panel";
+// The viewpoint_source of a sensor-frame cloud (filters::raysFromOriginOnPixelGrid).
+inline const char* kSensorFrameSource = "sensor frame (rays from the origin on a pixel grid)";
 
 }  // namespace dingdent::pipeline

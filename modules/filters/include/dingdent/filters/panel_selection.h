@@ -19,7 +19,10 @@
 //   - components are labelled with a union-find over the neighbour grid's exact radius
 //     searches (dingdent::filters::detail::NeighbourGrid), so no k-d tree is built;
 //   - the panel is the component holding the point nearest to the seed, when a seed is given;
-//     otherwise the largest: with a viewpoint, the one that looks largest from it (solid
+//     without a viewpoint, a component in front of the largest one when that is a background
+//     behind it (src/panel_background.h: wholly on one side of its plane, max_gap from it, the
+//     background showing around it on 2 of 4 sides), and then the scanner's side is known
+//     (scanner_side); otherwise the largest: with a viewpoint, the one that looks largest from it (solid
 //     angle, each point standing for spacing^2 of surface: a far background of many points
 //     looks small), without one the one with the most points. Then, with a viewpoint, a
 //     nearer component at least front_share as large is preferred when the largest one is a
@@ -71,6 +74,9 @@ struct PanelSelectionResult {
   std::vector<PanelComponent> joined;     // components joined to the panel across missing data
   std::size_t joined_points = 0;
   double seed_distance_mm = 0.0;          // from the seed to the panel's nearest point, with a seed
+  // Without a viewpoint, when the panel lies in front of a background (src/panel_background.h):
+  // a point on the panel's side of it, along the background's normal. The scanner stood there.
+  std::optional<Eigen::Vector3f> scanner_side;
 };
 
 class PanelSelection {
