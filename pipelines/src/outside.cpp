@@ -54,6 +54,14 @@ Eigen::Vector3f viewpointFromShape(const Cloud& cloud, Viewpoint& viewpoint, fil
               pointText(toward.x(), toward.y(), toward.z()) + " (use --viewpoint X,Y,Z if the panel is seen from inside)");
     return *viewpoint.position;
   }
+  if (crown.roll_decided) {
+    viewpoint = {crown.rollViewpoint(), kRollSource};
+    const Eigen::Vector3f& toward = *viewpoint.position;
+    log::info("no viewpoint given and the panel too flat to tell its outside (" + crown.describe() + "), but " +
+              crown.describeRoll() + ": a hem rolls inward, so the outside is toward " +
+              pointText(toward.x(), toward.y(), toward.z()) + " (use --viewpoint X,Y,Z to say otherwise)");
+    return *viewpoint.position;
+  }
   const Eigen::Vector3f vp = filters::heuristicViewpoint(cloud);
   viewpoint = {vp, kHeuristicSource};
   log::warn("no viewpoint given and the panel too flat to tell its outside (" + crown.describe() +

@@ -39,7 +39,10 @@ Eigen::Vector3f resolveViewpoint(RunContext& context) {
   filters::PanelCrown crown;
   const Eigen::Vector3f vp = viewpointFromShape(requireCloud(context), context.viewpoint, &crown);
   context.stageReport()["crown"] = {{"sagitta_mm", crown.sagitta_mm}, {"noise_mm", crown.noise_mm},
-                                    {"extent_mm", crown.extent_mm}, {"decided", crown.decided}};
+                                    {"extent_mm", crown.extent_mm}, {"decided", crown.decided},
+                                    {"border_roll", {{"drop_mm", crown.roll_drop_mm}, {"sectors", crown.roll_sectors},
+                                                     {"sectors_agreeing", crown.roll_sectors_agreeing},
+                                                     {"decided", crown.roll_decided}}}};
   return vp;
 }
 

@@ -138,3 +138,25 @@ TEST(OutsideEvidence, ACamerasLooseCloudFacesTheCameraAtTheOrigin) {
   ASSERT_EQ(moved.run.exit_code, 0) << moved.run.err;
   EXPECT_NE(moved.source, "sensor frame (rays from the origin on a pixel grid)");
 }
+
+// A flat panel with a hemmed border and nothing else to go by: the border drops 3 mm toward
+// +x all the way round, so the outside is -x (the heuristic would have said +x), and the
+// report names the roll as the evidence.
+TEST(OutsideEvidence, AFlatHemmedPanelFacesAwayFromItsRoll) {
+  std::mt19937 rng(4);
+  std::normal_distribution<float> noise(0.0f, 0.03f);
+  std::ostringstream os;
+  const float roll = 3.0f;
+  for (float y = -100.0f; y <= 100.0f; y += 1.0f)
+    for (float z = -75.0f; z <= 75.0f; z += 1.0f) {
+      const float d = std::max(0.0f, std::min(100.0f - std::abs(y), 75.0f - std::abs(z)));
+      const float drop = d < roll ? roll - std::sqrt(std::max(0.0f, roll * roll - (roll - d) * (roll - d))) : 0.0f;
+      os << drop + noise(rng) << " " << y << " " << z << "\n";
+    }
+  TempDir dir;
+  const Outcome o = runOn(dir, "hemmed", os.str(), kNormalsChain);
+  ASSERT_EQ(o.run.exit_code, 0) << o.run.err;
+  EXPECT_EQ(o.source, "panel border roll");
+  EXPECT_LT(o.mean_nx, -0.9f) << "normals on the side away from the roll";
+  EXPECT_NE(o.run.err.find("a hem rolls inward"), std::string::npos) << o.run.err;
+}

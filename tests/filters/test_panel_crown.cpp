@@ -20,8 +20,21 @@ struct PanelSpec {
   double w = 300, h = 200, spacing = 2.0, r = 2500, sigma = 0.05;
   int crown = 1;
   double pocket_depth = 0.0;
+  // > 0: the border rolls this far toward roll_side (a quarter circle of that radius at the
+  // outline, as a hem); roll_edges: on all four edges, or on one only (a line along it).
+  double roll = 0.0;
+  int roll_side = -1;
+  bool roll_all_edges = true;
   Eigen::Matrix3f pose = Eigen::Matrix3f::Identity();
 };
+
+double rollDrop(const PanelSpec& s, double x, double y) {
+  if (!(s.roll > 0.0)) return 0.0;
+  const double to_edge = s.roll_all_edges ? std::min(s.w / 2 - std::abs(x), s.h / 2 - std::abs(y)) : s.w / 2 - x;
+  const double d = std::max(0.0, to_edge);
+  if (d >= s.roll) return 0.0;
+  return s.roll - std::sqrt(std::max(0.0, s.roll * s.roll - (s.roll - d) * (s.roll - d)));
+}
 
 CloudPtr makePanel(const PanelSpec& s) {
   auto cloud = std::make_shared<Cloud>();
@@ -31,6 +44,7 @@ CloudPtr makePanel(const PanelSpec& s) {
     for (double y = -s.h / 2; y <= s.h / 2; y += s.spacing) {
       double z = s.crown * (std::sqrt(s.r * s.r - x * x - y * y) - s.r) + noise(rng);
       if (s.pocket_depth > 0 && std::abs(x - 60) < 30 && std::abs(y - 40) < 12.5) z -= s.crown * s.pocket_depth;
+      z += s.roll_side * rollDrop(s, x, y);
       pcl::PointNormal p;
       p.getVector3fMap() = s.pose * Eigen::Vector3f(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
       cloud->push_back(p);
@@ -104,4 +118,35 @@ TEST(PanelCrown, TooFewPointsDecideNothing) {
     cloud.push_back(p);
   }
   EXPECT_FALSE(filters::estimatePanelCrown(cloud).decided);
+}
+
+// A flat panel has no crown, but a hemmed border drops toward the inside all the way round:
+// the outside is the other side, whichever way the hem turns and however the panel is posed.
+// No roll, or a drop along one edge only (a line, a crop), decides nothing.
+TEST(PanelCrown, AFlatPanelsRolledBorderTellsItsOutside) {
+  for (int side : {-1, 1}) {
+    SCOPED_TRACE(side);
+    PanelSpec spec;
+    spec.crown = 0;
+    spec.spacing = 1.0;
+    spec.sigma = 0.03;
+    spec.roll = 4.0;
+    spec.roll_side = side;
+    spec.pose = doorPose();
+    const filters::PanelCrown c = filters::estimatePanelCrown(*makePanel(spec));
+    EXPECT_FALSE(c.decided) << c.describe();
+    ASSERT_TRUE(c.roll_decided) << c.describeRoll();
+    EXPECT_GT(-side * c.roll_outside.x(), 0.99f) << "the outside is away from the roll (along x in the door pose)";
+    EXPECT_GE(c.roll_sectors_agreeing, c.roll_sectors - 1);
+  }
+  PanelSpec plain;
+  plain.crown = 0;
+  plain.spacing = 1.0;
+  plain.sigma = 0.03;
+  EXPECT_FALSE(filters::estimatePanelCrown(*makePanel(plain)).roll_decided);
+  PanelSpec one_edge = plain;
+  one_edge.roll = 4.0;
+  one_edge.roll_all_edges = false;
+  const filters::PanelCrown c = filters::estimatePanelCrown(*makePanel(one_edge));
+  EXPECT_FALSE(c.roll_decided) << c.describeRoll();
 }

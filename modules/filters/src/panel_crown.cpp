@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <vector>
 
+#include "border_roll.h"
+
 namespace dingdent::filters {
 namespace {
 
@@ -107,6 +109,23 @@ double extentOf(const Points& pts) {
   return (hi - lo).norm();
 }
 
+// The border's roll (border_roll.h) over the same fit: its side is the inside.
+void readRoll(const Points& pts, const Frame& frame, const Quadric& quadric, PanelCrown& crown) {
+  std::vector<Eigen::Vector2d> xy(pts.size());
+  std::vector<double> residual(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Eigen::Vector3d l = frame.local(pts[i]);
+    xy[i] = l.head<2>();
+    residual[i] = quadric.residual(l);
+  }
+  const detail::BorderRollReading roll = detail::readBorderRoll(xy, residual, crown.noise_mm);
+  crown.roll_decided = roll.decided;
+  crown.roll_drop_mm = roll.drop_mm;
+  crown.roll_sectors = roll.sectors;
+  crown.roll_sectors_agreeing = roll.sectors_agreeing;
+  crown.roll_outside = roll.drop_mm <= 0.0 ? crown.axis : Eigen::Vector3f(-crown.axis);
+}
+
 }  // namespace
 
 PanelCrown estimatePanelCrown(const Cloud& cloud, const PanelCrownSettings& settings) {
@@ -138,11 +157,23 @@ PanelCrown estimatePanelCrown(const Cloud& cloud, const PanelCrownSettings& sett
   crown.outside = crown.sagitta_mm >= 0.0 ? crown.axis : Eigen::Vector3f(-crown.axis);
   const double s = std::abs(crown.sagitta_mm);
   crown.decided = s >= settings.min_sagitta_mm && s >= settings.min_sagitta_to_noise * crown.noise_mm;
+  readRoll(pts, frame, quadric, crown);
   return crown;
 }
 
 Eigen::Vector3f PanelCrown::viewpoint() const {
   return centroid + outside * static_cast<float>(2.0 * std::max(extent_mm, 1.0));
+}
+
+Eigen::Vector3f PanelCrown::rollViewpoint() const {
+  return centroid + roll_outside * static_cast<float>(2.0 * std::max(extent_mm, 1.0));
+}
+
+std::string PanelCrown::describeRoll() const {
+  char buffer[160];
+  std::snprintf(buffer, sizeof buffer, "its border drops %.3f mm to one side in %d of %d sectors", std::abs(roll_drop_mm),
+                roll_sectors_agreeing, roll_sectors);
+  return buffer;
 }
 
 std::string PanelCrown::describe() const {

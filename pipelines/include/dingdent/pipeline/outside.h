@@ -5,8 +5,8 @@
 // file's normals or a mesh's winding, checked against the crown; for a cloud without normals,
 // the scan's own hints of where its scanner stood (a camera's frame, filters/sensor_frame.h; a
 // background behind the panel, found by filters.panel); the panel's crown
-// (dingdent/filters/panel_crown.h); the least-principal-axis heuristic only where the crown is
-// too flat to decide.
+// (dingdent/filters/panel_crown.h); where it is too flat, the border's roll (its hem turns to
+// the inside); the least-principal-axis heuristic only where neither decides.
 #include <Eigen/Core>
 
 #include <string>
@@ -28,13 +28,16 @@ Eigen::Vector3f viewpointFromFileNormals(const Cloud& cloud);
 void checkWindingAgainstCrown(const geometry::TriangleMesh& mesh);
 
 // When nothing else said: the crown's convex side, or, where the crown is too flat to decide,
-// the heuristic's side (filters::heuristicViewpoint). Logs which decided and why, stores it in
+// the side away from the border's roll, or, where that does not decide either, the
+// heuristic's side (filters::heuristicViewpoint). Logs which decided and why, stores it in
 // `viewpoint` and returns the position; *crown_out receives the crown's figures when given.
 Eigen::Vector3f viewpointFromShape(const Cloud& cloud, Viewpoint& viewpoint, filters::PanelCrown* crown_out = nullptr);
 
 // The viewpoint_source of a crown decision and of the fallback (report.json, the log).
 inline const char* kCrownSource = "panel crown";
 inline const char* kHeuristicSource = "heuristic (least principal axis, +z side)";
+// The viewpoint_source when the crown was too flat and the border's roll decided.
+inline const char* kRollSource = "panel border roll";
 // The viewpoint_source when filters.panel found the panel in front of a background.
 inline const char* kBackgroundSource = "the background behind the panel";
 // The viewpoint_source of a sensor-frame cloud (filters::raysFromOriginOnPixelGrid).

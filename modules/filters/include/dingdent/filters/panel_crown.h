@@ -56,10 +56,19 @@ struct PanelCrown {
   double noise_mm = 0.0;     // robust sigma of the residuals about the quadric
   double extent_mm = 0.0;    // the sampled points' bounding-box diagonal
   std::size_t points = 0;    // sampled points used
+  // The border's roll over the same fit (src/border_roll.h): hemmed edges drop toward the
+  // inside all the way round, so the other side is the outside. For a panel too flat to decide.
+  bool roll_decided = false;
+  Eigen::Vector3f roll_outside = Eigen::Vector3f::UnitZ();
+  double roll_drop_mm = 0.0;  // signed along axis: the band's mean height above the inner points'
+  int roll_sectors = 0, roll_sectors_agreeing = 0;
   // One sentence for the log: the figures and what they decided.
   std::string describe() const;
   // A point on the outside, two extents from the centroid: where a scanner could have stood.
   Eigen::Vector3f viewpoint() const;
+  // The same on the side the border's roll says is outside.
+  Eigen::Vector3f rollViewpoint() const;
+  std::string describeRoll() const;
 };
 
 // Estimates the crown of the cloud's points (normals are ignored). Fewer than 10 finite
