@@ -44,7 +44,8 @@ void checkWindingAgainstCrown(const geometry::TriangleMesh& mesh) {
   warnIfConcave(crown, facing >= 0.0 ? 1.0f : -1.0f, "mesh's triangles (its winding)");
 }
 
-Eigen::Vector3f viewpointFromShape(const Cloud& cloud, Viewpoint& viewpoint, filters::PanelCrown* crown_out) {
+Eigen::Vector3f viewpointFromShape(const Cloud& cloud, Viewpoint& viewpoint, filters::PanelCrown* crown_out,
+                                   const filters::RangeTails* tails) {
   const filters::PanelCrown crown = filters::estimatePanelCrown(cloud);
   if (crown_out) *crown_out = crown;
   if (crown.decided) {
@@ -59,6 +60,14 @@ Eigen::Vector3f viewpointFromShape(const Cloud& cloud, Viewpoint& viewpoint, fil
     const Eigen::Vector3f& toward = *viewpoint.position;
     log::info("no viewpoint given and the panel too flat to tell its outside (" + crown.describe() + "), but " +
               crown.describeRoll() + ": a hem rolls inward, so the outside is toward " +
+              pointText(toward.x(), toward.y(), toward.z()) + " (use --viewpoint X,Y,Z to say otherwise)");
+    return *viewpoint.position;
+  }
+  if (tails && tails->decided) {
+    viewpoint = {crown.centroid + tails->outside * static_cast<float>(2.0 * std::max(crown.extent_mm, 1.0)), kRangeTailSource};
+    const Eigen::Vector3f& toward = *viewpoint.position;
+    log::info("no viewpoint given and the panel too flat to tell its outside (" + crown.describe() + "), but " +
+              tails->describe() + ": a sensor's stray ranges lie behind the surface, so the outside is toward " +
               pointText(toward.x(), toward.y(), toward.z()) + " (use --viewpoint X,Y,Z to say otherwise)");
     return *viewpoint.position;
   }

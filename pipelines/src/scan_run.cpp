@@ -13,6 +13,7 @@
 #include "dingdent/common/temporary_output.h"
 #include "dingdent/filters/normal_estimation.h"
 #include "dingdent/filters/scan_noise.h"
+#include "dingdent/filters/range_tails.h"
 #include "dingdent/filters/sensor_frame.h"
 #include "dingdent/geometry/pcl_conversion.h"
 #include "dingdent/io/scan_reader.h"
@@ -57,6 +58,7 @@ void prepareInput(io::Scan& scan, const ScanRunOptions& options, RunContext& con
     // A loose cloud straight from a camera: its points' rays leave the origin on a pixel grid.
     context.viewpoint = {Eigen::Vector3f::Zero(), kSensorFrameSource};
   }
+  if (!context.viewpoint.position && !scan.mesh && !scan.has_normals) context.range_tails = filters::readRangeTails(*scan.cloud);
   if (scan.mesh) {
     auto mesh = scan.mesh;
     if (context.viewpoint.position) {

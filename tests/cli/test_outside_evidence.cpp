@@ -160,3 +160,20 @@ TEST(OutsideEvidence, AFlatHemmedPanelFacesAwayFromItsRoll) {
   EXPECT_LT(o.mean_nx, -0.9f) << "normals on the side away from the roll";
   EXPECT_NE(o.run.err.find("a hem rolls inward"), std::string::npos) << o.run.err;
 }
+
+// A flat panel, no hem, nothing behind it: 1% of its points came back late (0.3-3 mm behind
+// it as the scanner on -x saw it, so toward +x). The outside is -x, from the range errors.
+TEST(OutsideEvidence, AFlatPanelFacesAwayFromItsStrayRanges) {
+  std::mt19937 rng(6);
+  std::normal_distribution<float> noise(0.0f, 0.02f);
+  std::bernoulli_distribution late(0.01);
+  std::uniform_real_distribution<float> how_late(0.3f, 3.0f);
+  std::ostringstream os;
+  for (float y = -100.0f; y <= 100.0f; y += 1.0f)
+    for (float z = -75.0f; z <= 75.0f; z += 1.0f) os << noise(rng) + (late(rng) ? how_late(rng) : 0.0f) << " " << y << " " << z << "\n";
+  TempDir dir;
+  const Outcome o = runOn(dir, "late", os.str(), kNormalsChain);
+  ASSERT_EQ(o.run.exit_code, 0) << o.run.err;
+  EXPECT_EQ(o.source, "range errors behind the surface");
+  EXPECT_LT(o.mean_nx, -0.9f) << "normals on the side away from the late points";
+}

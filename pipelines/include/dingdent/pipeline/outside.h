@@ -12,6 +12,7 @@
 #include <string>
 
 #include "dingdent/filters/panel_crown.h"
+#include "dingdent/filters/range_tails.h"
 #include "dingdent/geometry/cloud_fwd.h"
 #include "dingdent/geometry/triangle_mesh.h"
 #include "dingdent/pipeline/run_context.h"
@@ -28,16 +29,20 @@ Eigen::Vector3f viewpointFromFileNormals(const Cloud& cloud);
 void checkWindingAgainstCrown(const geometry::TriangleMesh& mesh);
 
 // When nothing else said: the crown's convex side, or, where the crown is too flat to decide,
-// the side away from the border's roll, or, where that does not decide either, the
-// heuristic's side (filters::heuristicViewpoint). Logs which decided and why, stores it in
+// the side away from the border's roll, or away from the scan's stray range errors (`tails`),
+// or, where none of these decides, the heuristic's side (filters::heuristicViewpoint). Logs which decided and why, stores it in
 // `viewpoint` and returns the position; *crown_out receives the crown's figures when given.
-Eigen::Vector3f viewpointFromShape(const Cloud& cloud, Viewpoint& viewpoint, filters::PanelCrown* crown_out = nullptr);
+// `tails`, when given, decides after the roll (the scan's stray range errors lie behind it).
+Eigen::Vector3f viewpointFromShape(const Cloud& cloud, Viewpoint& viewpoint, filters::PanelCrown* crown_out = nullptr,
+                                   const filters::RangeTails* tails = nullptr);
 
 // The viewpoint_source of a crown decision and of the fallback (report.json, the log).
 inline const char* kCrownSource = "panel crown";
 inline const char* kHeuristicSource = "heuristic (least principal axis, +z side)";
 // The viewpoint_source when the crown was too flat and the border's roll decided.
 inline const char* kRollSource = "panel border roll";
+// The viewpoint_source when the scan's stray range errors decided (filters/range_tails.h).
+inline const char* kRangeTailSource = "range errors behind the surface";
 // The viewpoint_source when filters.panel found the panel in front of a background.
 inline const char* kBackgroundSource = "the background behind the panel";
 // The viewpoint_source of a sensor-frame cloud (filters::raysFromOriginOnPixelGrid).

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "dingdent/filters/range_tails.h"
 #include "dingdent/filters/point_spacing.h"
 #include "dingdent/geometry/cloud_fwd.h"
 #include "dingdent/geometry/triangle_mesh.h"
@@ -70,6 +71,9 @@ struct RunContext {
   ChainData data;
   std::string input_path;          // for messages and the report
   Viewpoint viewpoint;
+  // Where the scan's stray range errors lie (filters/range_tails.h), read off the scan as read
+  // when nothing in it said where the scanner stood; for the outside of a flat panel.
+  filters::RangeTails range_tails;
   double min_size_mm = 5.0;        // the operator's expected deformation diameters
   double max_size_mm = 50.0;
   // The scanner's white noise as read, before any stage averaged points (filters::scanWhiteNoise,
