@@ -45,7 +45,7 @@ void checkWindingAgainstCrown(const geometry::TriangleMesh& mesh) {
 }
 
 Eigen::Vector3f viewpointFromShape(const Cloud& cloud, Viewpoint& viewpoint, filters::PanelCrown* crown_out,
-                                   const filters::RangeTails* tails) {
+                                   const std::vector<Eigen::Vector3f>* tail_sample, filters::RangeTails* tails_out) {
   const filters::PanelCrown crown = filters::estimatePanelCrown(cloud);
   if (crown_out) *crown_out = crown;
   if (crown.decided) {
@@ -63,11 +63,14 @@ Eigen::Vector3f viewpointFromShape(const Cloud& cloud, Viewpoint& viewpoint, fil
               pointText(toward.x(), toward.y(), toward.z()) + " (use --viewpoint X,Y,Z to say otherwise)");
     return *viewpoint.position;
   }
-  if (tails && tails->decided) {
-    viewpoint = {crown.centroid + tails->outside * static_cast<float>(2.0 * std::max(crown.extent_mm, 1.0)), kRangeTailSource};
+  const filters::RangeTails tails =
+      tail_sample && !tail_sample->empty() ? filters::readRangeTails(*tail_sample) : filters::RangeTails{};
+  if (tails_out) *tails_out = tails;
+  if (tails.decided) {
+    viewpoint = {crown.centroid + tails.outside * static_cast<float>(2.0 * std::max(crown.extent_mm, 1.0)), kRangeTailSource};
     const Eigen::Vector3f& toward = *viewpoint.position;
     log::info("no viewpoint given and the panel too flat to tell its outside (" + crown.describe() + "), but " +
-              tails->describe() + ": a sensor's stray ranges lie behind the surface, so the outside is toward " +
+              tails.describe() + ": a sensor's stray ranges lie behind the surface, so the outside is toward " +
               pointText(toward.x(), toward.y(), toward.z()) + " (use --viewpoint X,Y,Z to say otherwise)");
     return *viewpoint.position;
   }

@@ -58,7 +58,7 @@ void prepareInput(io::Scan& scan, const ScanRunOptions& options, RunContext& con
     // A loose cloud straight from a camera: its points' rays leave the origin on a pixel grid.
     context.viewpoint = {Eigen::Vector3f::Zero(), kSensorFrameSource};
   }
-  if (!context.viewpoint.position && !scan.mesh && !scan.has_normals) context.range_tails = filters::readRangeTails(*scan.cloud);
+  if (!context.viewpoint.position && !scan.mesh && !scan.has_normals) context.range_tail_sample = filters::rangeTailSample(*scan.cloud);
   if (scan.mesh) {
     auto mesh = scan.mesh;
     if (context.viewpoint.position) {

@@ -37,15 +37,16 @@ Eigen::Vector3f resolveViewpoint(RunContext& context) {
   if (context.viewpoint.position) return *context.viewpoint.position;
   // Decided on this stage's cloud (outliers gone, even density), once: later stages reuse it.
   filters::PanelCrown crown;
-  const Eigen::Vector3f vp = viewpointFromShape(requireCloud(context), context.viewpoint, &crown, &context.range_tails);
+  filters::RangeTails tails;
+  const Eigen::Vector3f vp = viewpointFromShape(requireCloud(context), context.viewpoint, &crown, &context.range_tail_sample, &tails);
+  context.range_tail_sample = {};  // read once: later stages reuse the viewpoint
   context.stageReport()["crown"] = {{"sagitta_mm", crown.sagitta_mm}, {"noise_mm", crown.noise_mm},
                                     {"extent_mm", crown.extent_mm}, {"decided", crown.decided},
                                     {"border_roll", {{"drop_mm", crown.roll_drop_mm}, {"sectors", crown.roll_sectors},
                                                      {"sectors_agreeing", crown.roll_sectors_agreeing},
                                                      {"decided", crown.roll_decided}}},
-                                    {"range_tails", {{"along", context.range_tails.along},
-                                                     {"against", context.range_tails.against},
-                                                     {"decided", context.range_tails.decided}}}};
+                                    {"range_tails", {{"along", tails.along}, {"against", tails.against},
+                                                     {"decided", tails.decided}}}};
   return vp;
 }
 

@@ -14,20 +14,6 @@
 namespace dingdent::filters {
 namespace {
 
-pcl::PointCloud<pcl::PointXYZ>::Ptr strideSample(const Cloud& cloud, std::size_t max_points) {
-  std::size_t finite = 0;
-  for (const auto& p : cloud) finite += std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) ? 1 : 0;
-  const std::size_t stride = std::max<std::size_t>(1, (finite + max_points - 1) / std::max<std::size_t>(1, max_points));
-  auto out = pcl::PointCloud<pcl::PointXYZ>::Ptr(new pcl::PointCloud<pcl::PointXYZ>);
-  out->reserve(finite / stride + 1);
-  std::size_t k = 0;
-  for (const auto& p : cloud) {
-    if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))) continue;
-    if (k++ % stride == 0) out->push_back(pcl::PointXYZ(p.x, p.y, p.z));
-  }
-  return out;
-}
-
 Eigen::Vector3d leastAxis(const pcl::PointCloud<pcl::PointXYZ>& pts) {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const auto& p : pts) mean += p.getVector3fMap().cast<double>();
@@ -68,9 +54,25 @@ double offsetFromNeighbours(const pcl::PointCloud<pcl::PointXYZ>& pts, const std
 
 }  // namespace
 
-RangeTails readRangeTails(const Cloud& cloud, const RangeTailSettings& settings) {
+std::vector<Eigen::Vector3f> rangeTailSample(const Cloud& cloud, std::size_t max_points) {
+  std::size_t finite = 0;
+  for (const auto& p : cloud) finite += std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) ? 1 : 0;
+  const std::size_t stride = std::max<std::size_t>(1, (finite + max_points - 1) / std::max<std::size_t>(1, max_points));
+  std::vector<Eigen::Vector3f> out;
+  out.reserve(finite / stride + 1);
+  std::size_t k = 0;
+  for (const auto& p : cloud) {
+    if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))) continue;
+    if (k++ % stride == 0) out.emplace_back(p.x, p.y, p.z);
+  }
+  return out;
+}
+
+RangeTails readRangeTails(const std::vector<Eigen::Vector3f>& sample, const RangeTailSettings& settings) {
   RangeTails out;
-  const auto pts = strideSample(cloud, settings.max_points);
+  auto pts = pcl::PointCloud<pcl::PointXYZ>::Ptr(new pcl::PointCloud<pcl::PointXYZ>);
+  pts->reserve(sample.size());
+  for (const auto& p : sample) pts->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
   const int k = std::max(3, settings.neighbours) + 1;
   if (pts->size() < static_cast<std::size_t>(4 * k)) return out;
   const Eigen::Vector3d g = leastAxis(*pts);

@@ -29,12 +29,14 @@ Eigen::Vector3f viewpointFromFileNormals(const Cloud& cloud);
 void checkWindingAgainstCrown(const geometry::TriangleMesh& mesh);
 
 // When nothing else said: the crown's convex side, or, where the crown is too flat to decide,
-// the side away from the border's roll, or away from the scan's stray range errors (`tails`),
+// the side away from the border's roll, or away from the scan's stray range errors,
 // or, where none of these decides, the heuristic's side (filters::heuristicViewpoint). Logs which decided and why, stores it in
 // `viewpoint` and returns the position; *crown_out receives the crown's figures when given.
-// `tails`, when given, decides after the roll (the scan's stray range errors lie behind it).
+// `tail_sample` (the scan's points as read, filters::rangeTailSample), when not empty, is read
+// after the roll (its stray ranges lie behind the surface); *tails_out receives that reading.
 Eigen::Vector3f viewpointFromShape(const Cloud& cloud, Viewpoint& viewpoint, filters::PanelCrown* crown_out = nullptr,
-                                   const filters::RangeTails* tails = nullptr);
+                                   const std::vector<Eigen::Vector3f>* tail_sample = nullptr,
+                                   filters::RangeTails* tails_out = nullptr);
 
 // The viewpoint_source of a crown decision and of the fallback (report.json, the log).
 inline const char* kCrownSource = "panel crown";

@@ -71,9 +71,10 @@ struct RunContext {
   ChainData data;
   std::string input_path;          // for messages and the report
   Viewpoint viewpoint;
-  // Where the scan's stray range errors lie (filters/range_tails.h), read off the scan as read
-  // when nothing in it said where the scanner stood; for the outside of a flat panel.
-  filters::RangeTails range_tails;
+  // The scan's points as read (filters::rangeTailSample), kept when nothing in it said where
+  // the scanner stood: where its stray ranges lie tells a flat panel's outside, read only when
+  // nothing before decided (filters/range_tails.h).
+  std::vector<Eigen::Vector3f> range_tail_sample;
   double min_size_mm = 5.0;        // the operator's expected deformation diameters
   double max_size_mm = 50.0;
   // The scanner's white noise as read, before any stage averaged points (filters::scanWhiteNoise,

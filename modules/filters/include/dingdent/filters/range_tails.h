@@ -23,6 +23,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "dingdent/geometry/cloud_fwd.h"
 
@@ -43,6 +44,12 @@ struct RangeTails {
   std::string describe() const;
 };
 
-RangeTails readRangeTails(const Cloud& cloud, const RangeTailSettings& settings = {});
+// The points the reading uses (at most max_points, a fixed stride over the finite ones): cheap,
+// so that a run keeps them and reads them only when nothing before decided.
+std::vector<Eigen::Vector3f> rangeTailSample(const Cloud& cloud, std::size_t max_points = RangeTailSettings{}.max_points);
+RangeTails readRangeTails(const std::vector<Eigen::Vector3f>& sample, const RangeTailSettings& settings = {});
+inline RangeTails readRangeTails(const Cloud& cloud, const RangeTailSettings& settings = {}) {
+  return readRangeTails(rangeTailSample(cloud, settings.max_points), settings);
+}
 
 }  // namespace dingdent::filters
