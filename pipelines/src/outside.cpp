@@ -3,6 +3,7 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "dingdent/common/format.h"
@@ -19,6 +20,18 @@ void warnIfConcave(const filters::PanelCrown& crown, float side, const std::stri
   if (!crown.decided || side * crown.outside.dot(crown.axis) >= 0.0f) return;
   log::warn("the " + evidence + " face the panel's concave side (" + crown.describe() +
             "); kept. If the outside is the convex side, give --viewpoint X,Y,Z");
+}
+
+// A panel too flat for its crown whose outside other evidence gave (`why`, for the log): the
+// viewpoint two extents out on that side, stored with its source and logged.
+Eigen::Vector3f besideAFlatCrown(const filters::PanelCrown& crown, const Eigen::Vector3f& outside, const char* source,
+                                 const std::string& why, Viewpoint& viewpoint) {
+  viewpoint = {crown.centroid + outside * static_cast<float>(2.0 * std::max(crown.extent_mm, 1.0)), source};
+  const Eigen::Vector3f& toward = *viewpoint.position;
+  log::info("no viewpoint given and the panel too flat to tell its outside (" + crown.describe() + "), but " + why +
+            ", so the outside is toward " + pointText(toward.x(), toward.y(), toward.z()) +
+            " (use --viewpoint X,Y,Z to say otherwise)");
+  return toward;
 }
 
 }  // namespace
@@ -55,25 +68,14 @@ Eigen::Vector3f viewpointFromShape(const Cloud& cloud, Viewpoint& viewpoint, fil
               pointText(toward.x(), toward.y(), toward.z()) + " (use --viewpoint X,Y,Z if the panel is seen from inside)");
     return *viewpoint.position;
   }
-  if (crown.roll_decided) {
-    viewpoint = {crown.rollViewpoint(), kRollSource};
-    const Eigen::Vector3f& toward = *viewpoint.position;
-    log::info("no viewpoint given and the panel too flat to tell its outside (" + crown.describe() + "), but " +
-              crown.describeRoll() + ": a hem rolls inward, so the outside is toward " +
-              pointText(toward.x(), toward.y(), toward.z()) + " (use --viewpoint X,Y,Z to say otherwise)");
-    return *viewpoint.position;
-  }
+  if (crown.roll_decided)
+    return besideAFlatCrown(crown, crown.roll_outside, kRollSource, crown.describeRoll() + ": a hem rolls inward", viewpoint);
   const filters::RangeTails tails =
       tail_sample && !tail_sample->empty() ? filters::readRangeTails(*tail_sample) : filters::RangeTails{};
   if (tails_out) *tails_out = tails;
-  if (tails.decided) {
-    viewpoint = {crown.centroid + tails.outside * static_cast<float>(2.0 * std::max(crown.extent_mm, 1.0)), kRangeTailSource};
-    const Eigen::Vector3f& toward = *viewpoint.position;
-    log::info("no viewpoint given and the panel too flat to tell its outside (" + crown.describe() + "), but " +
-              tails.describe() + ": a sensor's stray ranges lie behind the surface, so the outside is toward " +
-              pointText(toward.x(), toward.y(), toward.z()) + " (use --viewpoint X,Y,Z to say otherwise)");
-    return *viewpoint.position;
-  }
+  if (tails.decided)
+    return besideAFlatCrown(crown, tails.outside, kRangeTailSource,
+                            tails.describe() + ": a sensor's stray ranges lie behind the surface", viewpoint);
   const Eigen::Vector3f vp = filters::heuristicViewpoint(cloud);
   viewpoint = {vp, kHeuristicSource};
   log::warn("no viewpoint given and the panel too flat to tell its outside (" + crown.describe() +

@@ -54,11 +54,12 @@ void prepareInput(io::Scan& scan, const ScanRunOptions& options, RunContext& con
     // PCL writes 0 0 0 1 0 0 0 when it knows no sensor; on a loose cloud it says nothing.
     log::detail("the PCD's VIEWPOINT is PCL's default (0 0 0, identity) on an unorganised cloud: not taken as the scanner");
   }
-  if (!context.viewpoint.position && !scan.mesh && !scan.has_normals && filters::raysFromOriginOnPixelGrid(*scan.cloud)) {
+  if (!context.viewpoint.position && !scan.mesh && !scan.has_normals) {
     // A loose cloud straight from a camera: its points' rays leave the origin on a pixel grid.
-    context.viewpoint = {Eigen::Vector3f::Zero(), kSensorFrameSource};
+    // Otherwise its points as read are kept for the stray ranges (pipeline/outside.h).
+    if (filters::raysFromOriginOnPixelGrid(*scan.cloud)) context.viewpoint = {Eigen::Vector3f::Zero(), kSensorFrameSource};
+    else context.range_tail_sample = filters::rangeTailSample(*scan.cloud);
   }
-  if (!context.viewpoint.position && !scan.mesh && !scan.has_normals) context.range_tail_sample = filters::rangeTailSample(*scan.cloud);
   if (scan.mesh) {
     auto mesh = scan.mesh;
     if (context.viewpoint.position) {

@@ -136,11 +136,12 @@ std::vector<long> referenceCells(const FitCells& cells, const std::vector<LocalQ
                                  bool adaptive) {
   const long n = static_cast<long>(cells.key.size());
   std::vector<long> chosen(static_cast<std::size_t>(n), -1);
+  for (long c = 0; c < n; ++c)
+    if (ok[static_cast<std::size_t>(c)]) chosen[static_cast<std::size_t>(c)] = c;
+  if (!adaptive) return chosen;
   std::map<std::tuple<long, long, long>, long> index;
   for (long c = 0; c < n; ++c) index[cells.key[static_cast<std::size_t>(c)]] = c;
   for (long c = 0; c < n; ++c) {
-    if (ok[static_cast<std::size_t>(c)]) chosen[static_cast<std::size_t>(c)] = c;
-    if (!adaptive) continue;
     const auto [x, y, z] = cells.key[static_cast<std::size_t>(c)];
     // The own fit is left only for a clearly better one: the least of a dozen similar
     // scatters is lower by chance alone, and would lower the noise band everywhere.
@@ -230,7 +231,6 @@ void ResidualDetector::compute(std::vector<std::uint32_t>& above, std::vector<st
   const std::vector<Eigen::Vector3f> normal = geometry::vertexNormalSums(*mesh_);
   ScaleFit coarse = fitAtRadius(normal, fit_radius_mm_);
   std::size_t fits = coarse.fits, fine_vertices = 0;
-  const std::size_t coarse_cells = coarse.cells, coarse_neighbour_cells = coarse.cells_on_neighbour_disc;
   if (fine_scale_ > 0.0 && fine_scale_ < 1.0) {
     const ScaleFit fine = fitAtRadius(normal, fine_scale_ * fit_radius_mm_);
     fits += fine.fits;
@@ -242,8 +242,8 @@ void ResidualDetector::compute(std::vector<std::uint32_t>& above, std::vector<st
   stats_.fit_radius_mm = fit_radius_mm_;
   stats_.fits = fits;
   stats_.fine_vertices = fine_vertices;
-  stats_.cells = coarse_cells;
-  stats_.cells_on_neighbour_disc = coarse_neighbour_cells;
+  stats_.cells = coarse.cells;  // its per-vertex vectors were moved out above, not these counts
+  stats_.cells_on_neighbour_disc = coarse.cells_on_neighbour_disc;
   stats_.flagged = above.size() + below.size();
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "border_roll.h"
+#include "stride_sample.h"
 
 namespace dingdent::filters {
 namespace {
@@ -18,17 +19,8 @@ namespace {
 using Points = std::vector<Eigen::Vector3d>;
 
 Points samplePoints(const Cloud& cloud, std::size_t max_points) {
-  std::size_t finite = 0;
-  for (const auto& p : cloud.points)
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) ++finite;
-  const std::size_t stride = std::max<std::size_t>(1, (finite + max_points - 1) / std::max<std::size_t>(1, max_points));
   Points out;
-  out.reserve(finite / stride + 1);
-  std::size_t k = 0;
-  for (const auto& p : cloud.points) {
-    if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))) continue;
-    if (k++ % stride == 0) out.emplace_back(p.x, p.y, p.z);
-  }
+  for (const Eigen::Vector3f& p : detail::strideSample(cloud, max_points)) out.push_back(p.cast<double>());
   return out;
 }
 
@@ -163,10 +155,6 @@ PanelCrown estimatePanelCrown(const Cloud& cloud, const PanelCrownSettings& sett
 
 Eigen::Vector3f PanelCrown::viewpoint() const {
   return centroid + outside * static_cast<float>(2.0 * std::max(extent_mm, 1.0));
-}
-
-Eigen::Vector3f PanelCrown::rollViewpoint() const {
-  return centroid + roll_outside * static_cast<float>(2.0 * std::max(extent_mm, 1.0));
 }
 
 std::string PanelCrown::describeRoll() const {

@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <vector>
 
+#include "stride_sample.h"
+
 namespace dingdent::filters {
 namespace {
 
@@ -55,17 +57,7 @@ double offsetFromNeighbours(const pcl::PointCloud<pcl::PointXYZ>& pts, const std
 }  // namespace
 
 std::vector<Eigen::Vector3f> rangeTailSample(const Cloud& cloud, std::size_t max_points) {
-  std::size_t finite = 0;
-  for (const auto& p : cloud) finite += std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) ? 1 : 0;
-  const std::size_t stride = std::max<std::size_t>(1, (finite + max_points - 1) / std::max<std::size_t>(1, max_points));
-  std::vector<Eigen::Vector3f> out;
-  out.reserve(finite / stride + 1);
-  std::size_t k = 0;
-  for (const auto& p : cloud) {
-    if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))) continue;
-    if (k++ % stride == 0) out.emplace_back(p.x, p.y, p.z);
-  }
-  return out;
+  return detail::strideSample(cloud, max_points);
 }
 
 RangeTails readRangeTails(const std::vector<Eigen::Vector3f>& sample, const RangeTailSettings& settings) {

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <vector>
 
+#include "stride_sample.h"
+
 namespace dingdent::filters {
 namespace {
 
@@ -38,23 +40,18 @@ bool onGrid(std::vector<double>& ratios, double tolerance) {
 }  // namespace
 
 bool raysFromOriginOnPixelGrid(const Cloud& cloud, const SensorFrameSettings& settings) {
-  std::size_t finite = 0;
-  for (const auto& p : cloud) finite += std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) ? 1 : 0;
-  if (finite < kMinGroups * kMinGroups) return false;
-  const std::size_t stride = std::max<std::size_t>(1, (finite + settings.max_points - 1) / std::max<std::size_t>(1, settings.max_points));
+  const std::vector<Eigen::Vector3f> sample = detail::strideSample(cloud, settings.max_points);
+  if (sample.size() < kMinGroups * kMinGroups) return false;
   std::vector<double> across, down;
-  std::size_t seen = 0, in_front = 0, behind = 0;
-  for (const auto& p : cloud) {
-    if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))) continue;
-    if (seen++ % stride != 0) continue;
-    if (p.z > 0.0f) ++in_front;
-    else ++behind;
-    if (p.z == 0.0f) continue;
-    across.push_back(static_cast<double>(p.x) / static_cast<double>(p.z));
-    down.push_back(static_cast<double>(p.y) / static_cast<double>(p.z));
+  std::size_t in_front = 0;
+  for (const Eigen::Vector3f& p : sample) {
+    in_front += p.z() > 0.0f ? 1 : 0;
+    if (p.z() == 0.0f) continue;
+    across.push_back(static_cast<double>(p.x()) / static_cast<double>(p.z()));
+    down.push_back(static_cast<double>(p.y()) / static_cast<double>(p.z()));
   }
-  const double sampled = static_cast<double>(in_front + behind);
-  if (static_cast<double>(std::max(in_front, behind)) < kInFrontShare * sampled) return false;
+  const double n = static_cast<double>(sample.size());
+  if (static_cast<double>(std::max(in_front, sample.size() - in_front)) < kInFrontShare * n) return false;
   return onGrid(across, settings.tolerance) && onGrid(down, settings.tolerance);
 }
 

@@ -6,7 +6,8 @@
 // the scan's own hints of where its scanner stood (a camera's frame, filters/sensor_frame.h; a
 // background behind the panel, found by filters.panel); the panel's crown
 // (dingdent/filters/panel_crown.h); where it is too flat, the border's roll (its hem turns to
-// the inside); the least-principal-axis heuristic only where neither decides.
+// the inside), then the side the scan's stray ranges lie on (dingdent/filters/range_tails.h);
+// the least-principal-axis heuristic only where none of these decides.
 #include <Eigen/Core>
 
 #include <string>
@@ -29,9 +30,10 @@ Eigen::Vector3f viewpointFromFileNormals(const Cloud& cloud);
 void checkWindingAgainstCrown(const geometry::TriangleMesh& mesh);
 
 // When nothing else said: the crown's convex side, or, where the crown is too flat to decide,
-// the side away from the border's roll, or away from the scan's stray range errors,
-// or, where none of these decides, the heuristic's side (filters::heuristicViewpoint). Logs which decided and why, stores it in
-// `viewpoint` and returns the position; *crown_out receives the crown's figures when given.
+// the side away from the border's roll, or away from the scan's stray range errors, or, where
+// none of these decides, the heuristic's side (filters::heuristicViewpoint). Logs which
+// decided and why, stores it in `viewpoint` and returns the position; *crown_out receives the
+// crown's figures when given.
 // `tail_sample` (the scan's points as read, filters::rangeTailSample), when not empty, is read
 // after the roll (its stray ranges lie behind the surface); *tails_out receives that reading.
 Eigen::Vector3f viewpointFromShape(const Cloud& cloud, Viewpoint& viewpoint, filters::PanelCrown* crown_out = nullptr,

@@ -11,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "dingdent/filters/range_tails.h"
 #include "dingdent/filters/point_spacing.h"
 #include "dingdent/geometry/cloud_fwd.h"
 #include "dingdent/geometry/triangle_mesh.h"

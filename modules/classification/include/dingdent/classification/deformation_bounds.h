@@ -23,8 +23,8 @@ struct DeformationBounds {
   std::size_t min_footprint_points = 0;  // fewer samples above half its depth cannot give a shape
   double min_footprint_fill = 0.0;  // a bowl fills its outline; a ragged path of noise does not
   double min_certainty = 0.0;       // 0.5 = either side equally likely
-  double max_steepness = 1e9;
-  double max_depth_to_height = 1e9;  // a dent deeper than this share of its narrower extent: a pocket       // walls steeper than a dent's: a recess or step in the design
+  double max_steepness = 1e9;        // walls steeper than a dent's: a recess or step in the design
+  double max_depth_to_height = 1e9;  // a dent deeper than this share of its narrower extent: a pocket
 
   // The widest footprint kept by default, as a share of the largest diameter asked for.
   static constexpr double kMaxWidthToMaxSize = 1.3;

@@ -66,8 +66,6 @@ struct PanelCrown {
   std::string describe() const;
   // A point on the outside, two extents from the centroid: where a scanner could have stood.
   Eigen::Vector3f viewpoint() const;
-  // The same on the side the border's roll says is outside.
-  Eigen::Vector3f rollViewpoint() const;
   std::string describeRoll() const;
 };
 
