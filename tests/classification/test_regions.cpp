@@ -295,3 +295,26 @@ TEST(DeformationRegions, TheMarkedPointIsOnTheSurface) {
   EXPECT_NEAR(ding->centroid.z(), surface, 0.5) << "at " << r << " mm from the apex";
   EXPECT_GT(ding->centroid.z(), 9.0);
 }
+
+TEST(DeformationRegions, TheReportedDepthUndoesTheSmoothingsAttenuation) {
+  // A cosine dent of --min-size (10 mm, smoothing 10/12 mm): its smoothed heights read it
+  // ~14% shallow, the depth the bounds and the certainty compare with the smoothed noise. The
+  // depth reported (and so the robot's) is the true one within a few percent.
+  auto mesh = std::make_shared<geometry::TriangleMesh>(test::makeDeformedGrid(121, 0.5f, {{30, 30, 10, -0.6f}}, 0.005f));
+  const auto ms = classify(mesh, handMadeSegment(*mesh, disk(30, 30, 7), annulus(30, 30, 7, 12)), 10.0 / 12.0);
+  ASSERT_EQ(answers(ms).size(), 1u);
+  const SegmentMeasurement& m = *answers(ms)[0];
+  EXPECT_LT(m.depth_mm, 0.9 * 0.6);
+  EXPECT_NEAR(m.reportedDepth(), 0.6, 0.025);
+  EXPECT_DOUBLE_EQ(m.toDeformation(CertaintyMethod::Weighted).depth_mm, m.reportedDepth());
+}
+
+TEST(DeformationRegions, AWideDentsReportedDepthIsItsSmoothedDepth) {
+  // Four times wider than the smallest size: the smoothing takes almost nothing, nor does undoing it.
+  auto mesh = std::make_shared<geometry::TriangleMesh>(test::makeDeformedGrid(161, 0.5f, {{40, 40, 40, -0.6f}}, 0.005f));
+  const auto ms = classify(mesh, handMadeSegment(*mesh, disk(40, 40, 24), annulus(40, 40, 24, 30)), 10.0 / 12.0);
+  ASSERT_EQ(answers(ms).size(), 1u);
+  const SegmentMeasurement& m = *answers(ms)[0];
+  EXPECT_NEAR(m.depth_mm, 0.6, 0.02);
+  EXPECT_NEAR(m.reportedDepth(), m.depth_mm, 0.01);
+}

@@ -133,3 +133,30 @@ TEST(CorpusScores, TablesShowEverySetSideBySide) {
   EXPECT_NE(detections.find("a,1,dent,0.9,1,1,1,0.1,2,"), std::string::npos) << detections;
   EXPECT_NE(detections.find("c,1,dent,0.95,0,,,,,"), std::string::npos) << detections;
 }
+
+TEST(CorpusScores, IssueFifteensMeasurementTargetsCountTheInScopeFound) {
+  // Scene a (spacing 0.5 mm): 1.08 of 1.0 mm deep (within 10%), 0.34 of 0.30 (within 0.05 mm),
+  // 1.2 of 1.0 (not); 0.5 mm and 1.5 mm from their centres. A 0.2 mm dent, below 5 x the
+  // noise, is found but out of scope. Scene b (spacing 2 mm): depth counted, location not.
+  CorpusScores scores;
+  GroundTruth a;
+  a.spacing_mm = 0.5;
+  a.deformations = {truthAt(0, "dent", 10, 1.0), truthAt(100, "dent", 10, 0.3), truthAt(200, "dent", 10, 1.0),
+                    truthAt(300, "dent", 10, 0.2)};
+  scores.add(scene("a", a,
+                   {detectionAt(0.5, "dent", 0.9, 1.08), detectionAt(101.5, "dent", 0.9, 0.34), detectionAt(200, "dent", 0.9, 1.2),
+                    detectionAt(300, "dent", 0.9, 0.2)},
+                   {}));
+  GroundTruth b;
+  b.spacing_mm = 2.0;
+  b.deformations = {truthAt(0, "ding", 8, 0.6)};
+  scores.add(scene("b", b, {detectionAt(3.0, "ding", 0.9, 0.6)}, {}));
+  const CorpusSummary s = scores.summary();
+  EXPECT_EQ(s.depth_within_tolerance.trials, 4u);
+  EXPECT_EQ(s.depth_within_tolerance.successes, 3u);
+  EXPECT_EQ(s.location_within_tolerance.trials, 3u);
+  EXPECT_EQ(s.location_within_tolerance.successes, 2u);
+  const std::string md = summaryMarkdown({"set"}, {s});
+  EXPECT_NE(md.find("depth within max(10%, 0.05 mm) (in scope) | 0.750"), std::string::npos) << md;
+  EXPECT_NE(md.find("location within 1 mm, spacing <= 1 mm (in scope) | 0.667"), std::string::npos) << md;
+}

@@ -91,6 +91,11 @@ TEST(TargetScope, TheRippleComesFromTheTruthOrFromTheCorpusDraw) {
   EXPECT_DOUBLE_EQ(write("b.json", head + R"("drawn": {"scanner": {"ripple": {"amplitude_mm": 1.2}}}})").ripple_amplitude_mm, 1.2);
   EXPECT_DOUBLE_EQ(write("c.json", head + R"("drawn": {"scanner": {"ripple": null}}})").ripple_amplitude_mm, 0.0);
   EXPECT_THROW(write("d.json", head + R"("ripple_amplitude_mm": -1})"), dingdent::InputError);
+  // The spacing (the location target's condition) is read the same way.
+  EXPECT_DOUBLE_EQ(write("e.json", head + R"("drawn": {"scanner": {"spacing_mm": 0.8}}})").spacing_mm, 0.8);
+  EXPECT_DOUBLE_EQ(write("f.json", head + R"("spacing_mm": 1.5})").spacing_mm, 1.5);
+  EXPECT_DOUBLE_EQ(write("g.json", head + R"("ripple_amplitude_mm": 0.3})").spacing_mm, 0.0);
+  EXPECT_THROW(write("h.json", head + R"("spacing_mm": "fine"})"), dingdent::InputError);
   std::filesystem::remove_all(dir);
 }
 

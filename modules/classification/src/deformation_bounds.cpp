@@ -44,8 +44,12 @@ std::string DeformationBounds::rejectionReason(const SegmentMeasurement& m) cons
                   100.0 * m.surround_coverage, 100.0 * min_surround_coverage);
   if (m.width_mm < min_diameter_mm) return format("%.2f mm wide, below the smallest diameter %.2f mm", m.width_mm, min_diameter_mm);
   if (m.width_mm > max_diameter_mm) return format("%.1f mm wide, above the largest diameter %.1f mm", m.width_mm, max_diameter_mm);
-  if (m.depth_mm < min_depth_mm) return format("%.3f mm deep, below the minimum depth %.3f mm", m.depth_mm, min_depth_mm);
-  if (m.depth_mm > max_depth_mm) return format("%.2f mm deep, above the maximum depth %.2f mm", m.depth_mm, max_depth_mm);
+  // The operator's depth range is of the depth reported; the noise bounds below compare the
+  // smoothed depth with the noise of the same smoothed heights.
+  if (m.reportedDepth() < min_depth_mm)
+    return format("%.3f mm deep, below the minimum depth %.3f mm", m.reportedDepth(), min_depth_mm);
+  if (m.reportedDepth() > max_depth_mm)
+    return format("%.2f mm deep, above the maximum depth %.2f mm", m.reportedDepth(), max_depth_mm);
   if (m.depth_mm < min_depth_to_noise * m.noise_mm)
     return format("%.3f mm deep, within the noise (%.3f mm) of the surface around it", m.depth_mm, m.noise_mm);
   if (m.weighted && m.depth_mm < min_depth_to_surface_noise * m.surface_noise_mm)

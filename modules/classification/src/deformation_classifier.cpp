@@ -24,7 +24,7 @@ report::Deformation SegmentMeasurement::toDeformation(CertaintyMethod method) co
   d.centroid = centroid;
   d.normal = plane.normal;
   d.area_mm2 = area_mm2;
-  d.depth_mm = depth_mm;
+  d.depth_mm = reportedDepth();
   d.width_mm = reportedWidth();
   d.height_mm = reportedHeight();
   d.bbox_min = bbox_min;

@@ -113,6 +113,40 @@ std::vector<double> smooth(const LocalSurface& s, const std::vector<double>& h, 
   return cur;
 }
 
+// The smoothing's attenuation of a region's peak undone (Richardson's extrapolation): heights
+// smoothed once more with the same Gaussian lose about as much again, so a peak p1 that reads
+// p2 after the second smoothing stood about p1^2 / p2 before the first. Exact to first order
+// for a Gaussian bump (its peak falls as w^2 / (w^2 + sigma^2)); a flat bottom wider than the
+// Gaussian loses nothing and reads p1. The second smoothing runs on the vertices within
+// `rounds` + 2 edges of the peak only, which is all its value at the peak's 2-ring needs.
+// At most 1.5 x p1: beyond that the region is about as narrow as the smoothing, and its depth
+// is not known better than p1.
+double depthBeforeSmoothing(const LocalSurface& s, const std::vector<double>& hs, std::size_t peak, int rounds) {
+  const double p1 = std::abs(hs[peak]);
+  if (rounds <= 0 || p1 <= 0.0) return p1;
+  std::vector<int> hops(s.size(), -1);
+  std::vector<std::size_t> queue{peak};
+  hops[peak] = 0;
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const std::size_t v = queue[head];
+    if (hops[v] == rounds + 2) continue;
+    for (std::uint32_t k = s.start[v]; k < s.start[v + 1]; ++k)
+      if (hops[s.nbr[k]] < 0) {
+        hops[s.nbr[k]] = hops[v] + 1;
+        queue.push_back(s.nbr[k]);
+      }
+  }
+  std::vector<std::uint8_t> near(s.size(), 0);
+  for (std::size_t v : queue) near[v] = 1;
+  const std::vector<double> again = smooth(s, hs, near, rounds);
+  const bool up = hs[peak] > 0.0;
+  double p2 = 0.0;
+  for (std::size_t v : queue)
+    if (hops[v] <= 2) p2 = std::max(p2, up ? again[v] : -again[v]);
+  if (p2 <= 0.0 || p2 >= p1) return p1;
+  return std::min(p1 * p1 / p2, 1.5 * p1);
+}
+
 struct Region {
   std::size_t peak = 0;               // its highest |height| vertex (the flood's root)
   std::vector<std::size_t> members;   // above the band, highest first
@@ -191,6 +225,16 @@ double surroundCoverage(const std::vector<Eigen::Vector3d>& around, const Eigen:
   return static_cast<double>(covered) / kSectors;
 }
 
+// What the weighted measurement's helpers below take from the classifier's settings.
+struct RegionSettings {
+  double noise_band = 3.0;
+  std::size_t min_boundary_points = 8;
+  ReferenceKind reference = ReferenceKind::Quadric;
+  double max_width_mm = 1e9;
+  int rounds = 0;  // smoothing rounds of smooth()
+  double extent_level = DeformationClassifier::kDefaultExtentLevel;  // diameter_mm's share of the depth
+};
+
 // SegmentMeasurement::diameter_mm and minor_diameter_mm, the sizes reported: the region's extents
 // above `extent_level` of its depth `peak` (at least the noise band, at most half the depth)
 // read as a cosine bell's diameters. Lower, a Gaussian, a hammer blow or a flat bottom reads
@@ -211,12 +255,13 @@ void measureReportedDiameters(const LocalSurface& s, const Region& region, const
 // `shape_only`: type, depth, size, centroid and box only (where a seed is; the certainty and
 // the rest come from its measurement against the surface around it).
 void describeRegion(const LocalSurface& s, const Region& region, const std::vector<double>& h, const std::vector<double>& hs,
-                    const std::vector<std::uint8_t>& considered, double band, double extent_level, SegmentMeasurement& m,
-                    bool shape_only = false) {
+                    const std::vector<std::uint8_t>& considered, double band, const RegionSettings& settings,
+                    SegmentMeasurement& m, bool shape_only = false) {
   const double peak = std::abs(hs[region.peak]);
   const bool up = hs[region.peak] > 0.0;
   m.weighted_type = up ? report::DeformationType::Ding : report::DeformationType::Dent;
   m.depth_mm = peak;
+  m.reported_depth_mm = depthBeforeSmoothing(s, hs, region.peak, settings.rounds);
   std::vector<std::size_t> footprint;  // the region above half its depth
   for (std::size_t v : region.members)
     if (std::abs(hs[v]) >= 0.5 * peak) footprint.push_back(v);
@@ -256,7 +301,7 @@ void describeRegion(const LocalSurface& s, const Region& region, const std::vect
     if (lift_weight > 0.0) m.centroid += (lift / lift_weight) * m.plane.normal;
   }
   std::tie(m.width_mm, m.height_mm) = footprintDiameters(q, s.mean_edge);
-  measureReportedDiameters(s, region, hs, peak, band, extent_level, flat, m);
+  measureReportedDiameters(s, region, hs, peak, band, settings.extent_level, flat, m);
   m.footprint_points = footprint.size();
   m.footprint_fill = s.vertex_area * static_cast<double>(footprint.size()) / (M_PI / 16.0 * m.width_mm * m.height_mm);
   m.area_mm2 = s.vertex_area * static_cast<double>(region.members.size());
@@ -297,16 +342,6 @@ void describeRegion(const LocalSurface& s, const Region& region, const std::vect
   const double z = peak / m.noise_mm;
   m.weighted_certainty = 0.5 + 0.5 * dominance * (1.0 - std::exp(-0.5 * z * z));
 }
-
-// What the weighted measurement's helpers below take from the classifier's settings.
-struct RegionSettings {
-  double noise_band = 3.0;
-  std::size_t min_boundary_points = 8;
-  ReferenceKind reference = ReferenceKind::Quadric;
-  double max_width_mm = 1e9;
-  int rounds = 0;  // smoothing rounds of smooth()
-  double extent_level = DeformationClassifier::kDefaultExtentLevel;  // diameter_mm's share of the depth
-};
 
 // The segment's vertices and its ring's (`ring`: ascending) with the mesh edges among them:
 // the surface pass 1 measures the segment on, against its ring.
@@ -498,7 +533,7 @@ bool remeasureAroundRim(const geometry::TriangleMesh& mesh, const geometry::Vert
     m = again;
     return false;
   }
-  describeRegion(a, *same, h2, hs2, disk, band2, settings.extent_level, again);
+  describeRegion(a, *same, h2, hs2, disk, band2, settings, again);
   again.continuation = continuationAround(a, hs2, annulus, c, local.plane, up, again.depth_mm);
   const bool grew = again.width_mm > 1.2 * m.width_mm;
   m = again;
@@ -543,12 +578,12 @@ SegmentMeasurement measureSeed(const geometry::TriangleMesh& mesh, const geometr
                                const SegmentMeasurement& base, const RegionSettings& settings, RegionScratch& scratch,
                                bool growing_scales) {
   SegmentMeasurement m = base;
-  describeRegion(s, seed, pass.h, pass.hs, s.inside, pass.band, settings.extent_level, m, true);
+  describeRegion(s, seed, pass.h, pass.hs, s.inside, pass.band, settings, m, true);
   for (int attempt = 0; attempt < 2; ++attempt) {
     // A region wider than any deformation asked for stays as seen against the ring (and is
     // rejected for its width): the surface around it would be most of the scan.
     if (m.width_mm > settings.max_width_mm) {
-      describeRegion(s, seed, pass.h, pass.hs, s.inside, pass.band, settings.extent_level, m);
+      describeRegion(s, seed, pass.h, pass.hs, s.inside, pass.band, settings, m);
       break;
     }
     if (!remeasureAroundRim(mesh, adjacency, s, seed, pass.hs[seed.peak] > 0.0, base, settings, scratch, m)) break;

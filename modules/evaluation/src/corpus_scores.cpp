@@ -1,5 +1,6 @@
 #include "dingdent/evaluation/corpus_scores.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -41,6 +42,17 @@ bool inScope(const SceneScore& s, std::size_t truth) {
   return truth < s.result.truth_in_target_scope.size() && s.result.truth_in_target_scope[truth];
 }
 
+// Issue 15's measurement targets for one in-scope match (CorpusSummary::depth_within_tolerance).
+void countWithinTolerance(const GroundTruth& truth, const TruthDeformation& t, const Detection& d, const Match& match,
+                          CorpusSummary& out) {
+  const double tolerance = std::max(kDepthToleranceShare * t.depth_mm, kDepthToleranceMm);
+  ++out.depth_within_tolerance.trials;
+  if (std::abs(d.depth_mm - t.depth_mm) <= tolerance) ++out.depth_within_tolerance.successes;
+  if (truth.spacing_mm <= 0.0 || truth.spacing_mm > kLocationSpacingMm) return;
+  ++out.location_within_tolerance.trials;
+  if (match.distance_mm <= kLocationToleranceMm) ++out.location_within_tolerance.successes;
+}
+
 }  // namespace
 
 double RateWithInterval::value() const { return trials == 0 ? kNaN : static_cast<double>(successes) / trials; }
@@ -69,6 +81,7 @@ CorpusSummary CorpusScores::summary() const {
       depth.push_back(d.depth_mm - t.depth_mm);
       width.push_back(d.width_mm - 2.0 * t.radius_mm);
       location.push_back(match.distance_mm);
+      if (inScope(s, match.truth)) countWithinTolerance(s.truth, t, d, match, out);
     }
     seconds.push_back(s.seconds);
     if (s.peak_mb) memory.push_back(*s.peak_mb);
@@ -172,8 +185,10 @@ std::string summaryMarkdown(const std::vector<std::string>& names, const std::ve
   row("certainty AUROC (true vs false)", [](const CorpusSummary& s) { return number(s.auroc); });
   row("expected calibration error (10 bins)", [](const CorpusSummary& s) { return number(s.calibration.expected_calibration_error); });
   row("depth error, mm: mean / median abs / p90 abs (n)", [&](const CorpusSummary& s) { return errors(s.depth_error); });
+  row("depth within max(10%, 0.05 mm) (in scope)", [](const CorpusSummary& s) { return rateText(s.depth_within_tolerance); });
   row("width error, mm: mean / median abs / p90 abs (n)", [&](const CorpusSummary& s) { return errors(s.width_error); });
   row("location error, mm: mean / median / p90 (n)", [&](const CorpusSummary& s) { return errors(s.location_error); });
+  row("location within 1 mm, spacing <= 1 mm (in scope)", [](const CorpusSummary& s) { return rateText(s.location_within_tolerance); });
   row("seconds per scene: mean / median / p90 / max", [&](const CorpusSummary& s) { return amounts(s.seconds, "%.2f"); });
   row("peak memory per scene, MB: mean / median / p90 / max", [&](const CorpusSummary& s) { return amounts(s.peak_mb, "%.0f"); });
   return md.str();
@@ -219,7 +234,8 @@ std::string summaryCsv(const std::vector<std::string>& names, const std::vector<
   std::ostringstream csv;
   csv << "set,scenes,failed,truths,detections,recall,recall_low,recall_high,precision,precision_low,precision_high,"
          "f1,f1_low,f1_high,type_accuracy,auroc,ece,depth_error_mean,depth_error_median_abs,width_error_mean,"
-         "width_error_median_abs,location_error_median,seconds_mean,seconds_p90,peak_mb_mean,peak_mb_max\n";
+         "width_error_median_abs,location_error_median,depth_within_tolerance,location_within_tolerance,seconds_mean,"
+         "seconds_p90,peak_mb_mean,peak_mb_max\n";
   for (std::size_t i = 0; i < sets.size(); ++i) {
     const CorpusSummary& s = sets[i];
     const Interval r = s.recall.interval(), p = s.precision.interval();
@@ -229,7 +245,8 @@ std::string summaryCsv(const std::vector<std::string>& names, const std::vector<
         << csvNumber(s.f1_interval.high) << "," << csvNumber(s.type_accuracy.value()) << "," << csvNumber(s.auroc) << ","
         << csvNumber(s.calibration.expected_calibration_error) << "," << csvNumber(s.depth_error.mean) << ","
         << csvNumber(s.depth_error.median) << "," << csvNumber(s.width_error.mean) << "," << csvNumber(s.width_error.median) << ","
-        << csvNumber(s.location_error.median) << "," << csvNumber(s.seconds.mean) << "," << csvNumber(s.seconds.p90) << ","
+        << csvNumber(s.location_error.median) << "," << csvNumber(s.depth_within_tolerance.value()) << ","
+        << csvNumber(s.location_within_tolerance.value()) << "," << csvNumber(s.seconds.mean) << "," << csvNumber(s.seconds.p90) << ","
         << csvNumber(s.peak_mb.mean) << "," << csvNumber(s.peak_mb.max_abs) << "\n";
   }
   return csv.str();

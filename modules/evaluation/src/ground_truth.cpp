@@ -25,17 +25,19 @@ std::map<std::string, std::string> readLabels(const json& parent, const std::str
   return labels;
 }
 
-// "ripple_amplitude_mm", else the corpus's drawn scanner.ripple.amplitude_mm, else 0.
-double readRippleAmplitude(const json& doc, const std::string& path) {
-  double amplitude = 0.0;
-  if (doc.contains("ripple_amplitude_mm") && !doc.at("ripple_amplitude_mm").is_null()) {
-    amplitude = detail::readNumber(doc, "ripple_amplitude_mm", path);
+// A figure of the scanner: `key` at the top level, else the corpus's drawn value at
+// `drawn_pointer`, else 0 (unknown); a non-negative number.
+double readScannerFigure(const json& doc, const char* key, const char* drawn_pointer, const std::string& path,
+                         const char* what) {
+  double value = 0.0;
+  if (doc.contains(key) && !doc.at(key).is_null()) {
+    value = detail::readNumber(doc, key, path);
   } else {
-    const json::json_pointer drawn("/drawn/scanner/ripple/amplitude_mm");
-    if (doc.contains(drawn) && doc.at(drawn).is_number()) amplitude = doc.at(drawn).get<double>();
+    const json::json_pointer drawn(drawn_pointer);
+    if (doc.contains(drawn) && doc.at(drawn).is_number()) value = doc.at(drawn).get<double>();
   }
-  if (!(amplitude >= 0.0) || !std::isfinite(amplitude)) throw InputError(path, "the ripple amplitude must be a non-negative number");
-  return amplitude;
+  if (!(value >= 0.0) || !std::isfinite(value)) throw InputError(path, std::string(what) + " must be a non-negative number");
+  return value;
 }
 
 }  // namespace
@@ -89,7 +91,9 @@ GroundTruth readGroundTruth(const std::string& path) {
   }
   truth.conditions = readLabels(doc, path);
   if (doc.contains("drawn") && !doc.at("drawn").is_null()) truth.drawn_json = doc.at("drawn").dump();
-  truth.ripple_amplitude_mm = readRippleAmplitude(doc, path);
+  truth.ripple_amplitude_mm =
+      readScannerFigure(doc, "ripple_amplitude_mm", "/drawn/scanner/ripple/amplitude_mm", path, "the ripple amplitude");
+  truth.spacing_mm = readScannerFigure(doc, "spacing_mm", "/drawn/scanner/spacing_mm", path, "the point spacing");
   return truth;
 }
 
@@ -150,6 +154,7 @@ void writeGroundTruth(const std::string& path, const GroundTruth& truth) {
   if (!truth.scan.empty()) doc["scan"] = truth.scan;
   doc["noise_sigma_mm"] = truth.noise_sigma_mm;
   if (truth.ripple_amplitude_mm > 0.0) doc["ripple_amplitude_mm"] = truth.ripple_amplitude_mm;
+  if (truth.spacing_mm > 0.0) doc["spacing_mm"] = truth.spacing_mm;
   if (!truth.split.empty()) doc["split"] = truth.split;
   if (truth.units != "mm") doc["units"] = truth.units;
   if (!truth.conditions.empty()) doc["conditions"] = truth.conditions;

@@ -53,6 +53,11 @@ struct SegmentMeasurement {
   report::DeformationType weighted_type = report::DeformationType::Dent;
   double weighted_certainty = 0.5;
   double depth_mm = 0.0;      // largest (weighted: smoothed) height on the deciding side
+  // Weighted: the depth reported, the smoothing's attenuation undone (depth_mm, which the
+  // bounds and the certainty read, is of the smoothed heights: a cosine dent of --min-size
+  // reads 14% shallow there, a creased one more). 0: depth_mm is reported.
+  double reported_depth_mm = 0.0;
+  double reportedDepth() const { return reported_depth_mm > 0.0 ? reported_depth_mm : depth_mm; }
   // The diameters along the footprint's in-plane principal axes (width >= height): twice
   // the full width at half depth, exact for a cosine-bell profile (a Gaussian reads ~0.8x,
   // a flat-bottomed hammer blow ~1.25x its footprint diameter).

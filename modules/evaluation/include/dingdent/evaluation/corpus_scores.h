@@ -49,6 +49,9 @@ struct RateWithInterval {
   Interval interval() const;
 };
 
+constexpr double kDepthToleranceShare = 0.10, kDepthToleranceMm = 0.05;
+constexpr double kLocationToleranceMm = 1.0, kLocationSpacingMm = 1.0;
+
 struct CorpusSummary {
   std::size_t scenes = 0, failed = 0;
   std::size_t truths = 0, detections = 0;  // target scope (detections: all but the don't-cares)
@@ -58,6 +61,10 @@ struct CorpusSummary {
   double auroc = 0.0;                      // NaN without both true and false detections
   Calibration calibration;
   ErrorSummary depth_error, width_error, location_error;
+  // Issue 15's measurement targets, over the in-scope deformations found: depth within
+  // max(kDepthToleranceShare x the true depth, kDepthToleranceMm); location within
+  // kLocationToleranceMm where the scan's spacing is known and at most kLocationSpacingMm.
+  RateWithInterval depth_within_tolerance, location_within_tolerance;
   ErrorSummary seconds, peak_mb;           // per scene (signed values are all positive here)
 };
 

@@ -43,6 +43,9 @@ struct GroundTruth {
   // The amplitude of the scanner's ripple (fringe or stereo, tens of mm long): "ripple_amplitude_mm",
   // or the corpus's drawn scanner.ripple.amplitude_mm; 0: none or unknown.
   double ripple_amplitude_mm = 0.0;
+  // The scanner's point spacing on the panel: "spacing_mm", or the corpus's drawn
+  // scanner.spacing_mm; 0: unknown. Issue 15's location target holds at spacing <= 1 mm.
+  double spacing_mm = 0.0;
   std::string split;            // corpus scenes: "train", "test" or "sealed"; empty otherwise
   std::string units = "mm";     // the scan file's units: "mm" or "m" (run it with --units m)
   std::map<std::string, std::string> conditions;  // the scene's labels (corpus scenes)
