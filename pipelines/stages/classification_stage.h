@@ -59,7 +59,8 @@ inline std::vector<ParamSpec> weightedParams() {
   auto params = classifyParams("quadric");
   params.push_back(ParamSpec::realAuto(
       "smoothing", "sigma (mm) of the Gaussian the heights are smoothed with before depth and noise are read; auto: "
-                   "--min-size / 12 (a cosine dent of the smallest size then reads 14% shallow, one of twice that 4%)",
+                   "--min-size / 12 (a cosine dent of the smallest size then reads 14% shallow, one of twice that 4%, "
+                   "which the depth reported puts back: the peak smoothed once more, the loss extrapolated)",
       0, 1e6));
   params.push_back(ParamSpec::boolean(
       "growing_scales", true,
