@@ -39,7 +39,8 @@ Eigen::Vector3f resolveViewpoint(RunContext& context) {
   filters::PanelCrown crown;
   filters::RangeTails tails;
   const Eigen::Vector3f vp = viewpointFromShape(requireCloud(context), context.viewpoint, &crown, &context.range_tail_sample, &tails);
-  context.range_tail_sample = {};  // read once: later stages reuse the viewpoint
+  // Read once (its memory given back): later stages reuse the viewpoint.
+  std::vector<Eigen::Vector3f>().swap(context.range_tail_sample);
   context.stageReport()["crown"] = {{"sagitta_mm", crown.sagitta_mm}, {"noise_mm", crown.noise_mm},
                                     {"extent_mm", crown.extent_mm}, {"decided", crown.decided},
                                     {"border_roll", {{"drop_mm", crown.roll_drop_mm}, {"sectors", crown.roll_sectors},

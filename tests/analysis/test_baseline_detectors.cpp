@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <random>
 #include <vector>
@@ -136,6 +137,25 @@ TEST(ResidualDetector, FindsTheDentAndNothingOnAFlatNoisyGrid) {
 // background, a noisier part of the scan): the whole mesh's sigma hides it; the dent's own
 // neighbourhood's finds it, and the rough part, whose own sigma is above the mesh's, keeps
 // the mesh's threshold (about as many flagged as with one figure, not more).
+namespace {
+// The residual detector over 40 mm on `mesh`, one option set by `configure`: what it flags.
+struct ResidualFlags {
+  std::vector<std::uint32_t> above, below;
+  analysis::ResidualStats stats;
+};
+ResidualFlags residualFlags(const geometry::TriangleMesh::Ptr& mesh,
+                            const std::function<void(analysis::ResidualDetector&)>& configure) {
+  analysis::ResidualDetector d;
+  d.setInputMesh(mesh);
+  d.setFitRadius(40.0);
+  configure(d);
+  ResidualFlags out;
+  d.compute(out.above, out.below);
+  out.stats = d.stats();
+  return out;
+}
+}  // namespace
+
 TEST(ResidualDetector, EachPartOfTheScanIsJudgedByItsOwnNoise) {
   auto mesh = std::make_shared<geometry::TriangleMesh>(makeDeformedGrid(241, kH, {Bump{40.0f, 120.0f, 24.0f, -0.12f}}, 0.01f));
   std::mt19937 rng(11);
@@ -143,14 +163,9 @@ TEST(ResidualDetector, EachPartOfTheScanIsJudgedByItsOwnNoise) {
   for (auto& v : mesh->vertices)
     if (v.x() > 90.0f) v.z() += rough(rng);
   auto flaggedNearDent = [&](bool local) {
-    analysis::ResidualDetector d;
-    d.setInputMesh(mesh);
-    d.setFitRadius(40.0);
-    d.setLocalNoise(local);
-    std::vector<std::uint32_t> above, below;
-    d.compute(above, below);
+    const ResidualFlags f = residualFlags(mesh, [&](analysis::ResidualDetector& d) { d.setLocalNoise(local); });
     std::size_t near_dent = 0, on_rough = 0;
-    for (std::uint32_t v : below) {
+    for (std::uint32_t v : f.below) {
       near_dent += std::hypot(mesh->vertices[v].x() - 40.0f, mesh->vertices[v].y() - 120.0f) < 8.0f;
       on_rough += mesh->vertices[v].x() > 100.0f;
     }
@@ -295,13 +310,8 @@ TEST(ResidualDetector, BesideADesignLineTheFineReferenceKeepsTheDentApart) {
   const auto mesh = stepBesideDent();
   const std::uint32_t centre = vertexNear(*mesh, 75.0f, 60.0f);
   auto dentRegionExtent = [&](double fine_scale) {
-    analysis::ResidualDetector d;
-    d.setInputMesh(mesh);
-    d.setFitRadius(40.0);
-    d.setFineScale(fine_scale);
-    std::vector<std::uint32_t> above, below;
-    d.compute(above, below);
-    return extentOfClusterHolding(*mesh, above, below, centre);
+    const ResidualFlags f = residualFlags(mesh, [&](analysis::ResidualDetector& d) { d.setFineScale(fine_scale); });
+    return extentOfClusterHolding(*mesh, f.above, f.below, centre);
   };
   const double coarse = dentRegionExtent(0.0), fine = dentRegionExtent(0.5);
   EXPECT_GT(coarse, 60.0) << "with the large reference alone the dent should merge with the step's misfit";
@@ -316,24 +326,19 @@ TEST(ResidualDetector, AdaptiveWindowsKeepTheDentApartFromTheStep) {
   const auto mesh = stepBesideDent();
   const std::uint32_t centre = vertexNear(*mesh, 75.0f, 60.0f);
   auto dentRegion = [&](bool adaptive, std::size_t* flagged_far_from_step) {
-    analysis::ResidualDetector d;
-    d.setInputMesh(mesh);
-    d.setFitRadius(40.0);
-    d.setAdaptiveWindows(adaptive);
-    std::vector<std::uint32_t> above, below;
-    d.compute(above, below);
+    const ResidualFlags f = residualFlags(mesh, [&](analysis::ResidualDetector& d) { d.setAdaptiveWindows(adaptive); });
     if (adaptive) {
-      EXPECT_GT(d.stats().cells_on_neighbour_disc, 0u) << "the cells beside the step should take a neighbour's disc";
+      EXPECT_GT(f.stats.cells_on_neighbour_disc, 0u) << "the cells beside the step should take a neighbour's disc";
     } else {
-      EXPECT_EQ(d.stats().cells_on_neighbour_disc, 0u);
+      EXPECT_EQ(f.stats.cells_on_neighbour_disc, 0u);
     }
     *flagged_far_from_step = 0;
-    for (const auto* set : {&above, &below})
+    for (const auto* set : {&f.above, &f.below})
       for (std::uint32_t v : *set) {
         const float x = mesh->vertices[v].x(), y = mesh->vertices[v].y();
         if ((x < 35.0f || x > 75.0f) && std::hypot(x - 75.0f, y - 60.0f) > 16.0f) ++*flagged_far_from_step;
       }
-    return extentOfClusterHolding(*mesh, above, below, centre);
+    return extentOfClusterHolding(*mesh, f.above, f.below, centre);
   };
   std::size_t far_own = 0, far_adaptive = 0;
   const double own = dentRegion(false, &far_own), adaptive = dentRegion(true, &far_adaptive);

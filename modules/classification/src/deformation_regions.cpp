@@ -9,6 +9,7 @@
 #include <iterator>
 #include <limits>
 #include <tuple>
+#include <unordered_map>
 
 #include "dingdent/classification/deformation_classifier.h"
 #include "footprint_extents.h"
@@ -113,36 +114,61 @@ std::vector<double> smooth(const LocalSurface& s, const std::vector<double>& h, 
   return cur;
 }
 
+// The vertices of s within `reach` mesh edges of vertex `from`, breadth first, as a surface of
+// their own (the edges among them, in s's order); of[i]: vertex i's index in s, hops[i]: its
+// edges from `from`.
+LocalSurface ballAround(const LocalSurface& s, std::size_t from, int reach, std::vector<std::size_t>& of,
+                        std::vector<int>& hops) {
+  std::unordered_map<std::size_t, std::uint32_t> slot{{from, 0}};
+  of.assign(1, from);
+  hops.assign(1, 0);
+  for (std::size_t head = 0; head < of.size(); ++head) {
+    if (hops[head] == reach) continue;
+    for (std::uint32_t k = s.start[of[head]]; k < s.start[of[head] + 1]; ++k)
+      if (slot.emplace(s.nbr[k], static_cast<std::uint32_t>(of.size())).second) {
+        of.push_back(s.nbr[k]);
+        hops.push_back(hops[head] + 1);
+      }
+  }
+  LocalSurface ball;
+  ball.vertex_area = s.vertex_area;
+  ball.mean_edge = s.mean_edge;
+  ball.start.assign(of.size() + 1, 0);
+  for (std::size_t i = 0; i < of.size(); ++i) {
+    ball.ids.push_back(s.ids[of[i]]);
+    ball.p.push_back(s.p[of[i]]);
+    for (std::uint32_t k = s.start[of[i]]; k < s.start[of[i] + 1]; ++k) {
+      const auto it = slot.find(s.nbr[k]);
+      if (it != slot.end()) ball.nbr.push_back(it->second);
+    }
+    ball.start[i + 1] = static_cast<std::uint32_t>(ball.nbr.size());
+  }
+  ball.inside.assign(of.size(), 1);
+  return ball;
+}
+
 // The smoothing's attenuation of a region's peak undone (Richardson's extrapolation): heights
 // smoothed once more with the same Gaussian lose about as much again, so a peak p1 that reads
 // p2 after the second smoothing stood about p1^2 / p2 before the first. Exact to first order
 // for a Gaussian bump (its peak falls as w^2 / (w^2 + sigma^2)); a flat bottom wider than the
 // Gaussian loses nothing and reads p1. The second smoothing runs on the vertices within
-// `rounds` + 2 edges of the peak only, which is all its value at the peak's 2-ring needs.
+// `rounds` + 2 edges of the peak only, which is all its value at the peak's 2-ring needs (each
+// round reaches one edge further), so its cost does not grow with the segment.
 // At most 1.5 x p1: beyond that the region is about as narrow as the smoothing, and its depth
 // is not known better than p1.
 double depthBeforeSmoothing(const LocalSurface& s, const std::vector<double>& hs, std::size_t peak, int rounds) {
   const double p1 = std::abs(hs[peak]);
   if (rounds <= 0 || p1 <= 0.0) return p1;
-  std::vector<int> hops(s.size(), -1);
-  std::vector<std::size_t> queue{peak};
-  hops[peak] = 0;
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const std::size_t v = queue[head];
-    if (hops[v] == rounds + 2) continue;
-    for (std::uint32_t k = s.start[v]; k < s.start[v + 1]; ++k)
-      if (hops[s.nbr[k]] < 0) {
-        hops[s.nbr[k]] = hops[v] + 1;
-        queue.push_back(s.nbr[k]);
-      }
-  }
-  std::vector<std::uint8_t> near(s.size(), 0);
-  for (std::size_t v : queue) near[v] = 1;
-  const std::vector<double> again = smooth(s, hs, near, rounds);
+  std::vector<std::size_t> of;
+  std::vector<int> hops;
+  const LocalSurface ball = ballAround(s, peak, rounds + 2, of, hops);
+  std::vector<double> heights(of.size());
+  for (std::size_t i = 0; i < of.size(); ++i) heights[i] = hs[of[i]];
+  const std::vector<double> again = smooth(ball, heights, ball.inside, rounds);
   const bool up = hs[peak] > 0.0;
   double p2 = 0.0;
-  for (std::size_t v : queue)
-    if (hops[v] <= 2) p2 = std::max(p2, up ? again[v] : -again[v]);
+  for (std::size_t i = 0; i < of.size(); ++i)
+    if (hops[i] <= 2) p2 = std::max(p2, up ? again[i] : -again[i]);
   if (p2 <= 0.0 || p2 >= p1) return p1;
   return std::min(p1 * p1 / p2, 1.5 * p1);
 }

@@ -185,10 +185,15 @@ std::string summaryMarkdown(const std::vector<std::string>& names, const std::ve
   row("certainty AUROC (true vs false)", [](const CorpusSummary& s) { return number(s.auroc); });
   row("expected calibration error (10 bins)", [](const CorpusSummary& s) { return number(s.calibration.expected_calibration_error); });
   row("depth error, mm: mean / median abs / p90 abs (n)", [&](const CorpusSummary& s) { return errors(s.depth_error); });
-  row("depth within max(10%, 0.05 mm) (in scope)", [](const CorpusSummary& s) { return rateText(s.depth_within_tolerance); });
+  char depth_label[96], location_label[96];
+  std::snprintf(depth_label, sizeof depth_label, "depth within max(%g%%, %g mm) (in scope)", 100.0 * kDepthToleranceShare,
+                kDepthToleranceMm);
+  std::snprintf(location_label, sizeof location_label, "location within %g mm, spacing <= %g mm (in scope)",
+                kLocationToleranceMm, kLocationSpacingMm);
+  row(depth_label, [](const CorpusSummary& s) { return rateText(s.depth_within_tolerance); });
   row("width error, mm: mean / median abs / p90 abs (n)", [&](const CorpusSummary& s) { return errors(s.width_error); });
   row("location error, mm: mean / median / p90 (n)", [&](const CorpusSummary& s) { return errors(s.location_error); });
-  row("location within 1 mm, spacing <= 1 mm (in scope)", [](const CorpusSummary& s) { return rateText(s.location_within_tolerance); });
+  row(location_label, [](const CorpusSummary& s) { return rateText(s.location_within_tolerance); });
   row("seconds per scene: mean / median / p90 / max", [&](const CorpusSummary& s) { return amounts(s.seconds, "%.2f"); });
   row("peak memory per scene, MB: mean / median / p90 / max", [&](const CorpusSummary& s) { return amounts(s.peak_mb, "%.0f"); });
   return md.str();

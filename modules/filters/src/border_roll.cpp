@@ -5,6 +5,8 @@
 #include <deque>
 #include <limits>
 
+#include "sample_quantile.h"
+
 namespace dingdent::filters::detail {
 namespace {
 
@@ -15,13 +17,6 @@ constexpr int kMinSectors = 6;
 constexpr std::size_t kMinSectorPoints = 5;
 constexpr double kSectorStandardErrors = 2.0;
 constexpr double kSectorShareOfDrop = 0.5;
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
 
 // Each point's distance (mm) from the data's outline: the occupancy grid's distance, in
 // cells (4-neighbour steps), from the nearest empty cell.
@@ -86,7 +81,7 @@ BorderRollReading readBorderRoll(const std::vector<Eigen::Vector2d>& xy, const s
     ++band_count;
   }
   if (inside.size() < 20 || band_count < 20) return out;
-  const double base = median(inside);
+  const double base = quantile(inside, 0.5);
   out.drop_mm = band_sum / static_cast<double>(band_count) - base;
   for (int s = 0; s < kSectors; ++s) {
     const std::size_t n = sector_count[static_cast<std::size_t>(s)];

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "border_roll.h"
+#include "sample_quantile.h"
 #include "stride_sample.h"
 
 namespace dingdent::filters {
@@ -82,13 +83,6 @@ Quadric fitQuadric(const Points& pts, const std::vector<char>& kept, const Frame
   return q;
 }
 
-double quantile(std::vector<double> v, double fraction) {
-  if (v.empty()) return 0.0;
-  const std::size_t at = std::min(v.size() - 1, static_cast<std::size_t>(fraction * static_cast<double>(v.size())));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(at), v.end());
-  return v[at];
-}
-
 std::vector<double> absResiduals(const Points& pts, const Frame& frame, const Quadric& q) {
   std::vector<double> r(pts.size());
   for (std::size_t i = 0; i < pts.size(); ++i) r[i] = std::abs(q.residual(frame.local(pts[i])));
@@ -135,7 +129,7 @@ PanelCrown estimatePanelCrown(const Cloud& cloud, const PanelCrownSettings& sett
     quadric = fitQuadric(pts, kept, frame, scale);
     if (round == settings.rounds) break;
     const std::vector<double> r = absResiduals(pts, frame, quadric);
-    const double bound = quantile(r, settings.keep_fraction);
+    const double bound = detail::quantile(r, settings.keep_fraction);
     for (std::size_t i = 0; i < pts.size(); ++i) kept[i] = r[i] <= bound;
   }
   double curved = 0.0;
@@ -143,7 +137,7 @@ PanelCrown estimatePanelCrown(const Cloud& cloud, const PanelCrownSettings& sett
   for (std::size_t i = 0; i < pts.size(); ++i)
     if (kept[i]) curved += quadric.curvedPart(frame.local(pts[i])), ++n;
   crown.sagitta_mm = -curved / static_cast<double>(std::max<std::size_t>(n, 1));
-  crown.noise_mm = 1.4826 * quantile(absResiduals(pts, frame, quadric), 0.5);
+  crown.noise_mm = 1.4826 * detail::quantile(absResiduals(pts, frame, quadric), 0.5);
   crown.centroid = frame.origin.cast<float>();
   crown.axis = frame.axes.col(2).cast<float>();
   crown.outside = crown.sagitta_mm >= 0.0 ? crown.axis : Eigen::Vector3f(-crown.axis);

@@ -1,6 +1,6 @@
 #include "dingdent/filters/range_tails.h"
 
-#include <pcl/kdtree/kdtree_flann.h>
+#include <pcl/common/centroid.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -11,47 +11,33 @@
 #include <cstdio>
 #include <vector>
 
+#include "neighbour_grid.h"
+#include "neighbour_plane.h"
+#include "sample_quantile.h"
 #include "stride_sample.h"
 
 namespace dingdent::filters {
 namespace {
 
-Eigen::Vector3d leastAxis(const pcl::PointCloud<pcl::PointXYZ>& pts) {
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& p : pts) mean += p.getVector3fMap().cast<double>();
-  mean /= static_cast<double>(pts.size());
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const auto& p : pts) {
-    const Eigen::Vector3d d = p.getVector3fMap().cast<double>() - mean;
-    scatter += d * d.transpose();
-  }
-  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(0);
+Eigen::Vector3d leastAxis(const Cloud& pts) {
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  Eigen::Vector4d centroid = Eigen::Vector4d::Zero();
+  pcl::computeMeanAndCovarianceMatrix(pts, covariance, centroid);
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvectors().col(0);
 }
 
-double median(std::vector<double>& v) {
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
-
-// The point's offset from its neighbours (found[0] is the point itself) along their plane's
-// normal, the normal turned to g.
-double offsetFromNeighbours(const pcl::PointCloud<pcl::PointXYZ>& pts, const std::vector<int>& found, const Eigen::Vector3d& g) {
-  const std::size_t n = found.size() - 1;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (std::size_t k = 1; k <= n; ++k) mean += pts[static_cast<std::size_t>(found[k])].getVector3fMap().cast<double>();
-  mean /= static_cast<double>(n);
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+// The point's offset from its neighbours (`nn` as a k search gives them, the point itself
+// first) along their plane's normal turned to g, from their coordinate-wise median rather than
+// their centroid: another stray point among them does not move it. 0 when they span no plane.
+double offsetFromNeighbours(const Cloud& pts, const std::vector<std::pair<float, int>>& nn, const Eigen::Vector3d& g) {
+  const auto plane = detail::neighboursPlane(pts, nn);
+  if (!plane) return 0.0;
+  const Eigen::Vector3d normal = plane->normal.dot(g) < 0.0 ? Eigen::Vector3d(-plane->normal) : plane->normal;
   std::vector<double> c[3];
-  for (std::size_t k = 1; k <= n; ++k) {
-    const Eigen::Vector3d q = pts[static_cast<std::size_t>(found[k])].getVector3fMap().cast<double>();
-    scatter += (q - mean) * (q - mean).transpose();
-    for (int a = 0; a < 3; ++a) c[a].push_back(q[a]);
-  }
-  Eigen::Vector3d normal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(0);
-  if (normal.dot(g) < 0.0) normal = -normal;
-  const Eigen::Vector3d centre(median(c[0]), median(c[1]), median(c[2]));
-  return (pts[static_cast<std::size_t>(found[0])].getVector3fMap().cast<double>() - centre).dot(normal);
+  for (std::size_t k = 1; k < nn.size(); ++k)
+    for (int a = 0; a < 3; ++a) c[a].push_back(pts[static_cast<std::size_t>(nn[k].second)].getVector3fMap()[a]);
+  const Eigen::Vector3d centre(detail::quantile(c[0], 0.5), detail::quantile(c[1], 0.5), detail::quantile(c[2], 0.5));
+  return (pts[static_cast<std::size_t>(nn[0].second)].getVector3fMap().cast<double>() - centre).dot(normal);
 }
 
 }  // namespace
@@ -62,25 +48,26 @@ std::vector<Eigen::Vector3f> rangeTailSample(const Cloud& cloud, std::size_t max
 
 RangeTails readRangeTails(const std::vector<Eigen::Vector3f>& sample, const RangeTailSettings& settings) {
   RangeTails out;
-  auto pts = pcl::PointCloud<pcl::PointXYZ>::Ptr(new pcl::PointCloud<pcl::PointXYZ>);
-  pts->reserve(sample.size());
-  for (const auto& p : sample) pts->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
-  const int k = std::max(3, settings.neighbours) + 1;
-  if (pts->size() < static_cast<std::size_t>(4 * k)) return out;
-  const Eigen::Vector3d g = leastAxis(*pts);
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-  tree.setInputCloud(pts);
-  std::vector<double> offset(pts->size(), 0.0);
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < static_cast<long>(pts->size()); ++i) {
-    std::vector<int> found;
-    std::vector<float> d2;
-    if (tree.nearestKSearch((*pts)[static_cast<std::size_t>(i)], k, found, d2) < k) continue;
-    offset[static_cast<std::size_t>(i)] = offsetFromNeighbours(*pts, found, g);
+  Cloud pts;
+  pts.reserve(sample.size());
+  for (const auto& p : sample) {
+    pcl::PointNormal q{};
+    q.getVector3fMap() = p;
+    pts.push_back(q);
   }
+  const int k = std::max(3, settings.neighbours) + 1;
+  if (pts.size() < static_cast<std::size_t>(4 * k)) return out;
+  const Eigen::Vector3d g = leastAxis(pts);
+  const detail::NeighbourGrid grid(pts, detail::NeighbourGrid::cellForK(pts, k));
+  std::vector<double> offset(pts.size(), 0.0);
+  detail::parallelFor(static_cast<std::int64_t>(pts.size()), 0, [&](std::int64_t i) {
+    thread_local std::vector<std::pair<float, int>> nn;
+    grid.nearestK(pts[static_cast<std::size_t>(i)].data, k, nn);
+    if (nn.size() == static_cast<std::size_t>(k)) offset[static_cast<std::size_t>(i)] = offsetFromNeighbours(pts, nn, g);
+  });
   std::vector<double> magnitude(offset.size());
   for (std::size_t i = 0; i < offset.size(); ++i) magnitude[i] = std::abs(offset[i]);
-  const double bound = settings.sigmas * 1.4826 * median(magnitude);
+  const double bound = settings.sigmas * 1.4826 * detail::quantile(magnitude, 0.5);
   if (!(bound > 0.0)) return out;
   for (double o : offset) {
     out.along += o > bound ? 1 : 0;

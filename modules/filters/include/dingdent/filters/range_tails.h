@@ -11,7 +11,8 @@
 // surface as the scanner saw it, and the scanner stood on the other side.
 //
 // The method, on at most max_points points picked with a fixed stride: the sample's least
-// principal axis g; for each point its `neighbours` nearest others (pcl::KdTreeFLANN), their
+// principal axis g; for each point its `neighbours` nearest others (the module's exact neighbour
+// grid, as pcl::KdTreeFLANN finds them), their
 // plane's normal turned to g and the point's offset from their coordinate-wise median along
 // it; the offsets' robust sigma (1.4826 MAD); the points beyond `sigmas` of it on each side.
 // Decided when one side holds at least min_ratio times as many as the other and both together
