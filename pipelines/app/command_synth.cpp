@@ -19,6 +19,7 @@
 #include "dingdent/common/printable.h"
 #include "dingdent/common/stop_signals.h"
 #include "dingdent/common/temporary_output.h"
+#include "dingdent/synth/corpus_redraw.h"
 #include "dingdent/synth/scene_generator.h"
 #include "dingdent/synth/scene_spec_loader.h"
 
@@ -30,6 +31,8 @@ struct SynthArgs {
   std::string output = "out/synth";
   std::vector<std::string> only;
   std::vector<std::string> splits;
+  long long redraw_seed = -1;  // --redraw: a validation draw (corpus_redraw.h)
+  int redraw_scenes = 0;
   int jobs = 1;
   bool list = false;
   bool print = false;
@@ -38,9 +41,14 @@ struct SynthArgs {
 std::vector<synth::SceneEntry> chosenEntries(const SynthArgs& args) {
   for (const std::string& s : args.splits)
     if (s != "train" && s != "test" && s != "sealed") throw InputError("--split", "'" + s + "' is not train, test or sealed");
+  if (args.redraw_seed >= 0 && !args.splits.empty() && (args.splits.size() > 1 || args.splits.front() != "train"))
+    throw InputError("--split", "a redraw's scenes are all train: --split test or sealed would make none");
+  if (args.redraw_seed < 0 && args.redraw_scenes != 0) throw InputError("--scenes", "only with --redraw");
+  if (args.redraw_scenes < 0) throw InputError("--scenes", "must be at least 1");
   std::vector<synth::SceneEntry> all;
   for (const std::string& path : args.specs) {
-    auto entries = synth::loadSceneEntries(path, args.splits);
+    auto entries = args.redraw_seed >= 0 ? synth::loadRedrawnCorpus(path, {static_cast<std::uint64_t>(args.redraw_seed), args.redraw_scenes})
+                                         : synth::loadSceneEntries(path, args.splits);
     all.insert(all.end(), entries.begin(), entries.end());
   }
   std::set<std::string> wanted(args.only.begin(), args.only.end()), seen;
@@ -147,6 +155,11 @@ void addSynthCommand(CLI::App& app, Action& action) {
   cmd->add_option("-o,--output", args->output, "output folder")->capture_default_str();
   cmd->add_option("--only", args->only, "make only the scans with these names; repeatable");
   cmd->add_option("--split", args->splits, "corpus specs: make only the scenes of this split (train, test, sealed); repeatable");
+  cmd->add_option("--redraw", args->redraw_seed,
+                  "corpus specs: a validation draw, the distributions drawn again from this seed, every scene train "
+                  "(for checking a choice made on train without test or sealed; a seed whose scenes meet the corpus's own is refused)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--scenes", args->redraw_scenes, "with --redraw: how many scenes (default: as many as the corpus has)");
   cmd->add_option("-j,--jobs", args->jobs, "scenes made at the same time, each in its own process")->capture_default_str();
   cmd->add_flag("--list", args->list, "list the scans the specs describe and exit");
   cmd->add_flag("--print", args->print, "print each scan's spec as drawn (concrete YAML, e.g. a corpus scene) and exit");

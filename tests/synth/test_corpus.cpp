@@ -15,6 +15,7 @@
 
 #include "dingdent/common/error.h"
 #include "dingdent/evaluation/ground_truth.h"
+#include "dingdent/synth/corpus_redraw.h"
 #include "dingdent/synth/npz_model.h"
 #include "dingdent/synth/scene_generator.h"
 #include "dingdent/synth/scene_spec_loader.h"
@@ -285,4 +286,67 @@ real_scan: {file: table_scene_mug_stereo_textured.pcd, count: 2, organised: true
   const auto truth = dingdent::evaluation::readGroundTruth((dir / "r.truth.json").string());
   EXPECT_EQ(truth.scan, "r.pcd");
   EXPECT_EQ(truth.units, "m");
+}
+
+// A validation draw (dingdent synth --redraw): the same distributions from another seed, every
+// scene train; scene k is what the corpus with that seed would draw as scene k, and a seed
+// whose scenes would meet the corpus's own (its test and sealed ones among them) is refused.
+namespace {
+YAML::Node withoutSplit(const std::string& yaml) {
+  YAML::Node n = YAML::Load(yaml);
+  n.remove("split");
+  if (n["drawn"]) n["drawn"].remove("split");
+  return n;
+}
+std::string emitted(const YAML::Node& n) {
+  YAML::Emitter out;
+  out << n;
+  return out.c_str();
+}
+}  // namespace
+
+TEST(CorpusRedraw, AValidationDrawIsTheDistributionsFromAnotherSeedAllTrain) {
+  const auto redrawn = dingdent::synth::parseRedrawnCorpus(smokeSpec(), "smoke_corpus.yaml", {5000, 12});
+  ASSERT_FALSE(redrawn.empty());
+  EXPECT_LE(redrawn.size(), 12u);
+  std::string reseeded = smokeSpec();
+  reseeded.replace(reseeded.find("seed: 900"), 9, "seed: 5000");
+  std::map<std::string, std::string> same_seed;
+  for (const auto& e : dingdent::synth::parseSceneEntries(reseeded, "reseeded", {})) same_seed[e.name] = e.yaml;
+  std::map<std::string, std::string> own;
+  for (const auto& e : drawSmoke()) own[e.name] = e.yaml;
+  for (const auto& e : redrawn) {
+    const int k = sceneNumber(e.name);
+    EXPECT_LE(k, 12) << e.name;
+    EXPECT_EQ(e.split, "train") << e.name;
+    EXPECT_EQ(YAML::Load(e.yaml)["seed"].as<long long>(), 5000 + k) << e.name;
+    ASSERT_TRUE(same_seed.count(e.name)) << e.name;
+    EXPECT_EQ(emitted(withoutSplit(e.yaml)), emitted(withoutSplit(same_seed.at(e.name)))) << e.name;
+    if (own.count(e.name)) {
+      EXPECT_NE(emitted(withoutSplit(e.yaml)), emitted(withoutSplit(own.at(e.name)))) << e.name;
+    }
+  }
+  // Without --scenes, as many as the corpus has (those that need ../shared/data may be left out).
+  const auto whole = dingdent::synth::parseRedrawnCorpus(smokeSpec(), "smoke_corpus.yaml", {5000, 0});
+  EXPECT_GE(whole.size(), redrawn.size());
+  EXPECT_LE(whole.size(), 30u);
+}
+
+TEST(CorpusRedraw, ASeedWhoseScenesMeetTheCorpussOwnIsRefused) {
+  // The smoke corpus draws its 30 scenes from seeds 901-930.
+  const auto refused = [](std::uint64_t seed, int scenes) {
+    try {
+      dingdent::synth::parseRedrawnCorpus(smokeSpec(), "smoke_corpus.yaml", {seed, scenes});
+    } catch (const dingdent::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("--redraw"), std::string::npos) << e.what();
+      return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(refused(900, 0));   // the corpus itself
+  EXPECT_TRUE(refused(871, 30));  // 872-901 meets 901
+  EXPECT_TRUE(refused(929, 5));   // 930-934 meets 930
+  EXPECT_FALSE(refused(870, 30)); // 871-900: clear
+  EXPECT_FALSE(refused(930, 5));  // 931-935: clear
+  EXPECT_THROW(dingdent::synth::parseRedrawnCorpus("scans:\n  - name: a\n", "list.yaml", {5000, 0}), dingdent::InputError);
 }

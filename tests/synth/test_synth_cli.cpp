@@ -79,6 +79,25 @@ TEST(SynthCommand, ListAndOnly) {
   EXPECT_NE(r.err.find("nosuch"), std::string::npos) << r.err;
 }
 
+// --redraw lists a validation draw's scenes, all train, as many as --scenes asks; a split
+// other than train, --scenes without --redraw, or a seed that meets the corpus's own exit 2.
+TEST(SynthCommand, RedrawMakesAValidationDrawAndRefusesWhatWouldLeak) {
+  if (!haveBinary()) GTEST_SKIP() << "skipped: the dingdent binary is not built";
+  const std::string synth = dingdent::test::dingdentBinary().string() + " synth " +
+                            (dingdent::test::sourceDir() / "tests/synth/smoke_corpus.yaml").string();
+  auto r = runCommand(synth + " --redraw 5000 --scenes 4 --list");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("c0001  (scanner, train"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("c0005"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("test"), std::string::npos) << r.out;
+  for (const std::string& bad : {std::string(" --redraw 5000 --split test --list"), std::string(" --scenes 4 --list"),
+                                 std::string(" --redraw 900 --list")}) {
+    r = runCommand(synth + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_NE(r.err.find("dingdent: error:"), std::string::npos) << bad << ": " << r.err;
+  }
+}
+
 // A corpus made with several jobs is the same, file for file, as one made with one, and a
 // split holds exactly its scene numbers.
 TEST(SynthCommand, CorpusJobsMakeTheSameFilesAndSplitsHoldTheirScenes) {

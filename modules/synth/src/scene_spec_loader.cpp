@@ -544,14 +544,18 @@ std::vector<SceneSpec> parseSceneSpecs(const std::string& yaml_text, const std::
   return specs;
 }
 
-std::vector<SceneEntry> loadSceneEntries(const std::string& path, const std::vector<std::string>& splits) {
+std::string readSpecFile(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "scan spec file does not exist");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "cannot open the scan spec file");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  return parseSceneEntries(buffer.str(), path, splits);
+  return buffer.str();
+}
+
+std::vector<SceneEntry> loadSceneEntries(const std::string& path, const std::vector<std::string>& splits) {
+  return parseSceneEntries(readSpecFile(path), path, splits);
 }
 
 std::vector<SceneSpec> loadSceneSpecs(const std::string& path) {

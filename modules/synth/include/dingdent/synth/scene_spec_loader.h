@@ -39,6 +39,9 @@ struct SceneEntry {
   std::string yaml;
 };
 
+// A spec file's text. Throws dingdent::InputError("<path>", ...) when it cannot be read.
+std::string readSpecFile(const std::string& path);
+
 // The scenes of a spec file; with `splits` non-empty, only the scenes of those splits.
 // Throws dingdent::InputError("<path>[: ...]", ...).
 std::vector<SceneEntry> loadSceneEntries(const std::string& path, const std::vector<std::string>& splits = {});
