@@ -158,7 +158,7 @@ void addSynthCommand(CLI::App& app, Action& action) {
   cmd->add_option("--redraw", args->redraw_seed,
                   "corpus specs: a validation draw, the distributions drawn again from this seed, every scene train "
                   "(for checking a choice made on train without test or sealed; a seed whose scenes meet the corpus's own is refused)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0LL, 1000000000000LL));
   cmd->add_option("--scenes", args->redraw_scenes, "with --redraw: how many scenes (default: as many as the corpus has)");
   cmd->add_option("-j,--jobs", args->jobs, "scenes made at the same time, each in its own process")->capture_default_str();
   cmd->add_flag("--list", args->list, "list the scans the specs describe and exit");
