@@ -44,7 +44,7 @@ std::vector<synth::SceneEntry> chosenEntries(const SynthArgs& args) {
   if (args.redraw_seed >= 0 && !args.splits.empty() && (args.splits.size() > 1 || args.splits.front() != "train"))
     throw InputError("--split", "a redraw's scenes are all train: --split test or sealed would make none");
   if (args.redraw_seed < 0 && args.redraw_scenes != 0) throw InputError("--scenes", "only with --redraw");
-  if (args.redraw_scenes < 0) throw InputError("--scenes", "must be at least 1");
+  if (args.redraw_scenes < 0) throw InputError("--scenes", "must be at least 1 (0 or absent: as many as the corpus has)");
   std::vector<synth::SceneEntry> all;
   for (const std::string& path : args.specs) {
     auto entries = args.redraw_seed >= 0 ? synth::loadRedrawnCorpus(path, {static_cast<std::uint64_t>(args.redraw_seed), args.redraw_scenes})

@@ -3,7 +3,6 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
-#include <algorithm>
 #include <cmath>
 
 #include "dingdent/common/format.h"
@@ -26,7 +25,7 @@ void warnIfConcave(const filters::PanelCrown& crown, float side, const std::stri
 // viewpoint two extents out on that side, stored with its source and logged.
 Eigen::Vector3f besideAFlatCrown(const filters::PanelCrown& crown, const Eigen::Vector3f& outside, const char* source,
                                  const std::string& why, Viewpoint& viewpoint) {
-  viewpoint = {crown.centroid + outside * static_cast<float>(2.0 * std::max(crown.extent_mm, 1.0)), source};
+  viewpoint = {crown.viewpointOn(outside), source};
   const Eigen::Vector3f& toward = *viewpoint.position;
   log::info("no viewpoint given and the panel too flat to tell its outside (" + crown.describe() + "), but " + why +
             ", so the outside is toward " + pointText(toward.x(), toward.y(), toward.z()) +
@@ -47,7 +46,7 @@ Eigen::Vector3f viewpointFromFileNormals(const Cloud& cloud) {
   }
   const float side = along >= against ? 1.0f : -1.0f;
   warnIfConcave(crown, side, "file's normals");
-  return crown.centroid + side * crown.axis * static_cast<float>(2.0 * std::max(crown.extent_mm, 1.0));
+  return crown.viewpointOn(side * crown.axis);
 }
 
 void checkWindingAgainstCrown(const geometry::TriangleMesh& mesh) {

@@ -147,8 +147,8 @@ PanelCrown estimatePanelCrown(const Cloud& cloud, const PanelCrownSettings& sett
   return crown;
 }
 
-Eigen::Vector3f PanelCrown::viewpoint() const {
-  return centroid + outside * static_cast<float>(2.0 * std::max(extent_mm, 1.0));
+Eigen::Vector3f PanelCrown::viewpointOn(const Eigen::Vector3f& side) const {
+  return centroid + side * static_cast<float>(2.0 * std::max(extent_mm, 1.0));
 }
 
 std::string PanelCrown::describeRoll() const {

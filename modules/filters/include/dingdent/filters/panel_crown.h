@@ -65,7 +65,10 @@ struct PanelCrown {
   // One sentence for the log: the figures and what they decided.
   std::string describe() const;
   // A point on the outside, two extents from the centroid: where a scanner could have stood.
-  Eigen::Vector3f viewpoint() const;
+  Eigen::Vector3f viewpoint() const { return viewpointOn(outside); }
+  // The same point on the side `side` (a unit vector) says is outside: the roll's, the stray
+  // ranges' (pipeline/outside.h).
+  Eigen::Vector3f viewpointOn(const Eigen::Vector3f& side) const;
   std::string describeRoll() const;
 };
 
