@@ -15,6 +15,8 @@
 #include "dingdent/filters/scan_noise.h"
 #include "dingdent/filters/range_tails.h"
 #include "dingdent/filters/sensor_frame.h"
+#include "dingdent/geometry/mesh_pieces.h"
+#include "dingdent/geometry/mesh_topology.h"
 #include "dingdent/geometry/pcl_conversion.h"
 #include "dingdent/io/scan_reader.h"
 #include "dingdent/io/stated_units.h"
@@ -43,6 +45,26 @@ bool orientMeshToward(geometry::TriangleMesh& mesh, const Eigen::Vector3f& viewp
 }
 
 // Puts the scan into the context, deciding which side is the panel's outside.
+// A given mesh is meshed again from its vertices where its triangles leave an area of the
+// smallest deformation asked for in pieces (geometry/mesh_pieces.h): a --min-size cube holding
+// at least a fifth of a --min-size disc's vertices, and at least 10, that no triangle uses or
+// that lie in pieces smaller than such a disc. Of the 60 mesh scenes of the corpus's train
+// split and two draws of its distributions, the six with a sparse patch read 0.23-1.08 of a
+// disc (and one with a step's wall in pieces 0.42), the intact ones at most 0.17 where a disc
+// holds more than 10 vertices (docs/design.md, "A mesh input in pieces").
+bool inPiecesAtTheSmallestSize(const geometry::TriangleMesh& mesh, double min_size_mm) {
+  const double edge = geometry::meanEdgeLength(mesh);
+  const double disc_vertices = M_PI * 0.25 * min_size_mm * min_size_mm / (edge * edge);
+  const auto pieces = geometry::findMeshPieces(mesh, static_cast<std::size_t>(std::ceil(disc_vertices)), min_size_mm);
+  const double loose = static_cast<double>(pieces.densest_cell_loose);
+  if (loose < std::max(10.0, 0.2 * disc_vertices)) return false;
+  log::info("the mesh's triangles leave " + std::to_string(pieces.loose_vertices) + " of its " +
+            std::to_string(mesh.vertices.size()) + " vertices in pieces smaller than a --min-size disc (" +
+            std::to_string(pieces.densest_cell_loose) + " within one --min-size cube, a disc holds " +
+            std::to_string(static_cast<long>(std::lround(disc_vertices))) + "): meshed again from its vertices");
+  return true;
+}
+
 void prepareInput(io::Scan& scan, const ScanRunOptions& options, RunContext& context) {
   context.data.cloud = scan.cloud;
   context.data.has_normals = scan.has_normals;
@@ -71,9 +93,14 @@ void prepareInput(io::Scan& scan, const ScanRunOptions& options, RunContext& con
       context.viewpoint.source = "mesh winding";
       checkWindingAgainstCrown(*mesh);
     }
-    context.data.mesh = mesh;
     context.data.cloud = geometry::cloudFromMeshVertices(*mesh);
     context.data.has_normals = true;
+    if (inPiecesAtTheSmallestSize(*mesh, context.min_size_mm)) {
+      // Its vertices go through the chain as a cloud, their normals on the side the mesh gave.
+      if (!context.viewpoint.position) context.viewpoint.position = viewpointFromFileNormals(*context.data.cloud);
+    } else {
+      context.data.mesh = mesh;
+    }
   } else if (scan.has_normals) {
     if (context.viewpoint.position) {
       context.data.cloud = filters::orientNormalsToward(*scan.cloud, *context.viewpoint.position);

@@ -101,3 +101,65 @@ TEST(MeshInput, VerticesAreNotJudgedWhereOneMayBeAWholeDeformation) {
   EXPECT_LT(stage["min_size_upper_half_samples"].get<double>(), 2.0);
   EXPECT_TRUE(stage.contains("not_judged")) << stage.dump();
 }
+
+namespace {
+
+// A scanner's mesh export over a patch it sampled sparsely: a noisy panel at 0.5 mm spacing
+// with a cosine dent (16 mm across, 0.4 mm deep) in a patch 14 mm in radius where 40% of the
+// samples were kept, triangles only where all three of a grid cell's corners were (the
+// corpus's c0016: its dent read as pieces 1.6 mm wide, and missed). Dropped samples are gone
+// from the file.
+geometry::TriangleMesh meshWithASparsePatch(const Eigen::Vector2f& dent) {
+  constexpr int side = 161;  // 80 x 80 mm
+  geometry::TriangleMesh grid = makeGridMesh(side, 0.5f);
+  std::mt19937 rng(5);
+  std::normal_distribution<float> noise(0.0f, 0.01f);
+  std::bernoulli_distribution kept(0.4);
+  std::vector<int> index(grid.vertices.size(), -1);
+  geometry::TriangleMesh mesh;
+  for (std::size_t v = 0; v < grid.vertices.size(); ++v) {
+    Eigen::Vector3f p = grid.vertices[v];
+    const float r = (p.head<2>() - dent).norm();
+    if (r < 14.0f && !kept(rng)) continue;
+    if (r < 8.0f) p.z() -= 0.2f * (1.0f + std::cos(static_cast<float>(M_PI) * r / 8.0f));
+    p.z() += noise(rng);
+    index[v] = static_cast<int>(mesh.vertices.size());
+    mesh.vertices.push_back(p);
+  }
+  for (const auto& t : grid.triangles)
+    if (index[t[0]] >= 0 && index[t[1]] >= 0 && index[t[2]] >= 0) mesh.triangles.emplace_back(index[t[0]], index[t[1]], index[t[2]]);
+  return mesh;
+}
+
+}  // namespace
+
+// Where a given mesh's triangles leave an area of the smallest deformation asked for in pieces,
+// its vertices are meshed again (the log says so) and the dent there is found whole; an intact
+// mesh is kept as it is.
+TEST(MeshInput, AMeshInPiecesIsMeshedAgainAndItsDentFound) {
+  TempDir dir;
+  const Eigen::Vector2f dent(40.0f, 40.0f);
+  io::writeMesh((dir / "panel.ply").string(), meshWithASparsePatch(dent));
+  const auto out = dir / "lace";
+  const auto r = runDingdent("run " + quote(dir / "panel.ply") + " --min-size 12 --max-size 30 --viewpoint 40,40,500 --no-html --output " +
+                             quote(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("meshed again from its vertices"), std::string::npos) << r.err;
+  std::ifstream in(out / "report.json");
+  const nlohmann::json report = nlohmann::json::parse(in);
+  bool meshed_here = false;
+  for (const auto& stage : report["stages"])
+    if (stage["name"] == "surface.ball_pivoting") meshed_here = !stage.contains("skipped");
+  EXPECT_TRUE(meshed_here) << "the chain's own meshing ran";
+  ASSERT_EQ(report["deformations"].size(), 1u) << report["deformations"].dump() << report["rejected"].dump();
+  const auto& found = report["deformations"][0];
+  EXPECT_EQ(found["type"], "dent");
+  EXPECT_NEAR(found["centroid"][0].get<double>(), dent.x(), 2.0);
+  EXPECT_NEAR(found["centroid"][1].get<double>(), dent.y(), 2.0);
+
+  // The spiked panel's mesh is whole: kept, and the chain's meshing skipped.
+  io::writeMesh((dir / "panel.ply").string(), spikedPanel());
+  const nlohmann::json kept = runOn(dir, "", "whole");
+  for (const auto& stage : kept["stages"])
+    if (stage["name"] == "surface.ball_pivoting") EXPECT_TRUE(stage.contains("skipped")) << stage.dump();
+}
