@@ -25,7 +25,8 @@ struct ResidualStage {
     detector.setFitRadius(radius);
     detector.setThresholdSigmas(p.getDouble("k"));
     detector.setMinDepth(p.getDouble("min_depth"));
-    detector.setLocalNoise(p.getString("noise") == "local");
+    detector.setLocalNoise(p.getString("noise") != "global");
+    detector.setNearNoise(p.getString("noise") == "local");
     detector.setFineScale(p.getDouble("fine_scale"));
     detector.setAdaptiveWindows(p.getBool("adaptive_windows"));
     std::vector<std::uint32_t> above, below;
@@ -76,9 +77,11 @@ void registerAnalysisResidual(StageRegistry& registry) {
                          "radius of it (least scatter over the share of points kept; the own one unless another is 1.5 x "
                          "better), not only its own: beside a design line or a step, a disc on its own side (off by default: on the corpus it "
                          "found more on train and a second draw, but reported pieces of emblem strips on test)"),
-      ParamSpec::choice("noise", "local", {"local", "global"},
-                        "whose noise sigma a vertex is judged by: its own fit neighbourhood's (local; kept between a quarter "
-                        "of the whole mesh's and the whole mesh's) or the whole mesh's (global)"),
+      ParamSpec::choice("noise", "local", {"local", "disc", "global"},
+                        "whose noise sigma a vertex is judged by: the smaller of its fit disc's and that of the residuals just "
+                        "around it (its cell and the 26 next to it, 0.75 fit radius across: a design line elsewhere in the disc "
+                        "does not raise it) (local); its fit disc's alone (disc); both kept between a quarter of the whole "
+                        "mesh's and the whole mesh's; or the whole mesh's (global)"),
       ParamSpec::real("min_depth", 0.0, "flag only residuals at least this large as well, mm", 0, 1e6)};
   for (auto& c : clusteringParams()) params.push_back(std::move(c));
   params.push_back(ParamSpec::boolean("add", false,

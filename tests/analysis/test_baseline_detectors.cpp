@@ -178,6 +178,31 @@ TEST(ResidualDetector, EachPartOfTheScanIsJudgedByItsOwnNoise) {
       << "the rough part should keep the whole mesh's threshold";
 }
 
+// A 0.07 mm dent (7 x the panel's noise) on a quiet square 30 mm wide amid a ribbed design
+// area (ribs 6 mm apart, 0.03 mm high) that fills the rest of its 40 mm fit disc, which no
+// quadric over the disc follows. The disc's scatter takes in the ribs' misfit and hides the
+// dent; the scatter just around it (its cell and the 26 next to it, the quiet square) is the
+// panel's own noise and finds it. On the ribs the two read alike: no more flagged there.
+TEST(ResidualDetector, ADentAmidADesignAreaIsJudgedByTheNoiseJustAroundIt) {
+  const Eigen::Vector2f dent(85.0f, 85.0f);  // the middle of the cells [70, 100) x [70, 100)
+  auto mesh = std::make_shared<geometry::TriangleMesh>(makeDeformedGrid(171, kH, {Bump{dent.x(), dent.y(), 10.0f, -0.07f}}, 0.01f));
+  const auto quiet = [&](const Eigen::Vector3f& v) { return std::abs(v.x() - dent.x()) < 15.0f && std::abs(v.y() - dent.y()) < 15.0f; };
+  for (auto& v : mesh->vertices)
+    if (!quiet(v)) v.z() += 0.03f * std::sin(2.0f * static_cast<float>(M_PI) * v.x() / 6.0f);
+  auto flagged = [&](bool near) {
+    const ResidualFlags f = residualFlags(mesh, [&](analysis::ResidualDetector& d) { d.setNearNoise(near); });
+    std::size_t at_dent = 0, on_ribs = 0;
+    for (std::uint32_t v : f.below) at_dent += (mesh->vertices[v].head<2>() - dent).norm() < 3.0f;
+    for (const auto* list : {&f.above, &f.below})
+      for (std::uint32_t v : *list) on_ribs += !quiet(mesh->vertices[v]);
+    return std::make_pair(at_dent, on_ribs);
+  };
+  const auto disc = flagged(false), near = flagged(true);
+  EXPECT_EQ(disc.first, 0u) << "the fit disc's scatter should hide the dent";
+  EXPECT_GE(near.first, 8u) << "the noise just around the dent should find it (of ~28 vertices within 3 mm)";
+  EXPECT_LE(static_cast<double>(near.second), 1.1 * static_cast<double>(disc.second) + 5.0);
+}
+
 TEST(ResidualDetector, ASharedAdjacencyGivesTheSameSegments) {
   const auto dented = dentedGrid();
   auto run = [&](bool shared) {

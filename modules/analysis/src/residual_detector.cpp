@@ -162,6 +162,34 @@ std::vector<long> referenceCells(const FitCells& cells, const std::vector<LocalQ
   return chosen;
 }
 
+// Per cell, the robust scatter of the residuals of its vertices and its 26 neighbours' (a cube
+// three cells wide, 0.75 fit radius: the scale of a deformation, not of the whole fit disc,
+// which a design line or the car model's own curvature anywhere in it inflates). At most 200
+// vertices a cell are read; NaN where fewer than 20 residuals are known.
+std::vector<double> nearScatter(const FitCells& cells, const std::vector<double>& residual) {
+  const long n = static_cast<long>(cells.key.size());
+  std::map<std::tuple<long, long, long>, long> index;
+  for (long c = 0; c < n; ++c) index[cells.key[static_cast<std::size_t>(c)]] = c;
+  std::vector<double> out(static_cast<std::size_t>(n), std::numeric_limits<double>::quiet_NaN());
+#pragma omp parallel for schedule(dynamic)
+  for (long c = 0; c < n; ++c) {
+    const auto [x, y, z] = cells.key[static_cast<std::size_t>(c)];
+    std::vector<double> values;
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy)
+        for (long dz = -1; dz <= 1; ++dz) {
+          const auto it = index.find({x + dx, y + dy, z + dz});
+          if (it == index.end()) continue;
+          const auto& members = cells.members[static_cast<std::size_t>(it->second)];
+          const std::size_t stride = std::max<std::size_t>(1, members.size() / 200);
+          for (std::size_t k = 0; k < members.size(); k += stride)
+            if (std::isfinite(residual[members[k]])) values.push_back(residual[members[k]]);
+        }
+    if (values.size() >= 20) out[static_cast<std::size_t>(c)] = robustSpread(values).sigma;
+  }
+  return out;
+}
+
 }  // namespace
 
 // Every vertex measured against the quadric of its cell (a quarter of the radius), fitted over
@@ -219,6 +247,10 @@ ResidualDetector::ScaleFit ResidualDetector::fitAtRadius(const std::vector<Eigen
       out.sigma[v] = q.sigma;
     }
   }
+  const std::vector<double> near = nearScatter(cells, out.residual);
+  out.near_sigma.assign(nv, std::numeric_limits<double>::quiet_NaN());
+  for (long c = 0; c < n; ++c)
+    for (std::uint32_t v : cells.members[static_cast<std::size_t>(c)]) out.near_sigma[v] = near[static_cast<std::size_t>(c)];
   out.fits = fits;
   out.cells = static_cast<std::size_t>(n);
   return out;
@@ -238,6 +270,9 @@ void ResidualDetector::compute(std::vector<std::uint32_t>& above, std::vector<st
   }
   residuals_ = std::move(coarse.residual);
   local_sigma_ = std::move(coarse.sigma);
+  if (near_noise_)
+    for (std::size_t v = 0; v < local_sigma_.size(); ++v)
+      if (std::isfinite(local_sigma_[v]) && coarse.near_sigma[v] < local_sigma_[v]) local_sigma_[v] = coarse.near_sigma[v];
   flagVertices(above, below);
   stats_.fit_radius_mm = fit_radius_mm_;
   stats_.fits = fits;
@@ -258,6 +293,7 @@ std::size_t ResidualDetector::preferFineWhereCoarseMisfits(ScaleFit& coarse, con
     if (std::isfinite(coarse.sigma[v]) && !(fine.sigma[v] * kFineMisfitRatio < coarse.sigma[v])) continue;
     coarse.residual[v] = fine.residual[v];
     coarse.sigma[v] = fine.sigma[v];
+    coarse.near_sigma[v] = fine.near_sigma[v];
     ++taken;
   }
   return taken;

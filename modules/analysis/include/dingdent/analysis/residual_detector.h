@@ -3,9 +3,11 @@
 // surface, a local quadric z = q(x, y) fitted (in the neighbourhood's PCA frame) over a
 // radius larger than the largest expected deformation, refitted twice without the points
 // beyond 2.5 robust sigmas so a deformation does not pull its own reference; a robust noise
-// estimate (1.4826 MAD of the residuals: of each fit's own neighbourhood by default, kept
-// between a quarter of the whole mesh's and the whole mesh's; of the whole mesh with
-// setLocalNoise(false)), vertices beyond k sigma flagged, per sign (they
+// estimate (1.4826 MAD of the residuals: by default the smaller of each fit's own disc's and
+// that of the residuals just around the vertex, its cell and the 26 next to it, which a design
+// line elsewhere in the disc does not raise; kept between a quarter of the whole mesh's and
+// the whole mesh's; of the whole mesh with setLocalNoise(false)), vertices beyond k sigma
+// flagged, per sign (they
 // become segments in segmentation/vertex_clusters.h, Euclidean clusters per sign, as the
 // analysis.residual stage does). The approach of Doring et al. 2004 and of commercial
 // surface-defect maps. Quadrics are fitted at the centres of a grid of cells (fit radius / 4)
@@ -63,6 +65,10 @@ public:
   // Each vertex judged by the noise of its own fit's neighbourhood (true, the default) or by
   // the whole mesh's.
   void setLocalNoise(bool local) { local_noise_ = local; }
+  // With local noise: a vertex's sigma is the smaller of its fit disc's and the scatter of the
+  // residuals just around it (its cell and the 26 next to it, 0.75 fit radius across; true,
+  // the default), or its fit disc's alone (false).
+  void setNearNoise(bool near) { near_noise_ = near; }
   // A second reference fitted over fine_scale x the fit radius (0: none): a vertex is measured
   // against it where the large one scatters more than kFineMisfitRatio times as much.
   void setFineScale(double fine_scale) { fine_scale_ = fine_scale; }
@@ -81,6 +87,7 @@ public:
 private:
   struct ScaleFit {
     std::vector<double> residual, sigma;  // per vertex; NaN where no fit reached
+    std::vector<double> near_sigma;       // per vertex, its cell's and neighbours' scatter (nearScatter)
     std::size_t fits = 0, cells = 0, cells_on_neighbour_disc = 0;
   };
   ScaleFit fitAtRadius(const std::vector<Eigen::Vector3f>& normal, double radius) const;
@@ -93,6 +100,7 @@ private:
   std::size_t max_fit_points_ = 600;
   ResidualStats stats_;
   bool local_noise_ = true;
+  bool near_noise_ = true;
   double fine_scale_ = 0.0;
   bool adaptive_windows_ = false;
   std::vector<double> residuals_;
