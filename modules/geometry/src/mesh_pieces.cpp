@@ -1,28 +1,14 @@
 #include "dingdent/geometry/mesh_pieces.h"
 
+#include "dingdent/geometry/disjoint_sets.h"
+
 #include <cmath>
 #include <cstdint>
-#include <numeric>
 #include <unordered_map>
 #include <vector>
 
 namespace dingdent::geometry {
 namespace {
-
-// Union-find over vertex indices, with path halving.
-struct VertexSets {
-  std::vector<std::uint32_t> parent;
-  explicit VertexSets(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
-  std::uint32_t root(std::uint32_t v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  }
-  void join(std::uint32_t a, std::uint32_t b) {
-    a = root(a);
-    b = root(b);
-    if (a != b) parent[b] = a;
-  }
-};
 
 std::int64_t cellKey(const Eigen::Vector3f& p, double cell_mm) {
   // 21 bits a coordinate: +-1e6 cells, far beyond a scan at a deformation's size.
@@ -34,20 +20,20 @@ std::int64_t cellKey(const Eigen::Vector3f& p, double cell_mm) {
 
 MeshPieces findMeshPieces(const TriangleMesh& mesh, std::size_t min_piece_vertices, double cell_mm) {
   const std::size_t n = mesh.vertices.size();
-  VertexSets sets(n);
+  DisjointSets sets(n);
   std::vector<std::uint8_t> used(n, 0);
   for (const auto& t : mesh.triangles) {
     for (int k = 0; k < 3; ++k) used[static_cast<std::size_t>(t[k])] = 1;
-    sets.join(static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[1]));
-    sets.join(static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[2]));
+    sets.unite(static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[1]));
+    sets.unite(static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[2]));
   }
   std::vector<std::uint32_t> piece_size(n, 0);
   for (std::size_t v = 0; v < n; ++v)
-    if (used[v]) ++piece_size[sets.root(static_cast<std::uint32_t>(v))];
+    if (used[v]) ++piece_size[sets.find(static_cast<std::uint32_t>(v))];
   MeshPieces out;
   std::unordered_map<std::int64_t, std::size_t> loose_in_cell;
   for (std::size_t v = 0; v < n; ++v) {
-    const std::uint32_t r = sets.root(static_cast<std::uint32_t>(v));
+    const std::uint32_t r = sets.find(static_cast<std::uint32_t>(v));
     if (used[v] && r == v) ++out.pieces;
     if (used[v] && piece_size[r] >= min_piece_vertices) continue;
     ++out.loose_vertices;

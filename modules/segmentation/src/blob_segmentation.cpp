@@ -5,7 +5,7 @@
 
 #include "dingdent/analysis/morton.h"
 #include "dingdent/common/error.h"
-#include "dingdent/segmentation/disjoint_sets.h"
+#include "dingdent/geometry/disjoint_sets.h"
 
 namespace dingdent::segmentation {
 namespace {
@@ -30,7 +30,7 @@ std::vector<std::uint64_t> featureVoxels(const analysis::OctreeAnalysisResult& a
 // The segments: groups of 26-connected voxels, numbered 1.. in order of each group's smallest
 // key, each holding its voxels. Returns each voxel's segment id.
 std::vector<int> groupVoxels(const std::vector<std::uint64_t>& voxels, std::uint32_t cells, SegmentSet& result) {
-  DisjointSets sets(voxels.size());
+  geometry::DisjointSets sets(voxels.size());
   std::vector<std::uint64_t> around;
   for (std::size_t i = 0; i < voxels.size(); ++i) {
     neighbourKeys(voxels[i], cells, around);

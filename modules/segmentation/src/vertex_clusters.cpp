@@ -1,7 +1,7 @@
 #include "dingdent/segmentation/vertex_clusters.h"
 
 #include "dingdent/geometry/vertex_adjacency.h"
-#include "dingdent/segmentation/disjoint_sets.h"
+#include "dingdent/geometry/disjoint_sets.h"
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -78,7 +78,7 @@ bool gridComponents(const geometry::TriangleMesh& mesh, const std::vector<std::u
   std::vector<Eigen::Vector3f> pos(n);
   for (std::size_t s = 0; s < n; ++s) pos[s] = mesh.vertices[flagged[keyed[s].second]];
 
-  DisjointSets sets(n);
+  geometry::DisjointSets sets(n);
   // The 13 neighbour cells after a cell in key order, and the cell itself.
   for (std::size_t c = 0; c < cell_key.size(); ++c) {
     const std::int64_t ci = std::int64_t(cell_key[c] >> (2 * kBits)), cj = std::int64_t((cell_key[c] >> kBits) & kMax),

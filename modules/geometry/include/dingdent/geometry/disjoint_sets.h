@@ -1,14 +1,14 @@
 #pragma once
 // Union-find over indices 0..n-1 with path halving. A set's root is its smallest index, so
 // components numbered by their roots follow the order of the indices (segments in key order,
-// clusters in point order), whatever order the unions came in.
+// clusters in point order, a mesh's pieces in vertex order), whatever order the unions came in.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <numeric>
 #include <vector>
 
-namespace dingdent::segmentation {
+namespace dingdent::geometry {
 
 struct DisjointSets {
   std::vector<std::uint32_t> parent;
@@ -24,4 +24,4 @@ struct DisjointSets {
   }
 };
 
-}  // namespace dingdent::segmentation
+}  // namespace dingdent::geometry
