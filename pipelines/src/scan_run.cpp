@@ -44,7 +44,6 @@ bool orientMeshToward(geometry::TriangleMesh& mesh, const Eigen::Vector3f& viewp
   return true;
 }
 
-// Puts the scan into the context, deciding which side is the panel's outside.
 // A given mesh is meshed again from its vertices where its triangles leave an area of the
 // smallest deformation asked for in pieces (geometry/mesh_pieces.h): a --min-size cube holding
 // at least a fifth of a --min-size disc's vertices, and at least 10, that no triangle uses or
@@ -65,6 +64,7 @@ bool inPiecesAtTheSmallestSize(const geometry::TriangleMesh& mesh, double min_si
   return true;
 }
 
+// Puts the scan into the context, deciding which side is the panel's outside.
 void prepareInput(io::Scan& scan, const ScanRunOptions& options, RunContext& context) {
   context.data.cloud = scan.cloud;
   context.data.has_normals = scan.has_normals;
