@@ -104,6 +104,13 @@ struct FitCells {
   std::vector<std::vector<std::uint32_t>> members;
 };
 
+// Each cell's position in FitCells by its key: how a cell finds its neighbours.
+std::map<std::tuple<long, long, long>, long> cellIndex(const FitCells& cells) {
+  std::map<std::tuple<long, long, long>, long> index;
+  for (std::size_t c = 0; c < cells.key.size(); ++c) index[cells.key[c]] = static_cast<long>(c);
+  return index;
+}
+
 FitCells fitCells(const geometry::TriangleMesh& mesh, double cell) {
   std::map<std::tuple<long, long, long>, std::vector<std::uint32_t>> cells;
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
@@ -139,8 +146,7 @@ std::vector<long> referenceCells(const FitCells& cells, const std::vector<LocalQ
   for (long c = 0; c < n; ++c)
     if (ok[static_cast<std::size_t>(c)]) chosen[static_cast<std::size_t>(c)] = c;
   if (!adaptive) return chosen;
-  std::map<std::tuple<long, long, long>, long> index;
-  for (long c = 0; c < n; ++c) index[cells.key[static_cast<std::size_t>(c)]] = c;
+  const auto index = cellIndex(cells);
   for (long c = 0; c < n; ++c) {
     const auto [x, y, z] = cells.key[static_cast<std::size_t>(c)];
     // The own fit is left only for a clearly better one: the least of a dozen similar
@@ -168,8 +174,7 @@ std::vector<long> referenceCells(const FitCells& cells, const std::vector<LocalQ
 // vertices a cell are read; NaN where fewer than 20 residuals are known.
 std::vector<double> nearScatter(const FitCells& cells, const std::vector<double>& residual) {
   const long n = static_cast<long>(cells.key.size());
-  std::map<std::tuple<long, long, long>, long> index;
-  for (long c = 0; c < n; ++c) index[cells.key[static_cast<std::size_t>(c)]] = c;
+  const auto index = cellIndex(cells);
   std::vector<double> out(static_cast<std::size_t>(n), std::numeric_limits<double>::quiet_NaN());
 #pragma omp parallel for schedule(dynamic)
   for (long c = 0; c < n; ++c) {
