@@ -49,11 +49,11 @@ bool orientMeshToward(geometry::TriangleMesh& mesh, const Eigen::Vector3f& viewp
 // at least a fifth of a --min-size disc's vertices, and at least 10, that no triangle uses or
 // that lie in pieces smaller than such a disc. Of the 60 mesh scenes of the corpus's train
 // split and two draws of its distributions, the six with a sparse patch read 0.23-1.08 of a
-// disc (and one with a step's wall in pieces 0.42), the intact ones at most 0.17 where a disc
+// disc (and one without a sparse patch 0.42), the intact ones at most 0.17 where a disc
 // holds more than 10 vertices (docs/design.md, "A mesh input in pieces").
 bool inPiecesAtTheSmallestSize(const geometry::TriangleMesh& mesh, double min_size_mm) {
   const double edge = geometry::meanEdgeLength(mesh);
-  const double disc_vertices = M_PI * 0.25 * min_size_mm * min_size_mm / (edge * edge);
+  const double disc_vertices = geometry::verticesInDisc(min_size_mm, edge);
   const auto pieces = geometry::findMeshPieces(mesh, static_cast<std::size_t>(std::ceil(disc_vertices)), min_size_mm);
   const double loose = static_cast<double>(pieces.densest_cell_loose);
   if (loose < std::max(10.0, 0.2 * disc_vertices)) return false;

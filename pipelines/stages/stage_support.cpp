@@ -71,7 +71,7 @@ double minSizeSamples(const RunContext& context) {
 }
 
 double autoMinClusterSize(const RunContext& context, double mean_edge_mm) {
-  const double disc_vertices = M_PI * 0.25 * context.min_size_mm * context.min_size_mm / (mean_edge_mm * mean_edge_mm);
+  const double disc_vertices = geometry::verticesInDisc(context.min_size_mm, mean_edge_mm);
   return std::max(5.0, std::round(0.1 * disc_vertices));
 }
 

@@ -12,6 +12,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "cli_fixture.h"
 #include "dingdent/io/scan_writer.h"
@@ -134,8 +135,8 @@ geometry::TriangleMesh meshWithASparsePatch(const Eigen::Vector2f& dent) {
 }  // namespace
 
 // Where a given mesh's triangles leave an area of the smallest deformation asked for in pieces,
-// its vertices are meshed again (the log says so) and the dent there is found whole; an intact
-// mesh is kept as it is.
+// its vertices are meshed again (the log says so) and the dent there is found whole; without a
+// viewpoint the winding still gives the outside; an intact mesh is kept as it is.
 TEST(MeshInput, AMeshInPiecesIsMeshedAgainAndItsDentFound) {
   TempDir dir;
   const Eigen::Vector2f dent(40.0f, 40.0f);
@@ -156,6 +157,20 @@ TEST(MeshInput, AMeshInPiecesIsMeshedAgainAndItsDentFound) {
   EXPECT_EQ(found["type"], "dent");
   EXPECT_NEAR(found["centroid"][0].get<double>(), dent.x(), 2.0);
   EXPECT_NEAR(found["centroid"][1].get<double>(), dent.y(), 2.0);
+
+  // Without a viewpoint the mesh's winding says which side is outside, also once its vertices
+  // are a cloud: wound the other way (outside toward -z), the same dent is a ding.
+  geometry::TriangleMesh flipped = meshWithASparsePatch(dent);
+  for (auto& t : flipped.triangles) std::swap(t[1], t[2]);
+  io::writeMesh((dir / "flipped.ply").string(), flipped);
+  const auto unseen = dir / "lace-no-viewpoint";
+  const auto r2 = runDingdent("-q run " + quote(dir / "flipped.ply") + " --min-size 12 --max-size 30 --no-html --output " + quote(unseen));
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  std::ifstream in2(unseen / "report.json");
+  const nlohmann::json by_winding = nlohmann::json::parse(in2);
+  EXPECT_EQ(by_winding["viewpoint_source"], "mesh winding");
+  ASSERT_EQ(by_winding["deformations"].size(), 1u) << by_winding["deformations"].dump();
+  EXPECT_EQ(by_winding["deformations"][0]["type"], "ding") << "the winding's outside, not +z";
 
   // The spiked panel's mesh is whole: kept, and the chain's meshing skipped.
   io::writeMesh((dir / "panel.ply").string(), spikedPanel());

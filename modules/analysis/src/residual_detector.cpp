@@ -252,10 +252,12 @@ ResidualDetector::ScaleFit ResidualDetector::fitAtRadius(const std::vector<Eigen
       out.sigma[v] = q.sigma;
     }
   }
-  const std::vector<double> near = nearScatter(cells, out.residual);
   out.near_sigma.assign(nv, std::numeric_limits<double>::quiet_NaN());
-  for (long c = 0; c < n; ++c)
-    for (std::uint32_t v : cells.members[static_cast<std::size_t>(c)]) out.near_sigma[v] = near[static_cast<std::size_t>(c)];
+  if (local_noise_ && near_noise_) {  // read only there (compute)
+    const std::vector<double> near = nearScatter(cells, out.residual);
+    for (long c = 0; c < n; ++c)
+      for (std::uint32_t v : cells.members[static_cast<std::size_t>(c)]) out.near_sigma[v] = near[static_cast<std::size_t>(c)];
+  }
   out.fits = fits;
   out.cells = static_cast<std::size_t>(n);
   return out;

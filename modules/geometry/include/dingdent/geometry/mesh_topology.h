@@ -27,6 +27,12 @@ double totalArea(const TriangleMesh& mesh);
 // The mean edge length (sqrt(2 x the mean triangle area)), 1 for an empty mesh.
 double meanEdgeLength(const TriangleMesh& mesh);
 
+// About how many vertices a disc of `diameter_mm` holds on a mesh of `mean_edge_mm` edges
+// (its area over the squared edge): what "a --min-size disc's vertices" counts.
+inline double verticesInDisc(double diameter_mm, double mean_edge_mm) {
+  return 0.25 * 3.14159265358979323846 * diameter_mm * diameter_mm / (mean_edge_mm * mean_edge_mm);
+}
+
 // Each vertex's sum of its triangles' unnormalised face normals (faceNormalScaled: twice the
 // area long), summed in float in triangle order: the area-weighted normal of the surface
 // around it, on the side the winding says is outside; zero for a vertex no triangle uses.
